@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(mvskel VERSION 0.1.0 LANGUAGES CXX C)
+
+# mvskel: multi-view, multi-person 3D body-pose tracking for RGB-D camera networks, and the
+# Kinect v2 network simulator that tests it. Libraries:
+#   mvskel_core     tracker/core  geometry, joint sets, calibration I/O, plain data shared by all
+#   mvskel_sim      sim/          scenes, humans, renderer, sensor model, ground truth
+#   mvskel_tracker  tracker/      detector, fusion, baselines, evaluation
+# mvskel_core is its own library (not part of mvskel_tracker) so that the simulator does not link
+# the fusion code it is meant to test.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(MVSKEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MVSKEL_BUILD_TESTS "Build the unit and integration tests" ON)
+option(MVSKEL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d dnn)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+find_library(MESHOPTIMIZER_LIBRARY meshoptimizer REQUIRED)
+find_path(MESHOPTIMIZER_INCLUDE_DIR meshoptimizer.h REQUIRED)
+
+# Warnings: clean under -Wall -Wextra -Wpedantic for our own code.
+add_library(mvskel_warnings INTERFACE)
+target_compile_options(mvskel_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(MVSKEL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Where shipped data lives, so programs and tests find scenes and rig files from any directory.
+set(MVSKEL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+set(MVSKEL_ASSIMP_MODELS_DIR "/usr/share/assimp/models" CACHE PATH "assimp-testmodels data")
+
+add_subdirectory(tracker/core)
+add_subdirectory(sim)
+add_subdirectory(tracker)
+add_subdirectory(tools)
+if(MVSKEL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

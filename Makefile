@@ -1,0 +1,35 @@
+# The two set-up commands of the README, and a few conveniences.
+#   make demo   install packages, build, run the main job on the default scene, print the report path
+#   make test   install packages, build, run the whole test suite with ctest
+BUILD ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?= -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+
+.PHONY: deps build test demo models bench asan clean
+
+deps:
+	bash tools/install-deps.sh
+
+$(BUILD)/build.ninja: | deps
+	cmake -S . -B $(BUILD) $(CMAKE_FLAGS)
+
+build: deps $(BUILD)/build.ninja
+	cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+demo: build
+	bash tools/demo.sh $(BUILD)
+
+bench: build
+	bash tools/bench.sh $(BUILD)
+
+# Debug + AddressSanitizer/UndefinedBehaviorSanitizer build and test run (CMakePresets.json: asan).
+asan: deps
+	cmake --preset asan
+	cmake --build --preset asan -j $(JOBS)
+	ctest --preset asan -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD) build-asan

@@ -1,0 +1,50 @@
+// mvskel: the one command-line program. Subcommands live in cmd_*.cpp, one file each.
+#include <algorithm>
+#include <exception>
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+
+#include "mvskel/core/error.hpp"
+#include "subcommand.hpp"
+
+namespace mvskel::cli {
+std::vector<Subcommand>& registry() {
+  static std::vector<Subcommand> r;
+  return r;
+}
+}  // namespace mvskel::cli
+
+int main(int argc, char** argv) {
+  using namespace mvskel::cli;
+  CLI::App app{"mvskel: multi-view 3D body-pose tracking for RGB-D camera networks, and the "
+               "Kinect v2 network simulator that tests it"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "mvskel 0.1.0");
+
+  auto& commands = registry();
+  std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  std::vector<std::pair<CLI::App*, std::function<int()>>> actions;
+  for (const auto& c : commands) {
+    CLI::App* sub = app.add_subcommand(c.name, c.description);
+    actions.emplace_back(sub, c.setup(*sub));
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    for (auto& [sub, action] : actions)
+      if (sub->parsed()) return action();
+  } catch (const mvskel::InputError& e) {
+    std::cerr << "mvskel: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "mvskel: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,50 @@
+#pragma once
+// Exact ground truth that the simulator emits with every frame. Only the evaluator and the
+// simulated 2D backend (which imitates a detector from it) may read it.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core/mat.hpp>
+
+#include "mvskel/core/joints.hpp"
+
+namespace mvskel {
+
+enum class Visibility : std::uint8_t {
+  Visible,          // in the colour image, and the pixel belongs to this person
+  OutOfView,        // projects outside the colour image or behind the camera
+  OccludedByOther,  // the pixel shows another person (or the room)
+  SelfOccluded,     // the pixel shows this person, but another body part, in front of the joint
+};
+std::string_view visibility_name(Visibility v);
+
+// One person at one instant in the world.
+struct PersonPose {
+  int person_id = 0;
+  JointArray<Eigen::Vector3d> p_world_m{};
+};
+
+// One person as one camera saw it at one capture.
+struct PersonView {
+  int person_id = 0;
+  JointArray<Eigen::Vector3d> p_world_m{};
+  JointArray<Eigen::Vector3d> p_colour_m{};   // in the colour camera frame
+  JointArray<Eigen::Vector2d> uv_colour_px{}; // projections (with distortion) in the colour image
+  JointArray<Eigen::Vector2d> uv_depth_px{};  // and in the depth image
+  JointArray<Visibility> visibility{};        // in the colour image
+  int mask_area_px = 0;                       // pixels of this person in the colour image
+};
+
+struct FrameTruth {
+  int camera_index = -1;
+  std::uint64_t frame_index = 0;
+  double stamp_s = 0.0;            // the instant the poses were sampled at (colour capture time)
+  std::vector<PersonView> people;
+  // Per-pixel person id + 1 in the colour image (0 = background), CV_16UC1; body-part labels
+  // (1 + Joint-segment index, 0 = none), CV_8UC1. Used by the simulated detector for occluders.
+  cv::Mat instance_colour;
+  cv::Mat part_colour;
+};
+
+}  // namespace mvskel
