@@ -1,0 +1,89 @@
+#include "mvskel/sim/frame_truth.hpp"
+
+#include <cmath>
+#include <initializer_list>
+
+#include <opencv2/core.hpp>
+
+#include "mvskel/sim/mesh.hpp"
+
+namespace mvskel::sim {
+namespace {
+
+// The body parts whose surface a joint sits under: the two segments it connects (plus the torso
+// for the shoulder and hip joints, whose surface there is the torso's).
+bool adjacent(Joint j, BodyPart p) {
+  using B = BodyPart;
+  const auto any = [p](std::initializer_list<B> parts) {
+    for (B q : parts)
+      if (q == p) return true;
+    return false;
+  };
+  switch (j) {
+    case Joint::Head: return any({B::Head});
+    case Joint::Neck: return any({B::Neck, B::Head, B::Torso});
+    case Joint::Chest: return any({B::Torso});
+    case Joint::RShoulder: return any({B::Torso, B::Neck, B::RUpperArm});
+    case Joint::LShoulder: return any({B::Torso, B::Neck, B::LUpperArm});
+    case Joint::RElbow: return any({B::RUpperArm, B::RForearm});
+    case Joint::LElbow: return any({B::LUpperArm, B::LForearm});
+    case Joint::RWrist: return any({B::RForearm, B::RHand});
+    case Joint::LWrist: return any({B::LForearm, B::LHand});
+    case Joint::RHip: return any({B::Pelvis, B::Torso, B::RThigh});
+    case Joint::LHip: return any({B::Pelvis, B::Torso, B::LThigh});
+    case Joint::RKnee: return any({B::RThigh, B::RShin});
+    case Joint::LKnee: return any({B::LThigh, B::LShin});
+    case Joint::RAnkle: return any({B::RShin, B::RFoot});
+    case Joint::LAnkle: return any({B::LShin, B::LFoot});
+  }
+  return false;
+}
+
+}  // namespace
+
+FrameTruth make_frame_truth(const RigCamera& camera, int camera_index, std::uint64_t frame_index,
+                            double stamp_s, std::span<const PersonPose> poses, const ColourView& view) {
+  FrameTruth truth;
+  truth.camera_index = camera_index;
+  truth.frame_index = frame_index;
+  truth.stamp_s = stamp_s;
+  truth.instance_colour = view.instance;
+  truth.part_colour = view.part;
+
+  const Isometry3 T_colour_world = camera.T_world_colour.inverse();
+  const Isometry3 T_depth_world = camera.T_world_depth().inverse();
+  const PinholeCamera& colour = camera.calib.colour;
+  const PinholeCamera& depth = camera.calib.depth;
+
+  for (const PersonPose& pose : poses) {
+    PersonView pv;
+    pv.person_id = pose.person_id;
+    pv.p_world_m = pose.p_world_m;
+    const auto instance_id = static_cast<std::uint16_t>(pose.person_id + 1);
+    for (int i = 0; i < kNumJoints; ++i) {
+      const Eigen::Vector3d p_c = T_colour_world * pose.p_world_m[i];
+      const Eigen::Vector3d p_d = T_depth_world * pose.p_world_m[i];
+      pv.p_colour_m[i] = p_c;
+      pv.uv_colour_px[i] = p_c.z() > 1e-6 ? project(colour, p_c) : Eigen::Vector2d(-1, -1);
+      pv.uv_depth_px[i] = p_d.z() > 1e-6 ? project(depth, p_d) : Eigen::Vector2d(-1, -1);
+      if (p_c.z() <= 1e-6 || !colour.contains(pv.uv_colour_px[i])) {
+        pv.visibility[i] = Visibility::OutOfView;
+        continue;
+      }
+      const int u = static_cast<int>(std::floor(pv.uv_colour_px[i].x()));
+      const int v = static_cast<int>(std::floor(pv.uv_colour_px[i].y()));
+      const std::uint16_t seen = view.instance.empty() ? 0 : view.instance.at<std::uint16_t>(v, u);
+      if (seen == instance_id) {
+        const auto part = static_cast<BodyPart>(view.part.at<std::uint8_t>(v, u));
+        pv.visibility[i] = adjacent(static_cast<Joint>(i), part) ? Visibility::Visible : Visibility::SelfOccluded;
+      } else {
+        pv.visibility[i] = Visibility::OccludedByOther;
+      }
+    }
+    if (!view.instance.empty()) pv.mask_area_px = cv::countNonZero(view.instance == instance_id);
+    truth.people.push_back(pv);
+  }
+  return truth;
+}
+
+}  // namespace mvskel::sim
