@@ -1,0 +1,105 @@
+#include "mvskel/sim/image_io.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "mvskel/core/atomic_file.hpp"
+#include "mvskel/core/error.hpp"
+
+namespace mvskel::sim {
+namespace fs = std::filesystem;
+
+void write_depth_exr(const fs::path& path, const cv::Mat& depth_m) {
+  if (depth_m.type() != CV_32FC1 || depth_m.empty())
+    throw std::invalid_argument("write_depth_exr: expected a non-empty CV_32FC1 image for " + path.string());
+  const cv::Mat img = depth_m.isContinuous() ? depth_m : depth_m.clone();
+  write_via_temp(path, [&](const fs::path& tmp) {
+    // ZIP compression is lossless and deterministic; one FLOAT channel named Z (depth convention).
+    Imf::Header header(img.cols, img.rows);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+    Imf::OutputFile file(tmp.c_str(), header);
+    Imf::FrameBuffer fb;
+    fb.insert("Z", Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(img.ptr<float>())),
+                              sizeof(float), sizeof(float) * static_cast<std::size_t>(img.cols)));
+    file.setFrameBuffer(fb);
+    file.writePixels(img.rows);
+  });
+}
+
+cv::Mat read_depth_exr(const fs::path& path) {
+  if (!fs::exists(path)) throw InputError({path.string(), 0, 0}, "depth file not found");
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i dw = file.header().dataWindow();
+    const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
+    if (!file.header().channels().findChannel("Z"))
+      throw InputError({path.string(), 0, 0}, "EXR has no 'Z' channel");
+    cv::Mat depth(h, w, CV_32FC1, cv::Scalar(0));
+    Imf::FrameBuffer fb;
+    char* base = reinterpret_cast<char*>(depth.ptr<float>()) -
+                 (static_cast<std::ptrdiff_t>(dw.min.x) + static_cast<std::ptrdiff_t>(dw.min.y) * w) *
+                     static_cast<std::ptrdiff_t>(sizeof(float));
+    fb.insert("Z", Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<std::size_t>(w)));
+    file.setFrameBuffer(fb);
+    file.readPixels(dw.min.y, dw.max.y);
+    return depth;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError({path.string(), 0, 0}, std::string("cannot read EXR: ") + e.what());
+  }
+}
+
+cv::Mat depth_to_mm16(const cv::Mat& depth_m) {
+  CV_Assert(depth_m.type() == CV_32FC1);
+  cv::Mat out(depth_m.size(), CV_16UC1);
+  for (int v = 0; v < depth_m.rows; ++v) {
+    const float* in = depth_m.ptr<float>(v);
+    std::uint16_t* o = out.ptr<std::uint16_t>(v);
+    for (int u = 0; u < depth_m.cols; ++u) {
+      const float z = in[u];
+      o[u] = (std::isfinite(z) && z > 0) ? static_cast<std::uint16_t>(std::min(65535.0f, std::round(z * 1000.0f))) : 0;
+    }
+  }
+  return out;
+}
+
+cv::Mat mm16_to_depth(const cv::Mat& depth_mm) {
+  CV_Assert(depth_mm.type() == CV_16UC1);
+  cv::Mat out;
+  depth_mm.convertTo(out, CV_32FC1, 1e-3);
+  return out;
+}
+
+void write_png(const fs::path& path, const cv::Mat& image) {
+  // Compression level fixed so output bytes do not depend on OpenCV's defaults changing.
+  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 3};
+  write_via_temp(path, [&](const fs::path& tmp) {
+    if (!cv::imwrite(tmp.string(), image, params)) throw std::runtime_error("cannot write " + path.string());
+  });
+}
+
+void write_jpeg(const fs::path& path, const cv::Mat& bgr, int quality) {
+  const std::vector<int> params = {cv::IMWRITE_JPEG_QUALITY, quality};
+  write_via_temp(path, [&](const fs::path& tmp) {
+    if (!cv::imwrite(tmp.string(), bgr, params)) throw std::runtime_error("cannot write " + path.string());
+  });
+}
+
+cv::Mat read_image(const fs::path& path, int flags) {
+  if (!fs::exists(path)) throw InputError({path.string(), 0, 0}, "image file not found");
+  cv::Mat img = cv::imread(path.string(), flags);
+  if (img.empty()) throw InputError({path.string(), 0, 0}, "cannot decode image");
+  return img;
+}
+
+}  // namespace mvskel::sim
