@@ -22,9 +22,8 @@ std::vector<cv::Point> window_offsets(double eps, DepthWindow shape) {
     for (int dx = -r; dx <= r; ++dx) {
       const bool inside = shape == DepthWindow::Disc ? (dx * dx + dy * dy < eps * eps)  // eq. (5), strict
                                                      : (std::abs(dx) <= eps && std::abs(dy) <= eps);
-      if (inside) out.emplace_back(dx, dy);
+      if (inside) out.emplace_back(dx, dy);  // (0, 0) always is: the joint's own pixel
     }
-  if (out.empty()) out.emplace_back(0, 0);  // eps < 1 in a disc still reads the joint's own pixel
   return out;
 }
 

@@ -94,6 +94,15 @@ VisibilityModel model_for(const SimulatedBackendParams& p, Visibility v) {
   return {1.0, 1.0, 0.0};
 }
 
+// Eigen vectors are not zeroed by value-initialisation: missed joints get (0, 0) explicitly, so
+// output is byte-identical run to run.
+Skeleton2D empty_skeleton() {
+  Skeleton2D s;
+  s.uv_px.fill(Eigen::Vector2d::Zero());
+  s.confidence.fill(0.0f);
+  return s;
+}
+
 void swap_joints(Skeleton2D& s, Joint a) {
   const int i = index(a), k = index(mirror(a));
   std::swap(s.uv_px[i], s.uv_px[k]);
@@ -132,7 +141,7 @@ std::optional<Skeleton2D> simulate_person(const SimulatedBackendParams& p, const
 
   const bool have_labels = !truth.instance_colour.empty() && !truth.part_colour.empty();
   const auto own_label = static_cast<std::uint16_t>(person.person_id + 1);
-  Skeleton2D out;
+  Skeleton2D out = empty_skeleton();
   for (int j = 0; j < kNumJoints; ++j) {
     const Joint joint = static_cast<Joint>(j);
     const double u_miss = rng.uniform(), u_snap = rng.uniform();
@@ -191,7 +200,7 @@ void add_false_positives(const SimulatedBackendParams& p, const ImageGeometry& g
   const std::size_t real = people.size();
   for (int k = 0; k < count; ++k) {
     const bool ghost = rng.uniform() < p.ghost_fraction && real > 0;
-    Skeleton2D fp;
+    Skeleton2D fp = empty_skeleton();
     if (ghost) {
       const Skeleton2D& src = people[rng.below(real)];
       const double s_px = skeleton_scale_px(src);

@@ -1,0 +1,123 @@
+// The scene's `detector:` section: defaults, overrides, and errors at file:line:col.
+#include <gtest/gtest.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include "mvskel/core/error.hpp"
+#include "mvskel/tracker/detector_settings.hpp"
+
+namespace mvskel {
+namespace {
+
+DetectorSettings parse(const std::string& text) {
+  const YAML::Node root = YAML::Load(text);
+  return parse_detector_settings(root["detector"], "scene.yaml");
+}
+
+// The error's message starts with `where` (file:line:col) and contains `what`.
+void expect_error(const std::string& text, const std::string& where, const std::string& what) {
+  try {
+    parse(text);
+    FAIL() << "accepted:\n" << text;
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind(where + ": ", 0), 0u) << msg;
+    EXPECT_NE(msg.find(what), std::string::npos) << msg;
+  }
+}
+
+TEST(DetectorSettings, AbsentSectionGivesTheDefaults) {
+  const auto s = parse("duration_s: 3\n");
+  EXPECT_EQ(s.backend, "simulated");
+  EXPECT_EQ(s.simulated.preset, "openpose_like");
+  EXPECT_FALSE(s.seed);
+  EXPECT_DOUBLE_EQ(s.lifting.epsilon_px_at_1080p, 7.0);
+  EXPECT_EQ(s.lifting.window, DepthWindow::Disc);
+  EXPECT_DOUBLE_EQ(s.lifting.min_confidence, 0.5);
+  EXPECT_DOUBLE_EQ(s.lifting.min_depth_m, 0.001);
+  EXPECT_DOUBLE_EQ(s.lifting.max_depth_deviation_m, 0.8);
+  EXPECT_EQ(s.lifting.min_valid_joints, 8);
+  EXPECT_TRUE(s.lifting.chest_rule);
+  EXPECT_FALSE(s.lifting.inward_offsets);
+}
+
+TEST(DetectorSettings, PresetThenOverridesWhateverTheKeyOrder) {
+  const auto s = parse(R"(
+detector:
+  backend: simulated
+  seed: 12
+  simulated:
+    miss_visible: 0.2
+    joint_sigma_factor: {r_wrist: 3.5}
+    preset: harsh
+    emit_chest: true
+    min_joints_in_view: 6
+  lifting:
+    epsilon_px_at_1080p: 9
+    window: square
+    min_valid_joints: 5
+    chest_rule: false
+    inward_offsets: true
+    inward_offset_m: {head: 0.09, chest: 0.12}
+)");
+  EXPECT_EQ(*s.seed, 12u);
+  EXPECT_EQ(s.simulated.preset, "harsh");
+  EXPECT_DOUBLE_EQ(s.simulated.miss_visible, 0.2);
+  EXPECT_DOUBLE_EQ(s.simulated.jitter_sigma_fraction, simulated_backend_preset("harsh")->jitter_sigma_fraction);
+  EXPECT_DOUBLE_EQ(s.simulated.joint_sigma_factor[index(Joint::RWrist)], 3.5);
+  EXPECT_DOUBLE_EQ(s.simulated.joint_sigma_factor[index(Joint::LWrist)], 2.0);
+  EXPECT_TRUE(s.simulated.emit_chest);
+  EXPECT_EQ(s.simulated.min_joints_in_view, 6);
+  EXPECT_DOUBLE_EQ(s.lifting.epsilon_px_at_1080p, 9);
+  EXPECT_EQ(s.lifting.window, DepthWindow::Square);
+  EXPECT_EQ(s.lifting.min_valid_joints, 5);
+  EXPECT_FALSE(s.lifting.chest_rule);
+  EXPECT_TRUE(s.lifting.inward_offsets);
+  EXPECT_DOUBLE_EQ(s.lifting.inward_offset_m[index(Joint::Head)], 0.09);
+  EXPECT_DOUBLE_EQ(s.lifting.inward_offset_m[index(Joint::Chest)], 0.12);
+  EXPECT_DOUBLE_EQ(s.lifting.inward_offset_m[index(Joint::Neck)], 0.0);
+}
+
+TEST(DetectorSettings, CnnSectionIsKeptForItsOwnParser) {
+  const auto s = parse("detector:\n  backend: cnn\n  cnn:\n    model: movenet\n");
+  EXPECT_EQ(s.backend, "cnn");
+  ASSERT_TRUE(s.cnn.IsMap());
+  EXPECT_EQ(s.cnn["model"].as<std::string>(), "movenet");
+  EXPECT_EQ(s.cnn.Mark().line, 3);  // marks survive, so its parser can point into the scene
+}
+
+TEST(DetectorSettings, UnknownKeysAreErrorsAtTheirPosition) {
+  expect_error("detector:\n  backend: simulated\n  lifter: {}\n", "scene.yaml:3:3", "unknown key 'lifter'");
+  expect_error("detector:\n  simulated:\n    preset: perfect\n    jiter_sigma_fraction: 0.1\n", "scene.yaml:4:5",
+               "unknown key 'jiter_sigma_fraction'");
+  expect_error("detector:\n  lifting:\n    epsilon: 7\n", "scene.yaml:3:5", "epsilon_px_at_1080p");
+  expect_error("detector:\n  simulated:\n    joint_sigma_factor: {r_wirst: 2}\n", "scene.yaml:3:26",
+               "unknown joint name 'r_wirst'");
+}
+
+TEST(DetectorSettings, WrongTypesAreErrorsAtTheValue) {
+  expect_error("detector:\n  simulated:\n    miss_visible: often\n", "scene.yaml:3:19", "expected a number");
+  expect_error("detector:\n  simulated:\n    emit_chest: 3\n", "scene.yaml:3:17", "expected true or false");
+  expect_error("detector:\n  lifting:\n    min_valid_joints: 7.5\n", "scene.yaml:3:23", "expected an integer");
+  expect_error("detector:\n  lifting: [1, 2]\n", "scene.yaml:2:12", "expected a mapping");
+  expect_error("detector:\n  seed: -3\n", "scene.yaml:2:9", "non-negative integer");
+  expect_error("detector:\n  simulated:\n    miss_visible: .nan\n", "scene.yaml:3:19", "finite");
+}
+
+TEST(DetectorSettings, ValuesOutOfRangeAreErrorsAtTheValue) {
+  expect_error("detector:\n  simulated:\n    miss_visible: 1.5\n", "scene.yaml:3:19", "miss_visible");
+  expect_error("detector:\n  lifting:\n    epsilon_px_at_1080p: 0\n", "scene.yaml:3:26", "epsilon_px_at_1080p");
+  expect_error("detector:\n  lifting:\n    inward_offset_m: {head: 2}\n", "scene.yaml:3:29", "inward_offset_m.head");
+  expect_error("detector:\n  simulated:\n    fp_confidence_min: 0.9\n", "scene.yaml:3:24", "fp_confidence_max");
+}
+
+TEST(DetectorSettings, UnknownNamesAndDuplicateKeysAreErrors) {
+  expect_error("detector:\n  backend: openpose\n", "scene.yaml:2:12", "unknown backend 'openpose'");
+  expect_error("detector:\n  simulated:\n    preset: great\n", "scene.yaml:3:13", "unknown preset 'great'");
+  expect_error("detector:\n  lifting:\n    window: circle\n", "scene.yaml:3:13", "unknown window 'circle'");
+  expect_error("detector:\n  lifting:\n    min_confidence: 0.3\n    min_confidence: 0.4\n", "scene.yaml:4:5",
+               "duplicate key 'min_confidence'");
+}
+
+}  // namespace
+}  // namespace mvskel
