@@ -4,8 +4,10 @@
 // (the paper's 2D estimator, section III-B). It is the fast path for sweeps and CI; the error model
 // and its presets are described in docs/detector.md.
 //
-// Every random draw comes from Rng::stream(seed, camera_index, frame_index), so the same truth and
-// seed give the same skeletons whatever the order in which cameras or frames are processed.
+// Every random draw comes from Rng::stream(seed, camera_index, frame_index, person_id + 1) (false
+// positives: a stream of their own), so the same truth and seed give the same skeletons whatever
+// the order in which cameras or frames are processed, and a person's errors do not change when
+// someone else enters the view.
 #include <cstdint>
 #include <optional>
 #include <string>
