@@ -55,7 +55,12 @@ Synthetic synthetic(std::uint64_t frame_index, std::vector<PersonView> people, i
   Synthetic s;
   s.frame.camera_index = 2;
   s.frame.frame_index = frame_index;
-  s.frame.colour_bgr = cv::Mat(height, width, CV_8UC3, cv::Scalar(0, 0, 0));
+  // The backend reads only the colour image's size: one shared image per size keeps the
+  // statistical tests from filling megabytes per frame.
+  static cv::Mat full(1080, 1920, CV_8UC3, cv::Scalar(0, 0, 0)), half(540, 960, CV_8UC3, cv::Scalar(0, 0, 0));
+  s.frame.colour_bgr = width == 1920 && height == 1080 ? full
+                       : width == 960 && height == 540 ? half
+                                                       : cv::Mat(height, width, CV_8UC3, cv::Scalar(0, 0, 0));
   s.truth.camera_index = 2;
   s.truth.frame_index = frame_index;
   s.truth.people = std::move(people);
@@ -276,6 +281,7 @@ TEST(SimulatedBackend, SnapsAnOccludedJointToTheOccludersNearestSimilarPart) {
     if (out[0].confidence[w] == 0) continue;
     ++snapped;
     EXPECT_EQ(out[0].uv_px[w], Eigen::Vector2d(forearm.x, std::lround(gt.y()))) << "nearest forearm pixel";
+    EXPECT_FLOAT_EQ(out[0].confidence[w], static_cast<float>(p.confidence_visible)) << "a confident mistake";
   }
   expect_rate(snapped, n, 0.5, "snapped");
 }
@@ -338,9 +344,9 @@ TEST(SimulatedBackend, RefusesParametersOutOfRange) {
   for (const auto& name : simulated_backend_preset_names()) EXPECT_NO_THROW(validate(*simulated_backend_preset(name)));
 }
 
-TEST(SimulatedBackend, OnTheRayCastWorldOccludedJointsAreFlaggedAndMostlyMissed) {
-  // Person 1 stands in front of person 0: person 0's hidden joints are not reported at their GT
-  // position by the default preset (missed or snapped onto person 1 or jittered).
+TEST(SimulatedBackend, OnTheRayCastWorldPerfectReportsExactlyTheUnoccludedJoints) {
+  // Person 1 stands in front of person 0: the label images flag person 0's hidden joints, and
+  // the perfect preset reports exactly the others.
   test::RaycastScene scene;
   scene.camera = test::qhd_camera(false);
   scene.add_person(0, -0.2, 3.2);

@@ -150,7 +150,7 @@ std::optional<Skeleton2D> simulate_person(const SimulatedBackendParams& p, const
     const Visibility vis = person.visibility[j];
     const VisibilityModel m = model_for(p, vis);
     const Eigen::Vector2d& gt = person.uv_colour_px[j];
-    Eigen::Vector2d uv = gt;
+    Eigen::Vector2d uv = gt, snap_uv = gt;
     bool snapped = false;
     if (vis == Visibility::OccludedByOther && have_labels && u_snap < p.snap_to_occluder &&
         gt.x() >= 0 && gt.y() >= 0 && gt.x() < g.width_px && gt.y() < g.height_px) {
@@ -160,7 +160,7 @@ std::optional<Skeleton2D> simulate_person(const SimulatedBackendParams& p, const
       if (occluder != 0 && occluder != own_label) {
         if (auto hit = nearest_part_pixel(truth, occluder, detail::similar_parts_mask(joint), gt,
                                           p.snap_search_fraction * s_px)) {
-          uv = *hit;
+          uv = snap_uv = *hit;
           snapped = true;
         }
       }
@@ -169,8 +169,12 @@ std::optional<Skeleton2D> simulate_person(const SimulatedBackendParams& p, const
     const double sigma = p.jitter_sigma_fraction * s_px * p.joint_sigma_factor[j] * m.sigma_factor;
     uv += sigma * Eigen::Vector2d(n_u, n_v);
     uv = clamp_to_image(uv, g);  // a CNN only answers inside its image
-    const double error_px = (uv - gt).norm();
-    const double c = std::clamp(m.confidence - p.confidence_error_slope * error_px / s_px + p.confidence_noise * n_c, 0.0, 1.0);
+    // A snapped joint is a confident mistake: the CNN sees a real limb there, so its confidence is
+    // that of a visible joint at its jitter from the snapped point.
+    const Eigen::Vector2d anchor = snapped ? snap_uv : gt;
+    const double base = snapped ? p.confidence_visible : m.confidence;
+    const double error_px = (uv - anchor).norm();
+    const double c = std::clamp(base - p.confidence_error_slope * error_px / s_px + p.confidence_noise * n_c, 0.0, 1.0);
     if (c < p.min_reported_confidence || c <= 0) continue;
     out.uv_px[j] = uv;
     out.confidence[j] = static_cast<float>(c);

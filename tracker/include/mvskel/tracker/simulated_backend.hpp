@@ -58,7 +58,9 @@ struct SimulatedBackendParams {
   // --- joints snapped to an occluder: an OccludedByOther joint whose occluder is a person moves,
   //     with this probability, to the occluder's nearest pixel of a similar body part (wrist ->
   //     forearm or hand...) within snap_search_fraction * s_px (the CNN sees that person's limb).
-  //     Decided before miss_occluded: a snapped joint is never missed.
+  //     Decided before miss_occluded: a snapped joint is never missed, and it is a confident
+  //     mistake: its confidence is that of a visible joint, from its jitter about the snapped
+  //     point (so it passes the lifter's confidence threshold as real CNN errors do).
   double snap_to_occluder = 0.3;
   double snap_search_fraction = 0.15;
 
@@ -71,8 +73,8 @@ struct SimulatedBackendParams {
 
   // --- confidence: c = base(visibility) - confidence_error_slope * error_px / s_px
   //     + N(0, confidence_noise), clamped to [0, 1]; error_px is the emitted point's distance to the
-  //     GT joint (jitter and snaps; swaps come after), so confidence correlates with error and
-  //     visibility.
+  //     GT joint (the snapped point for a snapped joint; swaps come after), so confidence
+  //     correlates with error and visibility.
   //     A joint whose confidence falls below min_reported_confidence is reported as missed.
   double confidence_visible = 0.85;
   double confidence_self_occluded = 0.6;
