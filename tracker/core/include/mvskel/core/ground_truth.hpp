@@ -42,7 +42,7 @@ struct FrameTruth {
   double stamp_s = 0.0;            // the instant the poses were sampled at (colour capture time)
   std::vector<PersonView> people;
   // Per-pixel person id + 1 in the colour image (0 = background), CV_16UC1; body-part labels
-  // (1 + Joint-segment index, 0 = none), CV_8UC1. Used by the simulated detector for occluders.
+  // (sim::BodyPart values, 0 = none), CV_8UC1. Used by the simulated detector for occluders.
   cv::Mat instance_colour;
   cv::Mat part_colour;
 };
