@@ -1,0 +1,52 @@
+#include "detector/cnn/regions.hpp"
+
+#include <algorithm>
+
+#include "detector/cnn/letterbox.hpp"
+#include "mvskel/core/error.hpp"
+
+namespace mvskel::cnn {
+
+void check_colour(const RgbdFrame& frame) {
+  const std::string where = "camera '" + frame.camera_name + "' frame " + std::to_string(frame.frame_index);
+  if (frame.colour_bgr.empty()) throw InputError(where + ": the colour image is empty");
+  if (frame.colour_bgr.type() != CV_8UC3)
+    throw InputError(where + ": the colour image must be CV_8UC3 (BGR), got type " +
+                     std::to_string(frame.colour_bgr.type()));
+}
+
+std::vector<Person17> detect_in_regions(cv::Size image, const CnnSettings& s, const RunRegion& run) {
+  const cv::Rect full(0, 0, image.width, image.height);
+  std::vector<Person17> people;
+  if (s.tiling == CnnTiling::Tiles2x1) {
+    for (const cv::Rect& tile : tiles_2x1(image, s.tile_overlap)) {
+      std::vector<Person17> found = run(tile);
+      people.insert(people.end(), found.begin(), found.end());
+    }
+  } else {
+    people = run(full);
+  }
+  if (s.tiling == CnnTiling::PersonCrops) {
+    for (Person17& person : people) {
+      const cv::Rect2d box = keypoint_box(person);
+      if (box.area() <= 0.0) continue;
+      const std::vector<Person17> found = run(square_crop(box, s.crop_margin));
+      double best_iou = 0.3;  // below this the crop found someone else: keep the full-frame result
+      for (const Person17& f : found) {
+        const double iou = box_iou(box, keypoint_box(f));
+        if (iou > best_iou) best_iou = iou, person = f;
+      }
+    }
+  }
+  people = merge_duplicates(std::move(people), s.duplicate_iou);  // also sorts by score
+  return people;
+}
+
+std::vector<Skeleton2D> to_skeletons(const std::vector<Person17>& people) {
+  std::vector<Skeleton2D> out;
+  out.reserve(people.size());
+  for (const Person17& p : people) out.push_back(to_skeleton(p));
+  return out;
+}
+
+}  // namespace mvskel::cnn

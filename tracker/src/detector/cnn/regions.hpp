@@ -1,0 +1,28 @@
+#pragma once
+// Which image regions a CNN backend runs on (CnnTiling), and merging what it finds in them.
+#include <functional>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "detector/cnn/people.hpp"
+#include "mvskel/core/frame.hpp"
+#include "mvskel/tracker/cnn_backend.hpp"
+
+namespace mvskel::cnn {
+
+// Throws InputError when the frame's colour image is empty or not CV_8UC3.
+void check_colour(const RgbdFrame& frame);
+
+// Runs the network on one region of the image; returns people in image pixels, already filtered
+// by the person threshold.
+using RunRegion = std::function<std::vector<Person17>(const cv::Rect& region)>;
+
+// FullFrame: one run. Tiles2x1: both halves, duplicates across the overlap merged. PersonCrops:
+// the full frame, then each person replaced by the best match (by keypoint-box overlap) found in a
+// square crop around it, if any. The result is sorted by descending score.
+std::vector<Person17> detect_in_regions(cv::Size image, const CnnSettings& settings, const RunRegion& run);
+
+std::vector<Skeleton2D> to_skeletons(const std::vector<Person17>& people);
+
+}  // namespace mvskel::cnn
