@@ -49,14 +49,13 @@ TEST(CnnModelAgreement, PoseNetOnnxMatchesTfjsReference) {
   check_agreement("posenet", {"heatmap", "offset", "displacement_fwd", "displacement_bwd"});
 }
 
-TEST(CnnModelAgreement, MoveNetDecoderReproducesTheGraphsOwnDecoding) {
-  if (!test::model_cache_has("movenet-multipose.fixture.bin"))
-    GTEST_SKIP() << test::missing_model_message("movenet-multipose.fixture.bin");
-  const ModelFixture fixture("movenet-multipose");
-  const cv::Mat centre = fixture.tensor("center"), heat = fixture.tensor("keypoint_heatmap"),
-                reg = fixture.tensor("keypoint_regression"), off = fixture.tensor("keypoint_offset"),
-                box_off = fixture.tensor("box_offset"), box_scale = fixture.tensor("box_scale");
-  const cv::Mat final_out = fixture.tensor("reference_final");  // 1 x 6 x 56
+// Decodes the fixture's heads `prefix`* with the C++ decoder; returns the largest difference to
+// the graph's own decoded output (1 x 6 x 56: 17 x (y, x, score), box, person score).
+double decoder_vs_graph(const ModelFixture& fixture, const std::string& prefix) {
+  const cv::Mat centre = fixture.tensor(prefix + "center"), heat = fixture.tensor(prefix + "keypoint_heatmap"),
+                reg = fixture.tensor(prefix + "keypoint_regression"), off = fixture.tensor(prefix + "keypoint_offset"),
+                box_off = fixture.tensor(prefix + "box_offset"), box_scale = fixture.tensor(prefix + "box_scale");
+  const cv::Mat final_out = fixture.tensor(prefix + "reference_final");
   cnn::MoveNetHeads heads;
   heads.grid_h = centre.size[2];
   heads.grid_w = centre.size[3];
@@ -67,10 +66,12 @@ TEST(CnnModelAgreement, MoveNetDecoderReproducesTheGraphsOwnDecoding) {
   heads.box_offset = box_off.ptr<float>();
   heads.box_scale = box_scale.ptr<float>();
   const std::vector<cnn::MoveNetPerson> people = cnn::decode_movenet(heads, cnn::MoveNetDecodeParams{});
-  ASSERT_EQ(people.size(), 6u);
-  ASSERT_EQ(final_out.total(), 6u * 56u);
+  EXPECT_EQ(people.size(), 6u);
+  EXPECT_EQ(final_out.total(), 6u * 56u);
+  if (people.size() != 6u || final_out.total() != 6u * 56u) return INFINITY;
   const float* g = final_out.ptr<float>();
   double max_err = 0.0;
+  int scored_people = 0;
   for (int i = 0; i < 6; ++i) {
     const float* row = g + i * 56;
     for (int k = 0; k < 17; ++k) {
@@ -80,9 +81,21 @@ TEST(CnnModelAgreement, MoveNetDecoderReproducesTheGraphsOwnDecoding) {
     }
     for (int b = 0; b < 4; ++b) max_err = std::max(max_err, std::fabs(double(people[i].box[b]) - row[51 + b]));
     max_err = std::max(max_err, std::fabs(double(people[i].score) - row[55]));
+    scored_people += row[55] > 0.0f ? 1 : 0;
   }
-  std::printf("[ agreement ] movenet decoder vs graph decoding: max |difference| = %.2e\n", max_err);
-  EXPECT_LT(max_err, 1e-5);
+  std::printf("[ agreement ] movenet decoder vs graph decoding (%s heads, %d people with a score > 0): "
+              "max |difference| = %.2e\n", prefix.empty() ? "model" : "boosted", scored_people, max_err);
+  return max_err;
+}
+
+TEST(CnnModelAgreement, MoveNetDecoderReproducesTheGraphsOwnDecoding) {
+  if (!test::model_cache_has("movenet-multipose.fixture.bin"))
+    GTEST_SKIP() << test::missing_model_message("movenet-multipose.fixture.bin");
+  const ModelFixture fixture("movenet-multipose");
+  // The model's heads on the fixed input (nobody in it: all person scores 0), and the same heads
+  // with boosted heatmaps (make_fixture.py decode_case), where the person-score path counts.
+  EXPECT_LT(decoder_vs_graph(fixture, ""), 1e-5);
+  EXPECT_LT(decoder_vs_graph(fixture, "boosted_"), 1e-5);
 }
 
 }  // namespace

@@ -27,6 +27,7 @@ PYTHON="${MVSKEL_PYTHON:-/usr/bin/python3}"
 MODELS_DIR="${MVSKEL_MODELS_DIR:-$HOME/.cache/mvskel/models}"
 SUMS="$HERE/models.sha256"
 MODELS=(movenet-multipose posenet)
+FIXTURE_FORMAT="$(sed -n 's/^FORMAT = \([0-9]*\).*/\1/p' "$HERE/make_fixture.py")"
 
 say() { echo "fetch-models: $*"; }
 die() { echo "fetch-models: error: $*" >&2; exit 1; }
@@ -38,6 +39,8 @@ cache_valid() {
   [[ -d "$MODELS_DIR" ]] || return 1
   for m in "${MODELS[@]}"; do
     [[ -f "$MODELS_DIR/$m.fixture.json" && -f "$MODELS_DIR/$m.fixture.bin" ]] || return 1
+    # A fixture of another format (make_fixture.py FORMAT) is stale.
+    grep -q "\"format\": $FIXTURE_FORMAT," "$MODELS_DIR/$m.fixture.json" || return 1
   done
   (cd "$MODELS_DIR" && cache_sums | sha256sum --check --status 2>/dev/null)
 }

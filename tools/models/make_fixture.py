@@ -23,6 +23,8 @@ from tfjs_graph import load  # noqa: E402
 from tfjs_reference import run  # noqa: E402
 
 SEED = 20261214
+# Bumped whenever the fixture's content changes, so fetch-models.sh remakes stale fixtures.
+FORMAT = 2
 
 
 def fixed_input(h, w):
@@ -44,6 +46,18 @@ def nchw(a):
     return a.transpose(0, 3, 1, 2) if a.ndim == 4 else a
 
 
+def decode_case(graph, spec, results):
+    """The graph's own decoding run on heads with boosted heatmaps, so that keypoint scores pass
+    the threshold and the person-score path is exercised too (the fixed input shows nobody).
+    Centre and keypoint heatmaps become h**0.5 (still in (0, 1), same peaks)."""
+    boosted = dict((k, results[v]) for k, v in spec["outputs"].items())
+    for name in ("center", "keypoint_heatmap"):
+        boosted[name] = (boosted[name].astype(np.float64) ** 0.5).astype(np.float32)
+    feeds = {spec["outputs"][k]: v for k, v in boosted.items()}
+    final = run(graph, feeds, [spec["reference_final"]])[spec["reference_final"]]
+    return [("boosted_" + k, nchw(v)) for k, v in boosted.items()] + [("boosted_reference_final", nchw(final))]
+
+
 def make(spec_name, src_dir, out_dir):
     spec = SPECS[spec_name]
     graph = load(os.path.join(src_dir, spec["json"]))
@@ -61,7 +75,9 @@ def make(spec_name, src_dir, out_dir):
     results = run(graph, {spec["placeholder"]: feed}, list(wanted.values()),
                   round_to_float32=set(spec["outputs"].values()))
     tensors = [("input", nchw(onnx_input))] + [(k, nchw(results[v])) for k, v in wanted.items()]
-    index, blobs, offset = {"model": spec_name, "seed": SEED, "tensors": {}}, [], 0
+    if spec["reference_final"]:
+        tensors += decode_case(graph, spec, results)
+    index, blobs, offset = {"model": spec_name, "format": FORMAT, "seed": SEED, "tensors": {}}, [], 0
     for name, arr in tensors:
         arr = np.ascontiguousarray(arr, "<f4")
         index["tensors"][name] = {"shape": list(arr.shape), "offset_floats": offset,

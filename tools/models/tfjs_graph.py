@@ -163,8 +163,9 @@ def load(json_path):
     return Graph(nodes, consts, model.get("signature", {}), json_path)
 
 
-def needed_nodes(graph, outputs):
-    """Names of the non-Const nodes the given outputs depend on, producers first."""
+def needed_nodes(graph, outputs, given=()):
+    """Names of the non-Const nodes the given outputs depend on, producers first; the walk stops
+    at the nodes in `given` (their values are supplied, not computed)."""
     seen, order = set(), []
 
     def visit(name):
@@ -181,6 +182,8 @@ def needed_nodes(graph, outputs):
                 raise TfjsError(f"{graph.source}: tensor {cur} is not produced by any node")
             seen.add(cur)
             stack.append((cur, True))
+            if cur in given:
+                continue
             for src, _ in reversed(graph.nodes[cur].inputs):
                 stack.append((src, False))
 

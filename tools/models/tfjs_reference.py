@@ -204,16 +204,18 @@ def _run_node(n, args):
 
 
 def run(graph, feeds, outputs, round_to_float32=()):
-    """Evaluates `outputs` (tensor names, 'name' or 'name:k') given `feeds` {placeholder: array}."""
+    """Evaluates `outputs` (tensor names, 'name' or 'name:k') given `feeds` {node name: array}.
+    Feeds are placeholders, or any other node whose value is then taken as given (used to run
+    MoveNet's decoding subgraph on chosen head values)."""
     values = {}
     names = [o.rsplit(":", 1)[0] if ":" in o else o for o in outputs]
-    for name in needed_nodes(graph, names):
+    for name in needed_nodes(graph, names, given=set(feeds)):
         n = graph.nodes[name]
-        if n.op == "Placeholder":
-            if name not in feeds:
-                raise TfjsError(f"no value fed for placeholder {name}")
+        if name in feeds:
             values[name] = [np.asarray(feeds[name])]
             continue
+        if n.op == "Placeholder":
+            raise TfjsError(f"no value fed for placeholder {name}")
         args = []
         for src, k in n.inputs:
             args.append(graph.consts[src] if src in graph.consts else values[src][k])
