@@ -25,8 +25,9 @@ enum class CnnTiling {
   FullFrame,    // one inference on the whole frame (fastest)
   Tiles2x1,     // the left and right halves (with `tile_overlap`), one inference each: twice the
                 // resolution on a 16:9 frame, for people that are small in the frame
-  PersonCrops,  // the full frame, then one inference per found person on a square crop around it
-                // (keypoints refined at a higher resolution; finds nobody the full frame missed)
+  PersonCrops,  // the full frame, then one inference per found person on a square crop around it;
+                // the crop's detection replaces the full frame's when it scores higher (keypoints
+                // at a higher resolution; finds nobody the full frame missed)
 };
 
 struct CnnSettings {

@@ -31,11 +31,15 @@ std::vector<Person17> detect_in_regions(cv::Size image, const CnnSettings& s, co
       const cv::Rect2d box = keypoint_box(person);
       if (box.area() <= 0.0) continue;
       const std::vector<Person17> found = run(square_crop(box, s.crop_margin));
-      double best_iou = 0.3;  // below this the crop found someone else: keep the full-frame result
+      // The crop's best match by overlap (below 0.3 it found someone else) replaces the full-frame
+      // result only if the network is surer of it: a tight crop can also lose context.
+      const Person17* match = nullptr;
+      double best_iou = 0.3;
       for (const Person17& f : found) {
         const double iou = box_iou(box, keypoint_box(f));
-        if (iou > best_iou) best_iou = iou, person = f;
+        if (iou > best_iou) best_iou = iou, match = &f;
       }
+      if (match && match->score > person.score) person = *match;
     }
   }
   people = merge_duplicates(std::move(people), s.duplicate_iou);  // also sorts by score

@@ -20,7 +20,7 @@ using RunRegion = std::function<std::vector<Person17>(const cv::Rect& region)>;
 
 // FullFrame: one run. Tiles2x1: both halves, duplicates across the overlap merged. PersonCrops:
 // the full frame, then each person replaced by the best match (by keypoint-box overlap) found in a
-// square crop around it, if any. The result is sorted by descending score.
+// square crop around it, if that match has the higher score. The result is sorted by descending score.
 std::vector<Person17> detect_in_regions(cv::Size image, const CnnSettings& settings, const RunRegion& run);
 
 std::vector<Skeleton2D> to_skeletons(const std::vector<Person17>& people);
