@@ -23,6 +23,7 @@ std::optional<SensorModelParams> sensor_preset(std::string_view name) {
     d.hole_probability = 0.01;
     d.cluster_rate_per_frame = 8.0;
     d.cluster_radius_px = 8.0;
+    d.dark_albedo_threshold = 0.01;   // mid-grey (albedo 0.2) starts dropping beyond ~3.7 m
     d.distance_bias = true;           // a few cm at 2-3 m (InfiniTAM #33, anecdotal)
     d.bias_per_m = 0.015;
     p.colour.shot_noise_gain = 1.5;

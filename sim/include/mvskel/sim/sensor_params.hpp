@@ -22,7 +22,11 @@ struct DepthNoiseParams {
   double grazing_angle_deg = 80.0;    // ...ramping up from grazing_ramp_deg below it
   double grazing_ramp_deg = 10.0;
   bool dark_dropout = true;           // low-amplitude invalidation on dark surfaces
-  double dark_albedo_threshold = 0.06;  // albedo (0..1) scaled by 1/z^2 falloff below which: no return
+  // albedo (0..1) / z[m]^2 below which: no return. 0.004 (was 0.06, which dropped a white wall
+  // beyond 3.6 m): black cloth (albedo 0.03) starts dropping beyond ~2.2 m (docs/noise-model.md).
+  double dark_albedo_threshold = 0.004;
+  double dark_ramp = 0.5;             // added: dropout probability falls from 1 at the threshold to 0
+                                      // at threshold * (1 + dark_ramp) (soft edge, docs/noise-model.md)
   bool flying_pixels = true;          // mixed depths at discontinuities
   double flying_edge_jump_m = 0.10;   // neighbour depth jump that makes an edge
   double flying_probability = 0.5;    // share of edge pixels that become mixed
@@ -31,6 +35,7 @@ struct DepthNoiseParams {
   bool clustered_holes = true;
   double cluster_rate_per_frame = 2.0;  // Poisson mean of hole clusters per frame
   double cluster_radius_px = 4.0;
+  double cluster_discs_mean = 3.0;    // added: mean number of discs per cluster (1 + Poisson)
   bool distance_bias = false;         // systematic ToF bias: bias_m = bias_per_m * (z - bias_ref_m)
   double bias_per_m = 0.01, bias_ref_m = 1.0;
 };
