@@ -17,7 +17,7 @@ struct DepthPassKeys {
 };
 
 // Theta-dependent factor of Fankhauser's axial model, theta^2 / (pi/2 - theta)^2, with theta
-// capped at 89 deg; exact (the pass uses a table of it).
+// capped at 89 deg; exact (the pass evaluates it with a polynomial acos, pixel_model.hpp).
 double incidence_factor(double cos_incidence);
 
 // out: CV_32FC1, allocated by the caller at view.depth_m's size.

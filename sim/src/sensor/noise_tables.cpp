@@ -1,48 +1,53 @@
 #include "sensor/noise_tables.hpp"
 
 #include <cmath>
-#include <numbers>
+
+#include "mvskel/core/random.hpp"
 
 namespace mvskel::sim::detail {
 
 namespace {
 
-// Standard normal CDF through erfc (accurate in both tails).
-double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
+constexpr std::uint64_t kTextureSeed = 0x5445585455524531ULL;  // "TEXTURE1"
 
-// Phi^-1(p) by bisection: slow (60 erfc calls) but robust, and run 2048 times once per process.
-double normal_quantile(double p) {
-  double lo = -10.0, hi = 10.0;
-  for (int it = 0; it < 80; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (normal_cdf(mid) < p ? lo : hi) = mid;
+std::vector<float> build_normal_texture() {
+  Rng rng = Rng::stream(kTextureSeed, 1);
+  std::vector<double> x(kTextureSize);
+  double sum = 0.0;
+  for (double& v : x) {
+    v = rng.normal();
+    sum += v;
   }
-  return 0.5 * (lo + hi);
+  const double mean = sum / static_cast<double>(kTextureSize);
+  double sum2 = 0.0;
+  for (double& v : x) {
+    v -= mean;
+    sum2 += v * v;
+  }
+  const double scale = 1.0 / std::sqrt(sum2 / static_cast<double>(kTextureSize));
+  std::vector<float> t(kTextureSize);
+  for (std::size_t i = 0; i < kTextureSize; ++i) t[i] = static_cast<float>(x[i] * scale);
+  return t;
 }
 
-std::array<float, 1u << kNormalBits> build_normal_table() {
-  constexpr int n = 1 << kNormalBits;
-  std::array<double, n> q{};
-  for (int i = 0; i < n / 2; ++i) {
-    // Exact antisymmetry q[n-1-i] = -q[i] keeps the mean at zero.
-    q[i] = normal_quantile((i + 0.5) / n);
-    q[n - 1 - i] = -q[i];
-  }
-  double sum2 = 0.0;
-  for (double v : q) sum2 += v * v;
-  // Quantiles under-represent the tails (variance 0.997 for 4096 entries): rescale to exactly 1 so
-  // that sigma_z is what the model says.
-  const double scale = 1.0 / std::sqrt(sum2 / n);
-  std::array<float, n> table{};
-  for (int i = 0; i < n; ++i) table[i] = static_cast<float>(q[i] * scale);
-  return table;
+std::vector<float> build_uniform_texture() {
+  Rng rng = Rng::stream(kTextureSeed, 2);
+  std::vector<float> t(kTextureSize);
+  // 24 random bits: exactly representable, so the float stays below 1.
+  for (float& v : t) v = static_cast<float>(rng.next_u64() >> 40) * 0x1.0p-24f;
+  return t;
 }
 
 }  // namespace
 
-const std::array<float, 1u << kNormalBits>& normal_table() {
-  static const std::array<float, 1u << kNormalBits> table = build_normal_table();
-  return table;
+const std::vector<float>& normal_texture() {
+  static const std::vector<float> t = build_normal_texture();
+  return t;
+}
+
+const std::vector<float>& uniform_texture() {
+  static const std::vector<float> t = build_uniform_texture();
+  return t;
 }
 
 }  // namespace mvskel::sim::detail

@@ -1,16 +1,15 @@
 #pragma once
 // Fast, portable random numbers for per-pixel noise. A frame has ~217 k depth pixels and a 1 ms
 // budget (issue 4), i.e. ~4 ns per pixel for every effect together: a Box-Muller normal (log, sqrt,
-// sin, cos) per pixel does not fit. Instead:
-//  - per-pixel random bits are a counter-based hash of (frame key, pixel index): the SplitMix64
-//    output function (Steele, Lea, Flood 2014) applied to key + index * golden gamma. The frame key
-//    itself comes from mvskel::Rng::stream(scene seed, camera, frame, effect), so the seeding goes
-//    through the project's Rng; the hash makes any pixel's noise independent of traversal order.
-//  - a standard normal is a 12-bit index into a table of the 4096 normal quantiles
-//    Phi^-1((i + 0.5) / 4096), rescaled to unit variance exactly: a discretised normal whose tails
-//    end at 3.5 sigma (probability 4.6e-4 of a true normal lies beyond), 16 KiB, in L1.
-#include <array>
+// sin, cos) per pixel does not fit. Two tools:
+//  - counter-based random bits, a hash of (frame key, index): the SplitMix64 output function
+//    (Steele, Lea, Flood 2014) applied to key + index * golden gamma. Frame keys come from
+//    mvskel::Rng::stream(scene seed, camera, frame, effect), so seeding goes through the
+//    project's Rng, and the hash makes any element's bits independent of traversal order;
+//  - noise textures (below) for the dense per-pixel samples.
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace mvskel::sim::detail {
 
@@ -36,15 +35,21 @@ inline std::uint64_t hash_bits(std::uint64_t key, std::uint64_t index) {
   return mix64(key + (index + 1) * kGoldenGamma);
 }
 
-inline constexpr int kNormalBits = 12;
-inline constexpr std::uint32_t kNormalMask = (1u << kNormalBits) - 1;
+// Noise textures for the depth pass, which needs several random numbers per pixel at ~1 ns each:
+// fixed arrays of 2^20 N(0, 1) samples (rescaled to mean 0, variance 1 exactly) and of 2^20
+// U[0, 1) samples, drawn once per process from mvskel::Rng with a fixed seed. A frame reads, per
+// row and per stream, a contiguous run starting at an offset hashed from the frame key: the
+// frame's randomness is the offsets (from Rng::stream(seed, camera, frame)), and contiguous runs
+// let the pass load 4 samples at once. Any one row of a frame is a copy of some run of the texture;
+// rows and frames draw independent offsets, so no structure shows within a row or over time.
+inline constexpr int kTextureBits = 20;
+inline constexpr std::size_t kTextureSize = std::size_t{1} << kTextureBits;
+const std::vector<float>& normal_texture();
+const std::vector<float>& uniform_texture();
 
-// The quantile table (built once, thread-safe static initialisation).
-const std::array<float, 1u << kNormalBits>& normal_table();
-
-// 12 bits -> uniform in [0, 1).
-inline float uniform12(std::uint64_t bits) {
-  return static_cast<float>(bits & kNormalMask) * (1.0f / 4096.0f);
+// Start of a run of `length` samples (length < kTextureSize) for row `row` of stream `stream`.
+inline std::size_t texture_offset(std::uint64_t key, std::uint64_t row, std::uint64_t stream, std::size_t length) {
+  return static_cast<std::size_t>(hash_bits(key, row * 8 + stream) % (kTextureSize - length + 1));
 }
 
 // 32 bits -> uniform in [0, 1).

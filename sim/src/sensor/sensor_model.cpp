@@ -9,6 +9,7 @@
 #include "mvskel/core/random.hpp"
 #include "sensor/depth_pass.hpp"
 #include "sensor/noise_tables.hpp"
+#include "sensor/pixel_model.hpp"
 
 namespace mvskel::sim {
 
@@ -112,26 +113,47 @@ void SensorModel::add_colour_noise(const cv::Mat& bgr, const FrameSeed& seed, cv
     return;
   }
   if (out.data != bgr.data) out.create(bgr.rows, bgr.cols, CV_8UC3);
-  // Noise sigma per 8-bit level: shot noise variance gain * level (photon counts are Poisson, the
-  // Gaussian approximation holds above a few counts) plus read noise.
-  std::array<float, 256> sigma{};
-  for (int i = 0; i < 256; ++i) sigma[i] = static_cast<float>(colour_sigma(c, i));
-  const auto& normal = detail::normal_table();
+  // Noise sigma at level x: sqrt(gain * x + read^2): shot noise variance proportional to the
+  // signal (photon counts are Poisson; the Gaussian approximation holds above a few counts) plus
+  // read noise. Normal samples from the noise texture, a run per row at a hashed offset (as the
+  // depth pass does); the row length (3 x width) must be below the texture size.
+  const float gain = static_cast<float>(c.shot_noise_gain);
+  const float read2 = static_cast<float>(c.read_noise_sigma * c.read_noise_sigma);
+  const float* normal = detail::normal_texture().data();
   const std::uint64_t key = stream_key(seed, detail::kTagColour);
   const int n = bgr.cols * 3;
+  if (static_cast<std::size_t>(n) >= detail::kTextureSize) throw std::invalid_argument("add_colour_noise: image too wide");
+  auto noisy = [gain, read2](std::uint8_t level, float z) {
+    const float x = static_cast<float>(level);
+    float y = x + std::sqrt(gain * x + read2) * z;
+    y = y > 0.0f ? y : 0.0f;  // maxps / minps order, as the SSE2 path
+    y = y < 255.0f ? y : 255.0f;
+    return static_cast<std::uint8_t>(static_cast<int>(y + 0.5f));
+  };
   for (int v = 0; v < bgr.rows; ++v) {
     const std::uint8_t* in = bgr.ptr<std::uint8_t>(v);
     std::uint8_t* o = out.ptr<std::uint8_t>(v);
-    // Five 12-bit normals per 64-bit hash; the hash index counts groups of five values.
-    const std::uint64_t row_base = static_cast<std::uint64_t>(v) * static_cast<std::uint64_t>((n + 4) / 5);
-    for (int i = 0, g = 0; i < n; i += 5, ++g) {
-      std::uint64_t bits = detail::hash_bits(key, row_base + g);
-      const int end = std::min(i + 5, n);
-      for (int k = i; k < end; ++k, bits >>= 12) {
-        const float x = in[k] + sigma[in[k]] * normal[bits & detail::kNormalMask];
-        o[k] = static_cast<std::uint8_t>(std::clamp(x, 0.0f, 255.0f) + 0.5f);
-      }
+    const float* z = normal + detail::texture_offset(key, v, 0, static_cast<std::size_t>(n));
+    int i = 0;
+#if MVSKEL_SENSOR_SSE2
+    const __m128 g4 = _mm_set1_ps(gain), r4 = _mm_set1_ps(read2), zero = _mm_setzero_ps();
+    const __m128 top = _mm_set1_ps(255.0f), half = _mm_set1_ps(0.5f);
+    const __m128i zi = _mm_setzero_si128();
+    auto lanes = [&](__m128i levels32, const float* zz) {
+      const __m128 x = _mm_cvtepi32_ps(levels32);
+      __m128 y = _mm_add_ps(x, _mm_mul_ps(_mm_sqrt_ps(_mm_add_ps(_mm_mul_ps(g4, x), r4)), _mm_loadu_ps(zz)));
+      y = _mm_min_ps(_mm_max_ps(y, zero), top);
+      return _mm_cvttps_epi32(_mm_add_ps(y, half));
+    };
+    for (; i + 16 <= n; i += 16) {
+      const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + i));
+      const __m128i lo16 = _mm_unpacklo_epi8(bytes, zi), hi16 = _mm_unpackhi_epi8(bytes, zi);
+      const __m128i a = lanes(_mm_unpacklo_epi16(lo16, zi), z + i), b = lanes(_mm_unpackhi_epi16(lo16, zi), z + i + 4);
+      const __m128i c2 = lanes(_mm_unpacklo_epi16(hi16, zi), z + i + 8), d = lanes(_mm_unpackhi_epi16(hi16, zi), z + i + 12);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(o + i), _mm_packus_epi16(_mm_packs_epi32(a, b), _mm_packs_epi32(c2, d)));
     }
+#endif
+    for (; i < n; ++i) o[i] = noisy(in[i], z[i]);
   }
 }
 

@@ -25,7 +25,7 @@ struct FrameSeed {
 
 // Axial noise standard deviation of Fankhauser et al. 2015 in metres, for a surface at depth z_m
 // seen at incidence angle acos(cos_incidence): the exact formula (the sensor model evaluates it
-// through a table accurate to < 0.1 %). The angle is capped at 89 deg, where the formula diverges.
+// with a polynomial acos, within 0.1 % up to 80 deg). The angle is capped at 89 deg, where the formula diverges.
 double axial_sigma_m(const DepthNoiseParams& params, double z_m, double cos_incidence);
 
 // Lateral noise in depth pixels at depth z_m: sigma_L / z * fx.
