@@ -21,9 +21,8 @@ namespace {
 
 constexpr double kMaxAxialAngleRad = 89.0 * std::numbers::pi / 180.0;
 
-constexpr float kInf = std::numeric_limits<float>::infinity();
 
-inline bool valid_depth(float z) { return z > 0.0f && z < kInf; }
+inline bool valid_depth(float z) { return z > 0.0f && z < kMaxDepth_m; }
 
 // Round to nearest (ties to even, like the SSE2 path) after clamping to +-60 px, without a libm
 // call (the lateral shifts are a few pixels).
@@ -229,7 +228,7 @@ void measure_pixels(const DepthNoiseParams& d, double fx_px, const DepthView& vi
 #if MVSKEL_SENSOR_SSE2
     // Interior pixels 4 at a time; a block with an edge pixel redoes those lanes on the scalar path.
     scalar_pixel(u++);
-    const __m128 zero = _mm_setzero_ps(), inf = _mm_set1_ps(kInf), jump4 = _mm_set1_ps(jump);
+    const __m128 zero = _mm_setzero_ps(), inf = _mm_set1_ps(kMaxDepth_m), jump4 = _mm_set1_ps(jump);
     const __m128 abs_mask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
     const PixelConsts4 k4(k);
     for (; u + 4 <= w - 1; u += 4) {
@@ -271,7 +270,7 @@ void measure_pixels(const DepthNoiseParams& d, double fx_px, const DepthView& vi
       int u = 0;
 #if MVSKEL_SENSOR_SSE2
       // Source indices 4 at a time in float arithmetic (exact below 2^24 pixels), then 4 loads.
-      const __m128 k4 = _mm_set1_ps(lateral_k), zero = _mm_setzero_ps(), inf = _mm_set1_ps(kInf);
+      const __m128 k4 = _mm_set1_ps(lateral_k), zero = _mm_setzero_ps(), inf = _mm_set1_ps(kMaxDepth_m);
       const __m128 w_max = _mm_set1_ps(static_cast<float>(w - 1)), h_max = _mm_set1_ps(static_cast<float>(h - 1));
       const __m128 width = _mm_set1_ps(static_cast<float>(w)), v4 = _mm_set1_ps(static_cast<float>(v));
       const __m128 magic = _mm_set1_ps(kRoundMagic), lim = _mm_set1_ps(60.0f), neg_lim = _mm_set1_ps(-60.0f);

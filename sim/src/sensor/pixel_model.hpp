@@ -25,6 +25,9 @@ struct PixelConsts {
 };
 
 inline constexpr float kHalfPi = 1.57079632679f;
+// Depths at or beyond this (1000 km) are no data, like NaN, infinity, zero and negative ones: it
+// keeps z^1.5 and z^2 finite in float.
+inline constexpr float kMaxDepth_m = 1e6f;
 // Round to nearest (ties to even) by adding and subtracting 1.5 * 2^23: exact for |x| < 2^22.
 inline constexpr float kRoundMagic = 12582912.0f;
 
@@ -38,7 +41,7 @@ inline float acos_unit(float c) {
 // z: true depth (valid or not), c: cos incidence (any float), a: albedo, n: N(0,1) sample,
 // ug, ud: U[0,1) samples for the grazing and dark dropout ramps. Returns the measured depth or 0.
 inline float measure_pixel(float z, float c, float a, float n, float ug, float ud, const PixelConsts& k) {
-  const bool valid = z > 0.0f && z < std::numeric_limits<float>::infinity();
+  const bool valid = z > 0.0f && z < kMaxDepth_m;
   c = c > 0.0f ? c : 0.0f;  // NaN -> 0 (grazing), as maxps(c, 0)
   c = c < 1.0f ? c : 1.0f;  // as minps(c, 1)
   const float theta = acos_unit(c);
@@ -82,7 +85,7 @@ struct PixelConsts4 {
 // The same as measure_pixel on 4 pixels.
 inline __m128 measure_pixel4(__m128 z, __m128 c, __m128 a, __m128 n, __m128 ug, __m128 ud, const PixelConsts4& k) {
   const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-  __m128 keep = _mm_and_ps(_mm_cmpgt_ps(z, zero), _mm_cmplt_ps(z, _mm_set1_ps(std::numeric_limits<float>::infinity())));
+  __m128 keep = _mm_and_ps(_mm_cmpgt_ps(z, zero), _mm_cmplt_ps(z, _mm_set1_ps(kMaxDepth_m)));
   c = _mm_min_ps(_mm_max_ps(c, zero), one);  // maxps returns the second operand for NaN: NaN -> 0
   __m128 theta = zero;
   if (k.grazing || k.axial) {

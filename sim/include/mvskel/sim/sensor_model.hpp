@@ -41,8 +41,8 @@ class SensorModel {
   // range (negative sigma, probability outside [0, 1], min_range_m >= max_range_m...).
   SensorModel(const SensorModelParams& params, const PinholeCamera& depth_camera);
 
-  // Measured depth, CV_32FC1 metres at the view's size, 0 = no return. A NaN, infinite, zero or
-  // negative input depth is no data and never yields a return. view.cos_incidence and view.albedo
+  // Measured depth, CV_32FC1 metres at the view's size, 0 = no return. A NaN, infinite, zero,
+  // negative (or >= 1e6 m) input depth is no data and never yields a return. view.cos_incidence and view.albedo
   // must have depth_m's size when an effect needs them (axial, grazing, dark dropouts); otherwise
   // they may be empty. `out` is reallocated only when its size or type differs; it must not
   // share data with the view.
