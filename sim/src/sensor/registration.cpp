@@ -71,7 +71,8 @@ void Registration::apply(const cv::Mat& depth_m, cv::Mat& out) const {
   if (out.data == depth_m.data && !depth_m.empty())
     throw std::invalid_argument("Registration::apply: out must not alias depth_m");
   out.create(colour.height_px, colour.width_px, CV_32FC1);
-  out.setTo(0.0f);
+  // Empty = +inf while splatting, so the z-buffer test is a branch-free min; 0 after.
+  out.setTo(std::numeric_limits<float>::infinity());
 
   const auto t = calib_.T_colour_depth.translation().cast<float>();
   const float tx = t.x(), ty = t.y(), tz = t.z();
@@ -114,7 +115,7 @@ void Registration::apply(const cv::Mat& depth_m, cv::Mat& out) const {
       for (int vv = v0; vv < v1; ++vv) {
         float* o = out.ptr<float>(vv);
         for (int uu = u0; uu < u1; ++uu)
-          if (o[uu] == 0.0f || Z < o[uu]) o[uu] = Z;  // z-buffer: the nearer surface wins
+          o[uu] = std::min(o[uu], Z);  // z-buffer: the nearer surface wins
       }
     }
   }
@@ -122,18 +123,23 @@ void Registration::apply(const cv::Mat& depth_m, cv::Mat& out) const {
   // Close 1-pixel cracks between footprints of one surface (float rounding where two footprints
   // meet, or where a lens stretches pixels): a hole whose two horizontal or two vertical
   // neighbours are the same surface takes their mean. Never across a depth edge, so foreground
-  // does not bleed; never into 2-pixel gaps, so real occlusion shadows stay empty.
+  // does not bleed; never into 2-pixel gaps, so real occlusion shadows stay empty. Rows above are
+  // final (0 = empty), rows below still hold +inf for empty: `has` accepts neither.
+  const float inf = std::numeric_limits<float>::infinity();
+  auto has = [inf](float z) { return z > 0.0f && z < inf; };
   for (int vv = 0; vv < ch; ++vv) {
     float* o = out.ptr<float>(vv);
     const float* above = vv > 0 ? out.ptr<float>(vv - 1) : nullptr;
     const float* below = vv + 1 < ch ? out.ptr<float>(vv + 1) : nullptr;
     for (int uu = 0; uu < cw; ++uu) {
-      if (o[uu] != 0.0f) continue;
-      if (uu > 0 && uu + 1 < cw && o[uu - 1] > 0.0f && o[uu + 1] > 0.0f && same_surface(o[uu - 1], o[uu + 1])) {
-        o[uu] = 0.5f * (o[uu - 1] + o[uu + 1]);
-      } else if (above && below && above[uu] > 0.0f && below[uu] > 0.0f && same_surface(above[uu], below[uu])) {
-        o[uu] = 0.5f * (above[uu] + below[uu]);
+      if (o[uu] != inf) continue;
+      float z = 0.0f;
+      if (uu > 0 && uu + 1 < cw && has(o[uu - 1]) && has(o[uu + 1]) && same_surface(o[uu - 1], o[uu + 1])) {
+        z = 0.5f * (o[uu - 1] + o[uu + 1]);
+      } else if (above && below && has(above[uu]) && has(below[uu]) && same_surface(above[uu], below[uu])) {
+        z = 0.5f * (above[uu] + below[uu]);
       }
+      o[uu] = z;
     }
   }
 }
