@@ -9,6 +9,8 @@
 #include "analytic_views.hpp"
 #include "mvskel/core/rig.hpp"
 #include "mvskel/sim/registration.hpp"
+#include "mvskel/sim/sensor_model.hpp"
+#include "mvskel/sim/sensor_presets.hpp"
 
 namespace mvskel::sim {
 namespace {
@@ -160,6 +162,35 @@ TEST(Registration, NothingOutsideTheColourImageAndNoDataStaysEmpty) {
     reg.apply(v.depth_m, out);
     EXPECT_EQ(cv::countNonZero(out), 0) << b;
   }
+}
+
+}  // namespace
+}  // namespace mvskel::sim
+
+namespace mvskel::sim {
+namespace {
+
+TEST(MeasureFrame, CarriesTheCaptureAndRegistersTheMeasuredDepth) {
+  const KinectCalibration k = kinect_v2_preset(ColourResolution::QHD540p);
+  const SensorModel model(*sensor_preset("kinect_v2"), k.depth);
+  const Registration reg(k);
+  DepthView depth = empty_view(k.depth);
+  paint_plane(k.depth, {0, 0, -1}, {0, 0, 2.0}, 0.8f, depth, everywhere);
+  ColourView colour;
+  colour.bgr = cv::Mat(k.colour.height_px, k.colour.width_px, CV_8UC3, cv::Scalar(90, 120, 150));
+  const Capture capture{2, 17, 0.5671, 0.5691};
+  const RgbdFrame f = measure_frame(model, reg, depth, colour, capture, "kinect_c", 42);
+  EXPECT_EQ(f.camera_index, 2);
+  EXPECT_EQ(f.camera_name, "kinect_c");
+  EXPECT_EQ(f.frame_index, 17u);
+  EXPECT_EQ(f.stamp_s, 0.5671);
+  EXPECT_EQ(f.colour_stamp_s, 0.5691);
+  const FrameSeed seed{42, 2, 17};
+  const cv::Mat d = model.measure_depth(depth, seed);
+  EXPECT_EQ(cv::norm(f.depth_m, d, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(f.registered_depth_m, reg.apply(d), cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(f.colour_bgr, model.add_colour_noise(colour.bgr, seed), cv::NORM_INF), 0.0);
+  EXPECT_GT(cv::norm(f.colour_bgr, colour.bgr, cv::NORM_INF), 0.0);  // noise was added
 }
 
 }  // namespace

@@ -163,4 +163,20 @@ cv::Mat SensorModel::add_colour_noise(const cv::Mat& bgr, const FrameSeed& seed)
   return out;
 }
 
+RgbdFrame measure_frame(const SensorModel& model, const Registration& registration, const DepthView& depth,
+                        const ColourView& colour, const Capture& capture, const std::string& camera_name,
+                        std::uint64_t scene_seed) {
+  RgbdFrame f;
+  f.camera_index = capture.camera_index;
+  f.camera_name = camera_name;
+  f.frame_index = capture.frame_index;
+  f.stamp_s = capture.stamp_s;
+  f.colour_stamp_s = capture.colour_stamp_s;
+  const FrameSeed seed{scene_seed, capture.camera_index, capture.frame_index};
+  model.measure_depth(depth, seed, f.depth_m);
+  model.add_colour_noise(colour.bgr, seed, f.colour_bgr);
+  registration.apply(f.depth_m, f.registered_depth_m);
+  return f;
+}
+
 }  // namespace mvskel::sim

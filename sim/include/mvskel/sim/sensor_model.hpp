@@ -10,7 +10,12 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include <string>
+
 #include "mvskel/core/camera.hpp"
+#include "mvskel/core/frame.hpp"
+#include "mvskel/sim/camera_clock.hpp"
+#include "mvskel/sim/registration.hpp"
 #include "mvskel/sim/rendered_view.hpp"
 #include "mvskel/sim/sensor_params.hpp"
 
@@ -61,6 +66,13 @@ class SensorModel {
   SensorModelParams params_;
   PinholeCamera depth_camera_;
 };
+
+// Everything a Kinect delivers for one capture: measured depth (seeded by the capture's camera and
+// frame index), noisy colour, and the measured depth registered into the colour camera. `depth`
+// is the view rendered at capture.stamp_s, `colour` the one rendered at capture.colour_stamp_s.
+RgbdFrame measure_frame(const SensorModel& model, const Registration& registration, const DepthView& depth,
+                        const ColourView& colour, const Capture& capture, const std::string& camera_name,
+                        std::uint64_t scene_seed);
 
 // Throws InputError naming the first field out of range ("sensor.depth.hole_probability: ...").
 void validate(const SensorModelParams& params);
