@@ -1,6 +1,7 @@
 // The Kinect v2 sensor model, effect by effect, on analytic views (issue 4's checks).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -121,6 +122,17 @@ TEST(SensorModelInput, NanInfZeroOrNegativeDepthNeverReturns) {
           }
         }
     }
+  }
+}
+
+TEST(SensorModelInput, EmptyAndOnePixelViews) {
+  for (int size : {0, 1, 5}) {
+    PinholeCamera cam = small_camera(std::max(size, 1));
+    cam.width_px = cam.height_px = size;
+    const DepthView view = size > 0 ? wall_view(cam, 2.0, 10.0) : testing::empty_view(cam);
+    const cv::Mat m = SensorModel(*sensor_preset("kinect_v2_harsh"), small_camera()).measure_depth(view, {1, 0, 0});
+    EXPECT_EQ(m.rows, size);
+    EXPECT_EQ(m.cols, size);
   }
 }
 

@@ -151,6 +151,7 @@ void measure_depth_pass(const DepthNoiseParams& d, double fx_px, const DepthView
                         const DepthPassKeys& keys, cv::Mat& out) {
   const int w = view.depth_m.cols, h = view.depth_m.rows;
   if (static_cast<std::size_t>(w) >= kTextureSize) throw std::invalid_argument("measure_depth: image too wide");
+  if (w == 0 || h == 0) return;
   const std::size_t step = view.depth_m.step1();
   const float* z_base = view.depth_m.ptr<float>(0);
   // No per-pixel effect at all: the input with its invalid depths zeroed (NaN, inf, <= 0).
