@@ -43,13 +43,14 @@ std::vector<cv::Scalar> palette(std::size_t n) {
 cv::Mat line_plot(const std::vector<Series>& series, const PlotStyle& style) {
   Canvas c = plotting::make_canvas(style, plotting::series_bounds(series), labels_of(series));
   cv::Mat area = c.image(c.area);
+  const int thickness = series.size() <= 4 ? 2 : 1;  // many overlapping curves read better thin
   for (std::size_t k = 0; k < series.size(); ++k) {
     const Series& s = series[k];
     const std::size_t n = std::min(s.x.size(), s.y.size());
     for (std::size_t i = 1; i < n; ++i) {
       if (!std::isfinite(s.x[i - 1]) || !std::isfinite(s.y[i - 1]) || !std::isfinite(s.x[i]) || !std::isfinite(s.y[i]))
         continue;  // NaN breaks the line
-      cv::line(area, c.to_px_int(s.x[i - 1], s.y[i - 1]), c.to_px_int(s.x[i], s.y[i]), series_colour(k), 2, cv::LINE_AA);
+      cv::line(area, c.to_px_int(s.x[i - 1], s.y[i - 1]), c.to_px_int(s.x[i], s.y[i]), series_colour(k), thickness, cv::LINE_AA);
     }
   }
   cv::rectangle(c.image, c.area, plotting::kBlack, 1);

@@ -121,7 +121,11 @@ Canvas make_canvas(const PlotStyle& style, Bounds b, const std::vector<std::stri
   Canvas c;
   c.image = cv::Mat(std::max(style.height_px, 60), std::max(style.width_px, 80), CV_8UC3, kWhite);
 
-  // Ranges: explicit, categorical, or the data's rounded out to ticks.
+  // Ranges: explicit, categorical, or the data's rounded out to ticks, with 3 % headroom so that
+  // a value on a tick does not sit on the frame (a bound at exactly 0 stays: bars start there).
+  const double y_pad = 0.03 * (b.y_hi - b.y_lo);
+  if (b.y_hi != 0) b.y_hi += y_pad;
+  if (b.y_lo != 0) b.y_lo -= y_pad;
   std::vector<double> xt, yt;
   if (x_categories) {
     c.x_lo = 0;

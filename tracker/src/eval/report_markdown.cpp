@@ -74,7 +74,7 @@ std::string markdown_report(const RunReport& r) {
   }
   if (!r.figures.empty()) {
     s += "## Figures\n\n";
-    for (const auto& [caption, file] : r.figures) s += "![" + caption + "](" + file + ")\n\n" + caption + "\n\n";
+    for (const auto& [caption, file] : r.figures) s += "![" + caption + "](" + file + ")\n\n*" + caption + "*\n\n";
   }
   return s;
 }

@@ -3,6 +3,7 @@
 // time, grouped bar chart. Axes with "nice" ticks (1, 2, 5 x 10^k), labels, title and legend via
 // cv::putText. Output is a BGR CV_8UC3 image of exactly the requested size and a pure function
 // of the input (same data -> same pixels -> same PNG bytes through write_png).
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
+#include "mvskel/tracker/metrics.hpp"
 #include "mvskel/tracker/mot.hpp"
 
 namespace mvskel::eval {
@@ -66,6 +68,14 @@ struct BarSeries {
 };
 cv::Mat bar_chart(const std::vector<std::string>& categories, const std::vector<BarSeries>& series,
                   const PlotStyle& style);
+
+// Series from pose samples. Error over time: one series per joint (in the order given), x the
+// stamp, y the mean over the persons matched at that stamp (position error in mm, or the
+// reprojection error in px where measurable). Error vs distance: one series per method, x the GT
+// joint's distance to the nearest camera centre (m), y the position error (mm).
+std::vector<Series> error_over_time(const std::vector<PoseSample>& samples, const std::vector<Joint>& joints,
+                                    bool reprojection = false);
+std::vector<Series> error_vs_camera_distance(const std::map<std::string, std::vector<PoseSample>>& by_method);
 
 // Tick positions covering [lo, hi] with about `target` steps of 1, 2 or 5 x 10^k (Heckbert 1990).
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);

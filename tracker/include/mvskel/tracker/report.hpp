@@ -64,6 +64,16 @@ std::string format_fixed(double value, int decimals, std::string_view undefined 
 // per-joint reprojection error and MPJPE tables (Table I's joints), tracking metrics, figures.
 std::string markdown_report(const RunReport& r);
 
+// The report's standard figures, written into `dir` as PNG and appended to r.figures:
+//  error_time_<method>.png  position error over time per Table I joint (one per method),
+//  error_distance.png       position error vs distance to the nearest camera, all methods,
+//  error_joints.png         mean ± std position error per Table I joint, one bar per method,
+//  tracks_<method>.png      track ids over time coloured by GT person (where tracking is given).
+// stamp_of_frame maps the MOT frame index to its time (see track_spans).
+void write_standard_figures(const std::filesystem::path& dir, const PoseEvaluation& pose,
+                            const std::map<std::string, const MotAccumulator*>& tracking,
+                            const std::vector<double>& stamp_of_frame, RunReport& r);
+
 // Writes report.json, pose_joints.csv, tracking.csv, report.md into `dir` (created if needed).
 void write_run_report(const std::filesystem::path& dir, const RunReport& r);
 
