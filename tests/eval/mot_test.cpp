@@ -279,3 +279,35 @@ TEST(MotAccumulator, CountsAreConsistentAndIdLabelsDoNotMatter) {
 
 }  // namespace
 }  // namespace mvskel::eval
+
+namespace mvskel::eval {
+namespace {
+
+TEST(MotAccumulator, UpdatePeopleMatchesOnCentroids) {
+  MotAccumulator acc;
+  PersonPose a, b;
+  EstimatedPerson near_b, empty;
+  // Eigen leaves vectors uninitialised: start every joint at the origin.
+  for (int j = 0; j < kNumJoints; ++j)
+    a.p_world_m[j] = b.p_world_m[j] = near_b.p_world_m[j] = empty.p_world_m[j] = Eigen::Vector3d::Zero();
+  a.person_id = 1;
+  b.person_id = 2;
+  a.p_world_m[index(Joint::Chest)] = {0, 0, 1.3};
+  b.p_world_m[index(Joint::Chest)] = {2, 0, 1.3};
+  near_b.id = 5;
+  near_b.valid[index(Joint::Chest)] = true;
+  near_b.p_world_m[index(Joint::Chest)] = {2.1, 0, 1.3};
+  empty.id = 6;  // no valid joint: not a track at this frame
+  const std::vector<PersonPose> truth = {a, b};
+  const std::vector<EstimatedPerson> est = {near_b, empty};
+  acc.update_people(0, truth, est, 0.5);
+  const MotSummary s = acc.summary();
+  EXPECT_EQ(s.matches, 1);
+  EXPECT_EQ(s.misses, 1);
+  EXPECT_EQ(s.false_positives, 0);
+  EXPECT_EQ(s.track_count, 1);
+  EXPECT_NEAR(s.motp, 0.1, 1e-12);
+}
+
+}  // namespace
+}  // namespace mvskel::eval

@@ -88,3 +88,41 @@ TEST(TableI, ImprovementOverEachBaselinePerNetwork) {
 
 }  // namespace
 }  // namespace mvskel::eval
+
+namespace mvskel::eval {
+namespace {
+
+TEST(TableI, RowsForEveryNetworkInThePapersMethodOrder) {
+  PoseEvaluation one, four;
+  PersonPose truth;
+  truth.person_id = 1;
+  for (int j = 0; j < kNumJoints; ++j) truth.p_world_m[j] = Eigen::Vector3d(0.1 * j, 0.05 * (j % 3), 1.0 + 0.02 * j);
+  auto shifted = [&](double dx) {
+    EstimatedPerson e;
+    e.id = 1;
+    for (int j = 0; j < kNumJoints; ++j) {
+      e.p_world_m[j] = truth.p_world_m[j] + Eigen::Vector3d(dx, 0, 0);
+      e.valid[j] = true;
+    }
+    return std::vector<EstimatedPerson>{e};
+  };
+  const std::vector<PersonPose> gt = {truth};
+  one.add(kMethodUkf, 0, gt, shifted(0.05));
+  one.add(kMethodMaf30, 0, gt, shifted(0.2));
+  four.add(kMethodMaf40, 0, gt, shifted(0.1));
+  four.add(kMethodUkf, 0, gt, shifted(0.02));
+  const auto rows = table_i_rows({{"single-camera network", &one}, {"4-camera network", &four}},
+                                 {kMethodMaf30, kMethodMaf40, kMethodUkf}, TableMetric::ErrorMm);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].method, "MAF_30");
+  EXPECT_EQ(rows[1].method, "UKF");
+  EXPECT_EQ(rows[2].network, "4-camera network");
+  EXPECT_EQ(rows[2].method, "MAF_40");
+  EXPECT_NEAR(rows[3].cells[0]->mean, 20.0, 1e-9);
+  const std::string md = table_i_markdown(rows);
+  EXPECT_NE(md.find("| single-camera network | MAF_30 | >100 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("|  | **UKF** | **50.0 ± 0.0** |"), std::string::npos) << md;
+}
+
+}  // namespace
+}  // namespace mvskel::eval

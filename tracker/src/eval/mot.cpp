@@ -137,4 +137,20 @@ void MotAccumulator::update_positions(std::int64_t frame, std::span<const int> t
   update(frame, truth_ids, track_ids, d);
 }
 
+void MotAccumulator::update_people(std::int64_t frame, std::span<const PersonPose> truth,
+                                   std::span<const EstimatedPerson> estimates, double gate_m) {
+  std::vector<int> truth_ids, track_ids;
+  std::vector<Eigen::Vector3d> truth_c, track_c;
+  for (const PersonPose& p : truth) {
+    truth_ids.push_back(p.person_id);
+    truth_c.push_back(person_centroid_m(p));
+  }
+  for (const EstimatedPerson& e : estimates)
+    if (const auto c = person_centroid_m(e)) {
+      track_ids.push_back(e.id);
+      track_c.push_back(*c);
+    }
+  update_positions(frame, truth_ids, truth_c, track_ids, track_c, gate_m);
+}
+
 }  // namespace mvskel::eval

@@ -26,6 +26,17 @@ TableIRow table_i_row(const std::string& network, const std::string& method, con
   return row;
 }
 
+std::vector<TableIRow> table_i_rows(const std::vector<NetworkEvaluation>& networks,
+                                    const std::vector<std::string>& methods, TableMetric metric) {
+  std::vector<TableIRow> rows;
+  for (const NetworkEvaluation& n : networks) {
+    if (!n.evaluation) continue;
+    for (const std::string& m : methods)
+      if (const PoseAccumulator* acc = n.evaluation->find(m)) rows.push_back(table_i_row(n.network, m, acc->summary(), metric));
+  }
+  return rows;
+}
+
 std::string format_table_cell(const std::optional<MeanStd>& cell, const TableIOptions& o) {
   if (!cell) return o.missing;
   // The unrounded mean decides: 100.04 prints ">100", not "100.0 ± ...".

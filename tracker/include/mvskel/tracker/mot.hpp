@@ -12,6 +12,9 @@
 
 #include <Eigen/Core>
 
+#include "mvskel/core/ground_truth.hpp"
+#include "mvskel/tracker/metrics.hpp"
+
 namespace mvskel::eval {
 
 enum class MotEventType : std::uint8_t {
@@ -79,6 +82,11 @@ class MotAccumulator {
   void update_positions(std::int64_t frame, std::span<const int> truth_ids,
                         std::span<const Eigen::Vector3d> truth_positions_m, std::span<const int> track_ids,
                         std::span<const Eigen::Vector3d> track_positions_m, double gate_m);
+
+  // Convenience: ground-truth persons (ids = person_id) against estimated people (ids = track
+  // ids) on their centroids (person_centroid_m). Estimates without any valid joint are absent.
+  void update_people(std::int64_t frame, std::span<const PersonPose> truth,
+                     std::span<const EstimatedPerson> estimates, double gate_m);
 
   const std::vector<MotEvent>& events() const { return events_; }
   MotSummary summary() const;

@@ -45,6 +45,16 @@ struct TableIOptions {
 TableIRow table_i_row(const std::string& network, const std::string& method, const PoseSummary& summary,
                       TableMetric metric = TableMetric::ReprojectionPx);
 
+// The whole table: for each network (name, its evaluation) the rows of `methods` in that order
+// (methods the evaluation lacks are skipped).
+struct NetworkEvaluation {
+  std::string network;
+  const PoseEvaluation* evaluation = nullptr;
+};
+std::vector<TableIRow> table_i_rows(const std::vector<NetworkEvaluation>& networks,
+                                    const std::vector<std::string>& methods = {kMethodMaf30, kMethodMaf40, kMethodUkf},
+                                    TableMetric metric = TableMetric::ReprojectionPx);
+
 // "54.9 ± 58.6", ">100", or options.missing.
 std::string format_table_cell(const std::optional<MeanStd>& cell, const TableIOptions& options = {});
 
