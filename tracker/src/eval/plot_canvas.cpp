@@ -35,8 +35,8 @@ namespace {
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr double kTickScale = 0.42, kLabelScale = 0.5, kTitleScale = 0.6;
 
-// Text rotated by 90 degrees (reading bottom to top), its bottom-left corner at `origin`... we
-// place it by its box: left edge x, vertically centred on cy.
+// Text rotated by 90 degrees (reading bottom to top), its box's left edge at x and vertically
+// centred on cy. OpenCV cannot draw rotated text, so it is drawn on a patch that is rotated.
 void put_vertical_text(cv::Mat& img, const std::string& text, int x, int cy, double scale) {
   const cv::Size ts = text_size(text, scale);
   cv::Mat patch(ts.height + 8, ts.width + 4, CV_8UC3, kWhite);
