@@ -1,0 +1,88 @@
+// Scene files (docs/scene-format.md): the top level, cross-entry checks, and the two entry points
+// of scene_loader.hpp. The sections have their own parsers in this folder.
+#include "mvskel/sim/scene_loader.hpp"
+
+#include "mvskel/core/yaml_reader.hpp"
+#include "scene/camera_parser.hpp"
+#include "scene/person_parser.hpp"
+#include "scene/room_parser.hpp"
+
+namespace mvskel::sim {
+namespace {
+
+using yaml::MapReader;
+using yaml::Range;
+using yaml::Value;
+
+// The tracker's parsers (tracker/detector_settings, tracker/fusion_settings) check what is inside;
+// here it only has to be a mapping, so that a stray scalar is caught at the scene's own line.
+YAML::Node settings_section(MapReader& r, const char* key) {
+  if (auto v = r.find(key)) {
+    if (v->is_null()) return YAML::Node();
+    if (!v->is_map()) v->fail("expected a mapping of settings");
+    return v->node();
+  }
+  return YAML::Node();
+}
+
+Scene parse_root(const YAML::Node& root, const std::string& file, const std::filesystem::path& base_dir) {
+  const Value doc(root, file, "", SourceMark{file, 1, 1});
+  MapReader r = doc.as_map(
+      {"duration_s", "seed", "room", "camera_defaults", "cameras", "people", "detector", "tracker"});
+  Scene s;
+  // One hour: scenes are simulated frame by frame; longer runs belong in several scenes.
+  s.duration_s = r.number_or("duration_s", s.duration_s, Range{0.0, 3600.0, false, true});
+  s.seed = r.unsigned_or("seed", s.seed);
+  s.room = scene::parse_room(r.find("room").value_or(Value()));
+
+  scene::CameraDefaults defaults;
+  if (auto d = r.find("camera_defaults")) defaults = scene::parse_camera_defaults(*d, base_dir);
+  const auto cameras = r.find("cameras");
+  if (!cameras) r.fail("missing required key 'cameras' (a scene needs at least one camera)");
+  const std::vector<Value> camera_values = cameras->as_sequence();
+  if (camera_values.empty()) cameras->fail("a scene needs at least one camera");
+  for (const Value& c : camera_values) {
+    SceneCamera cam = scene::parse_camera(c, defaults, s.room, base_dir);
+    for (const auto& other : s.cameras)
+      if (other.name == cam.name)
+        c.as_map({"name", "model", "pose", "clock", "sensor", "calibration_error"})
+            .get("name")
+            .fail("duplicate camera name '" + cam.name + "' (first at line " + std::to_string(other.mark.line) + ")");
+    s.cameras.push_back(std::move(cam));
+  }
+
+  if (auto people = r.find("people")) {
+    for (const Value& p : people->as_sequence()) {
+      PersonSpec person = scene::parse_person(p, static_cast<int>(s.people.size()), s.room, base_dir);
+      for (const auto& other : s.people)
+        if (other.name == person.name)
+          p.as_map({"name", "body", "motion", "placement", "appearance"})
+              .get("name")
+              .fail("duplicate person name '" + person.name + "' (first at line " + std::to_string(other.mark.line) +
+                    ")");
+      s.people.push_back(std::move(person));
+    }
+  }
+  s.detector = settings_section(r, "detector");
+  s.tracker = settings_section(r, "tracker");
+  return s;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& yaml_text, const std::string& file_label, const std::filesystem::path& base_dir) {
+  const YAML::Node root = yaml::parse_document(yaml_text, file_label);
+  Scene s = parse_root(root, file_label, base_dir);
+  s.path = file_label;
+  return s;
+}
+
+Scene load_scene(const std::filesystem::path& file) {
+  const YAML::Node root = yaml::load_document(file);
+  const std::filesystem::path base_dir = std::filesystem::absolute(file).parent_path();
+  Scene s = parse_root(root, file.string(), base_dir);
+  s.path = file;
+  return s;
+}
+
+}  // namespace mvskel::sim

@@ -1,0 +1,113 @@
+// `mvskel check scene.yaml`: loads a scene with every check the loader makes and prints what it
+// holds (cameras, people, duration) and how much of the floor the cameras cover. A bad scene is
+// one error line `scene.yaml:LINE:COL: message` and exit code 2 (main.cpp prints InputError).
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "mvskel/sim/scene_loader.hpp"
+#include "subcommand.hpp"
+// The coverage computation is private to mvskel_sim (sim/src/scene/); tools/CMakeLists.txt does
+// not put sim/src on the include path, so it is reached relative to this file.
+#include "../../sim/src/scene/coverage.hpp"
+
+namespace {
+
+using mvskel::sim::BodyKind;
+using mvskel::sim::Scene;
+
+struct ClipLength {
+  int frames = 0;
+  double frame_time_s = 0.0;
+};
+
+// A BVH file states its length in its header ("Frames:", "Frame Time:"): cheap to read without
+// loading the clip. Other formats need assimp, and the humans module reports them.
+std::optional<ClipLength> bvh_length(const std::filesystem::path& clip) {
+  if (clip.extension() != ".bvh" && clip.extension() != ".BVH") return std::nullopt;
+  std::ifstream in(clip);
+  std::string line;
+  ClipLength len;
+  for (int n = 0; n < 100000 && std::getline(in, line); ++n) {
+    if (line.rfind("Frames:", 0) == 0) len.frames = std::atoi(line.c_str() + 7);
+    if (line.rfind("Frame Time:", 0) == 0) {
+      len.frame_time_s = std::atof(line.c_str() + 11);
+      break;
+    }
+  }
+  if (len.frames <= 0 || len.frame_time_s <= 0) return std::nullopt;
+  return len;
+}
+
+std::string body_name(BodyKind k) {
+  switch (k) {
+    case BodyKind::Mannequin: return "mannequin";
+    case BodyKind::Human: return "human";
+    case BodyKind::Asset: return "asset";
+  }
+  return "?";
+}
+
+void print_summary(const Scene& s, std::ostream& out) {
+  out << fmt::format("scene {}: {:g} s, seed {}\n", s.path.string(), s.duration_s, s.seed);
+  out << fmt::format("room {:g} x {:g} m, {}, {} furniture box{}\n", s.room.size_m.x(), s.room.size_m.y(),
+                     s.room.walls ? fmt::format("walls {:g} m high", s.room.wall_height_m) : std::string("no walls"),
+                     s.room.furniture.size(), s.room.furniture.size() == 1 ? "" : "es");
+
+  out << fmt::format("cameras ({}):\n", s.cameras.size());
+  out << fmt::format("  {:<8} {:<24} {:>6} {:>6}  {:<9} {:<9} {:>7}  {}\n", "name", "position (m)", "yaw", "pitch",
+                     "colour", "depth", "rate", "sensor");
+  for (const auto& c : s.cameras) {
+    const Eigen::Vector3d p = c.T_world_colour.translation();
+    const Eigen::Vector3d axis = c.T_world_colour.linear().col(2);  // optical axis (camera z) in the world
+    const double yaw_deg = std::atan2(axis.y(), axis.x()) * 180.0 / std::numbers::pi;
+    const double pitch_deg = std::asin(std::clamp(axis.z(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+    out << fmt::format("  {:<8} {:<24} {:6.1f} {:6.1f}  {:<9} {:<9} {:>4g} Hz  {}\n", c.name,
+                       fmt::format("({:.2f}, {:.2f}, {:.2f})", p.x(), p.y(), p.z()), yaw_deg, pitch_deg,
+                       fmt::format("{}x{}", c.calib.colour.width_px, c.calib.colour.height_px),
+                       fmt::format("{}x{}", c.calib.depth.width_px, c.calib.depth.height_px), c.clock.rate_hz,
+                       c.sensor.preset);
+  }
+
+  out << fmt::format("people ({}):\n", s.people.size());
+  for (const auto& p : s.people) {
+    std::string clip = p.motion.clip.string();
+    if (auto len = bvh_length(p.motion.clip))
+      clip += fmt::format(" ({:.1f} s, {} frames at {:.0f} Hz)", len->frames * len->frame_time_s, len->frames,
+                          1.0 / len->frame_time_s);
+    out << fmt::format("  {:<8} {} {:.2f} m, clip {}, offset {:g} s, speed {:g}, {}{}\n", p.name, body_name(p.body.kind),
+                       p.body.height_m, clip, p.motion.time_offset_s, p.motion.speed,
+                       p.motion.loop ? "looped" : "clamped",
+                       p.placement.path.empty() ? "" : fmt::format(", path of {} waypoints", p.placement.path.size()));
+  }
+
+  const double cell_m = 0.1;
+  const auto rows = mvskel::sim::scene::floor_coverage(s, {0.0, 1.3}, cell_m);
+  out << fmt::format("coverage of the floor ({:g} cm grid; point in a depth image and its depth range, occlusion "
+                     "ignored):\n",
+                     cell_m * 100);
+  out << fmt::format("  {:<22} {:>8} {:>8} {:>8}\n", "height", ">=1 cam", ">=2", ">=3");
+  for (const auto& r : rows)
+    out << fmt::format("  {:<22} {:>7.1f}% {:>7.1f}% {:>7.1f}%\n",
+                       fmt::format("{:.2f} m{}", r.height_m, r.height_m > 0 ? " (chest)" : " (floor)"),
+                       100 * r.share(1), 100 * r.share(2), 100 * r.share(3));
+  out << "OK\n";
+}
+
+const mvskel::cli::Registration reg{{"check", "Validate a scene file and print a summary (cameras, people, coverage)",
+  [](CLI::App& app) -> std::function<int()> {
+    auto file = std::make_shared<std::string>();
+    app.add_option("scene", *file, "scene file (YAML, docs/scene-format.md)")->required();
+    return [file] {
+      const Scene scene = mvskel::sim::load_scene(*file);
+      print_summary(scene, std::cout);
+      return 0;
+    };
+  }}};
+
+}  // namespace
