@@ -1,0 +1,192 @@
+// iai_kinect2 calibration directories: import of the real unit 001530565347 (public data from
+// code-iai/iai_kinect2), write -> read round trip, and the errors for missing files and fields.
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "core/test_util.hpp"
+#include "mvskel/core/calib_io.hpp"
+#include "mvskel/core/error.hpp"
+
+namespace mvskel {
+namespace {
+
+const std::filesystem::path kUnit = test::fixture("iai_kinect2/001530565347");
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+cv::Mat read_matrix(const std::filesystem::path& file, const std::string& field) {
+  cv::FileStorage fs(file.string(), cv::FileStorage::READ);
+  cv::Mat m;
+  fs[field] >> m;
+  return m;
+}
+
+void copy_unit(const std::filesystem::path& to) {
+  std::filesystem::create_directories(to);
+  for (const auto& e : std::filesystem::directory_iterator(kUnit))
+    std::filesystem::copy_file(e.path(), to / e.path().filename());
+}
+
+std::string error_of(const std::filesystem::path& dir) {
+  try {
+    read_iai_kinect2(dir);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(IaiKinect2Import, ValuesAreTheFilesNumbers) {
+  const KinectCalibration c = read_iai_kinect2(kUnit);
+  // calib_color.yaml
+  EXPECT_EQ(c.colour.width_px, 1920);
+  EXPECT_EQ(c.colour.height_px, 1080);
+  EXPECT_DOUBLE_EQ(c.colour.fx_px, 1.0664507059299046e+03);
+  EXPECT_DOUBLE_EQ(c.colour.fy_px, 1.0656402050280681e+03);
+  EXPECT_DOUBLE_EQ(c.colour.cx_px, 9.4765346542766179e+02);
+  EXPECT_DOUBLE_EQ(c.colour.cy_px, 5.3970300703286716e+02);
+  EXPECT_DOUBLE_EQ(c.colour.distortion.k1, 7.7355828816755193e-02);
+  EXPECT_DOUBLE_EQ(c.colour.distortion.k2, -1.4462082685672481e-01);
+  EXPECT_DOUBLE_EQ(c.colour.distortion.p1, 2.1641752178492200e-03);
+  EXPECT_DOUBLE_EQ(c.colour.distortion.p2, -5.8784624693274097e-05);
+  EXPECT_DOUBLE_EQ(c.colour.distortion.k3, 6.5928658920441113e-02);
+  // calib_ir.yaml
+  EXPECT_EQ(c.depth.width_px, 512);
+  EXPECT_EQ(c.depth.height_px, 424);
+  EXPECT_DOUBLE_EQ(c.depth.fx_px, 3.6496731702267442e+02);
+  EXPECT_DOUBLE_EQ(c.depth.fy_px, 3.6551737376181524e+02);
+  EXPECT_DOUBLE_EQ(c.depth.cx_px, 2.5718811161971558e+02);
+  EXPECT_DOUBLE_EQ(c.depth.cy_px, 2.1076633827605099e+02);
+  EXPECT_DOUBLE_EQ(c.depth.distortion.k1, 1.3130582923050710e-01);
+  EXPECT_DOUBLE_EQ(c.depth.distortion.k2, -5.6542642706183710e-01);
+  EXPECT_DOUBLE_EQ(c.depth.distortion.p1, -8.0520621689376211e-04);
+  EXPECT_DOUBLE_EQ(c.depth.distortion.p2, 8.9795888371169499e-04);
+  EXPECT_DOUBLE_EQ(c.depth.distortion.k3, 7.4514913877718258e-01);
+  // calib_pose.yaml: the rotation is re-orthonormalised, which moves it by < 1e-9.
+  Eigen::Matrix3d R;
+  R << 9.9997005839575603e-01, -7.0809739419795568e-03, 3.1212369377215041e-03, 7.0823143798280494e-03,
+      9.9997483247609131e-01, -4.1861371028645430e-04, -3.1181941911419594e-03, 4.4070675756725808e-04,
+      9.9999504130897576e-01;
+  EXPECT_LT((c.T_colour_depth.linear() - R).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_DOUBLE_EQ(c.T_colour_depth.translation().x(), -5.0322817050817453e-02);
+  EXPECT_DOUBLE_EQ(c.T_colour_depth.translation().y(), 6.7773440425156423e-04);
+  EXPECT_DOUBLE_EQ(c.T_colour_depth.translation().z(), -7.4011785484472906e-03);
+  // calib_depth.yaml: depthShift is in millimetres.
+  EXPECT_DOUBLE_EQ(c.depth_shift_m, -2.3750166734104035e+01 / 1000.0);
+}
+
+TEST(IaiKinect2Import, QhdHalvesTheColourCameraOnly) {
+  IaiKinect2ReadOptions options;
+  options.colour_resolution = ColourResolution::QHD540p;
+  const KinectCalibration full = read_iai_kinect2(kUnit);
+  const KinectCalibration qhd = read_iai_kinect2(kUnit, options);
+  EXPECT_EQ(qhd.colour.width_px, 960);
+  EXPECT_EQ(qhd.colour.height_px, 540);
+  EXPECT_DOUBLE_EQ(qhd.colour.fx_px, full.colour.fx_px / 2);
+  EXPECT_DOUBLE_EQ(qhd.colour.fy_px, full.colour.fy_px / 2);
+  EXPECT_DOUBLE_EQ(qhd.colour.cx_px, (full.colour.cx_px + 0.5) / 2 - 0.5);
+  EXPECT_DOUBLE_EQ(qhd.colour.cy_px, (full.colour.cy_px + 0.5) / 2 - 0.5);
+  EXPECT_DOUBLE_EQ(qhd.colour.distortion.k1, full.colour.distortion.k1);
+  EXPECT_DOUBLE_EQ(qhd.depth.fx_px, full.depth.fx_px);
+}
+
+TEST(IaiKinect2Import, ImageSizesAreParameters) {
+  IaiKinect2ReadOptions options;
+  options.depth_width_px = 640;
+  options.depth_height_px = 480;
+  EXPECT_EQ(read_iai_kinect2(kUnit, options).depth.width_px, 640);
+}
+
+TEST(IaiKinect2Export, WriteThenReadGivesTheSameCalibration) {
+  test::ScratchDir dir;
+  const KinectCalibration a = read_iai_kinect2(kUnit);
+  write_iai_kinect2(dir.path() / "unit", a);
+  const KinectCalibration b = read_iai_kinect2(dir.path() / "unit");
+  // OpenCV writes doubles with 16 significant digits: the round trip is exact.
+  for (const auto& [x, y] : {std::pair{a.colour, b.colour}, std::pair{a.depth, b.depth}}) {
+    EXPECT_EQ(x.fx_px, y.fx_px);
+    EXPECT_EQ(x.fy_px, y.fy_px);
+    EXPECT_EQ(x.cx_px, y.cx_px);
+    EXPECT_EQ(x.cy_px, y.cy_px);
+    EXPECT_EQ(x.distortion.k1, y.distortion.k1);
+    EXPECT_EQ(x.distortion.k2, y.distortion.k2);
+    EXPECT_EQ(x.distortion.p1, y.distortion.p1);
+    EXPECT_EQ(x.distortion.p2, y.distortion.p2);
+    EXPECT_EQ(x.distortion.k3, y.distortion.k3);
+  }
+  EXPECT_LT((a.T_colour_depth.matrix() - b.T_colour_depth.matrix()).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_DOUBLE_EQ(a.depth_shift_m, b.depth_shift_m);
+  // Nothing temporary is left next to the files.
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path() / "unit")) ++files;
+  EXPECT_EQ(files, 4);
+}
+
+TEST(IaiKinect2Export, EssentialAndFundamentalAgreeWithTheCalibrationTool) {
+  // The unit's files were written by kinect2_calibration (cv::stereoCalibrate); recomputing E and F
+  // from its R, t and K shows that the pose convention (p_colour = R p_ir + t) is the file's.
+  test::ScratchDir dir;
+  write_iai_kinect2(dir.path(), read_iai_kinect2(kUnit));
+  const cv::Mat E0 = read_matrix(kUnit / "calib_pose.yaml", "essential");
+  const cv::Mat E1 = read_matrix(dir.path() / "calib_pose.yaml", "essential");
+  EXPECT_LT(cv::norm(E0 - E1, cv::NORM_INF), 1e-9 * cv::norm(E0, cv::NORM_INF));
+  const cv::Mat F0 = read_matrix(kUnit / "calib_pose.yaml", "fundamental");
+  const cv::Mat F1 = read_matrix(dir.path() / "calib_pose.yaml", "fundamental");
+  EXPECT_LT(cv::norm(F0 - F1, cv::NORM_INF), 1e-6 * cv::norm(F0, cv::NORM_INF));
+}
+
+TEST(IaiKinect2Import, MissingFileIsNamed) {
+  test::ScratchDir dir;
+  copy_unit(dir.path());
+  std::filesystem::remove(dir.path() / "calib_depth.yaml");
+  const std::string e = error_of(dir.path());
+  EXPECT_NE(e.find("calib_depth.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing calibration file"), std::string::npos) << e;
+}
+
+TEST(IaiKinect2Import, MissingFieldIsNamedWithItsFile) {
+  test::ScratchDir dir;
+  copy_unit(dir.path());
+  std::string ir = read_text(dir.path() / "calib_ir.yaml");
+  ir.replace(ir.find("cameraMatrix"), 12, "cameraMatrx");
+  write_text(dir.path() / "calib_ir.yaml", ir);
+  const std::string e = error_of(dir.path());
+  EXPECT_NE(e.find("calib_ir.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("field 'cameraMatrix': missing"), std::string::npos) << e;
+}
+
+TEST(IaiKinect2Import, MalformedFieldsAreErrors) {
+  test::ScratchDir dir;
+  copy_unit(dir.path());
+  write_text(dir.path() / "calib_depth.yaml", "%YAML:1.0\n---\ndepthShift: [1, 2]\n");
+  EXPECT_NE(error_of(dir.path()).find("field 'depthShift': expected a number"), std::string::npos)
+      << error_of(dir.path());
+  copy_unit(dir.path() / "b");
+  std::string pose = read_text(dir.path() / "b" / "calib_pose.yaml");
+  pose.replace(pose.find("9.9997005839575603e-01"), 22, "1.9997005839575603e+00");  // not a rotation
+  write_text(dir.path() / "b" / "calib_pose.yaml", pose);
+  const std::string e = error_of(dir.path() / "b");
+  EXPECT_NE(e.find("calib_pose.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("field 'rotation'"), std::string::npos) << e;
+  copy_unit(dir.path() / "c");
+  write_text(dir.path() / "c" / "calib_color.yaml", "%YAML:1.0\n---\ncameraMatrix: [1, 2\n");
+  EXPECT_NE(error_of(dir.path() / "c").find("calib_color.yaml"), std::string::npos);
+}
+
+TEST(IaiKinect2Import, NotADirectory) {
+  const std::string e = error_of(kUnit / "calib_ir.yaml");
+  EXPECT_NE(e.find("not a directory"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace mvskel

@@ -1,0 +1,146 @@
+// The strict YAML reader: each kind of bad value is an InputError at the value's line and column.
+#include <gtest/gtest.h>
+
+#include "mvskel/core/yaml_reader.hpp"
+
+namespace mvskel::yaml {
+namespace {
+
+// The error thrown by `f`, or "" if none.
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+Value root(const std::string& text) { return Value(parse_document(text, "t.yaml"), "t.yaml", ""); }
+
+TEST(YamlReader, NumbersIntegersBoolsStringsWithDefaults) {
+  MapReader r = root("a: 1.5\nb: -3\nc: true\nd: hello\ne: 1e-3\nf: +2\n").as_map({"a", "b", "c", "d", "e", "f", "g"});
+  EXPECT_EQ(r.number("a"), 1.5);
+  EXPECT_EQ(r.integer_or("b", 0), -3);
+  EXPECT_TRUE(r.boolean_or("c", false));
+  EXPECT_EQ(r.string("d"), "hello");
+  EXPECT_EQ(r.number("e"), 1e-3);
+  EXPECT_EQ(r.number("f"), 2.0);
+  EXPECT_EQ(r.number_or("g", 7.0), 7.0);  // absent: the default
+  EXPECT_FALSE(r.has("g"));
+  EXPECT_NO_THROW(r.finish());
+}
+
+TEST(YamlReader, WrongTypesPointAtTheValue) {
+  EXPECT_EQ(error_of([] { root("a: 1\nrate: fast\n").as_map({"a", "rate"}).number("rate"); }),
+            "t.yaml:2:7: rate: expected a number, got 'fast'");
+  EXPECT_EQ(error_of([] { root("rate: \"30\"\n").as_map({"rate"}).number("rate"); }),
+            "t.yaml:1:7: rate: expected a number, got the string \"30\" (remove the quotes)");
+  EXPECT_EQ(error_of([] { root("n: 1.5\n").as_map({"n"}).integer_or("n", 0); }),
+            "t.yaml:1:4: n: expected an integer, got '1.5'");
+  EXPECT_EQ(error_of([] { root("on: yes\n").as_map({"on"}).boolean_or("on", false); }),
+            "t.yaml:1:5: on: expected true or false, got 'yes'");
+  EXPECT_EQ(error_of([] { root("s: [1, 2]\n").as_map({"s"}).string("s"); }),
+            "t.yaml:1:4: s: expected a string, got a sequence");
+  // A null value has no position of its own: the key's is used.
+  EXPECT_EQ(error_of([] { root("x: 1\nrate:\ny: 2\n").as_map({"x", "rate", "y"}).number("rate"); }),
+            "t.yaml:2:1: rate: expected a number, got nothing (null)");
+  EXPECT_NE(error_of([] { root("a: .inf\n").as_map({"a"}).number("a"); }).find("expected a number"), std::string::npos);
+}
+
+TEST(YamlReader, RangesAreCheckedAndDescribed) {
+  EXPECT_EQ(error_of([] { root("p: 1.5\n").as_map({"p"}).number("p", Range::probability()); }),
+            "t.yaml:1:4: p: must be in [0, 1], got 1.5");
+  EXPECT_EQ(error_of([] { root("r: 0\n").as_map({"r"}).number("r", Range::positive()); }),
+            "t.yaml:1:4: r: must be > 0, got 0");
+  EXPECT_EQ(error_of([] { root("r: -1\n").as_map({"r"}).number("r", Range::non_negative()); }),
+            "t.yaml:1:4: r: must be >= 0, got -1");
+  EXPECT_EQ(error_of([] { root("i: 300\n").as_map({"i"}).integer_or("i", 0, 0, 255); }),
+            "t.yaml:1:4: i: must be in [0, 255], got 300");
+  EXPECT_TRUE(Range::half_open(0, 1).contains(0));
+  EXPECT_FALSE(Range::half_open(0, 1).contains(1));
+  EXPECT_EQ(Range::half_open(0, 90).describe(), "in [0, 90)");
+}
+
+TEST(YamlReader, UnknownKeysListTheValidOnesWithASuggestion) {
+  EXPECT_EQ(error_of([] { root("rate_hz: 30\nofset_s: 0.1\n").as_map({"rate_hz", "offset_s"}); }),
+            "t.yaml:2:1: unknown key 'ofset_s' (did you mean 'offset_s'? valid keys: rate_hz, offset_s)");
+  EXPECT_EQ(error_of([] { root("clock:\n  zzz: 1\n").as_map({"clock"}).get("clock").as_map({"rate_hz"}); }),
+            "t.yaml:2:3: unknown key 'zzz' in clock (valid keys: rate_hz)");
+}
+
+TEST(YamlReader, DuplicateKeysAreErrors) {
+  EXPECT_EQ(error_of([] { root("a: 1\nb: 2\na: 3\n").as_map({"a", "b"}); }),
+            "t.yaml:3:1: duplicate key 'a' (first at line 1)");
+}
+
+TEST(YamlReader, MissingRequiredKeyPointsAtTheMapping) {
+  EXPECT_EQ(error_of([] { root("x: 1\npose:\n  up: [0, 0, 1]\n").as_map({"x", "pose"}).get("pose").as_map({"position", "up"}).get("position"); }),
+            "t.yaml:3:3: pose: missing required key 'position'");
+}
+
+TEST(YamlReader, VectorsMatricesColoursAndEnums) {
+  MapReader r = root("v: [1, 2, 3]\nm: [[1, 0], [0, 1]]\nf: [1, 2, 3, 4]\nc: [10, 20, 255]\ne: full\n")
+                    .as_map({"v", "m", "f", "c", "e"});
+  EXPECT_EQ(r.get("v").as_vector<3>(), Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(r.get("m").as_matrix(2, 2), Eigen::Matrix2d::Identity());
+  Eigen::Matrix2d f;
+  f << 1, 2, 3, 4;
+  EXPECT_EQ(r.get("f").as_matrix(2, 2), f);  // flat, row-major
+  EXPECT_EQ(r.get("c").as_rgb(), (std::array<std::uint8_t, 3>{10, 20, 255}));
+  enum class Res { Qhd, Full };
+  EXPECT_EQ(r.get("e").as_enum<Res>({{"qhd", Res::Qhd}, {"full", Res::Full}}), Res::Full);
+
+  EXPECT_EQ(error_of([] { root("v: [1, 2]\n").as_map({"v"}).get("v").as_vector<3>(); }),
+            "t.yaml:1:4: v: expected a sequence of 3 numbers, got 2 elements");
+  EXPECT_EQ(error_of([] { root("c: [10, 20, 256]\n").as_map({"c"}).get("c").as_rgb(); }),
+            "t.yaml:1:13: c[2]: must be in [0, 255], got 256");
+  EXPECT_EQ(error_of([] { root("e: ful\n").as_map({"e"}).get("e").as_choice({"qhd", "full"}); }),
+            "t.yaml:1:4: e: unknown value 'ful' (did you mean 'full'? valid: qhd, full)");
+  EXPECT_EQ(error_of([] { root("m: [[1, 0], [0]]\n").as_map({"m"}).get("m").as_matrix(2, 2); }),
+            "t.yaml:1:13: m[1]: expected a sequence of 2 numbers, got 1 elements");
+}
+
+TEST(YamlReader, FinishRejectsKeysThatHadNoEffect) {
+  MapReader r = root("preset: a\nextra: 1\n").as_map({"preset", "extra"});
+  r.string("preset");
+  EXPECT_EQ(error_of([&] { r.finish(); }), "t.yaml:2:8: extra: has no effect here");
+}
+
+TEST(YamlReader, OptionalSectionsReadAsEmptyMaps) {
+  MapReader r = root("a: 1\n").as_map({"a", "section"});
+  MapReader section = r.find("section").value_or(Value()).as_map_or_empty({"x"});
+  EXPECT_EQ(section.number_or("x", 4.0), 4.0);
+  EXPECT_EQ(error_of([] { root("section: 3\n").as_map({"section"}).get("section").as_map_or_empty({"x"}); }),
+            "t.yaml:1:10: section: expected a mapping (key: value lines), got '3'");
+}
+
+TEST(YamlReader, SyntaxErrorsEmptyAndMultipleDocuments) {
+  EXPECT_EQ(error_of([] { parse_document("a: [1, 2\nb: 3\n", "t.yaml"); }),
+            "t.yaml:2:2: YAML syntax error: end of sequence flow not found");
+  EXPECT_EQ(error_of([] { parse_document("a: 1\n  b: 2\n", "t.yaml"); }), "t.yaml:2:4: YAML syntax error: illegal map value");
+  EXPECT_EQ(error_of([] { parse_document("", "t.yaml"); }), "t.yaml:1:1: the file is empty");
+  EXPECT_EQ(error_of([] { parse_document("# nothing but a comment\n", "t.yaml"); }), "t.yaml:1:1: the file is empty");
+  EXPECT_EQ(error_of([] { parse_document("a: 1\n---\nb: 2\n", "t.yaml"); }),
+            "t.yaml:3:1: only one YAML document is allowed ('---' starts a second)");
+  EXPECT_NE(error_of([] { load_document("/nonexistent/scene.yaml"); }).find("/nonexistent/scene.yaml: cannot open"),
+            std::string::npos);
+}
+
+TEST(YamlReader, SequencesNameTheirElements) {
+  const std::vector<Value> items = root("xs:\n  - 1\n  - oops\n").as_map({"xs"}).get("xs").as_sequence();
+  ASSERT_EQ(items.size(), 2u);
+  EXPECT_EQ(items[1].path(), "xs[1]");
+  EXPECT_EQ(error_of([&] { items[1].as_number(); }), "t.yaml:3:5: xs[1]: expected a number, got 'oops'");
+  EXPECT_EQ(error_of([] { root("xs: []\n").as_map({"xs"}).get("xs").as_nonempty_sequence(); }),
+            "t.yaml:1:5: xs: expected a non-empty sequence");
+}
+
+TEST(YamlReader, DidYouMeanOnlyForNearMisses) {
+  EXPECT_EQ(did_you_mean("rate_hx", {"rate_hz", "offset_s"}), "did you mean 'rate_hz'? ");
+  EXPECT_EQ(did_you_mean("colour", {"rate_hz", "offset_s"}), "");
+}
+
+}  // namespace
+}  // namespace mvskel::yaml
