@@ -140,6 +140,9 @@ TEST(YamlReader, SequencesNameTheirElements) {
 TEST(YamlReader, DidYouMeanOnlyForNearMisses) {
   EXPECT_EQ(did_you_mean("rate_hx", {"rate_hz", "offset_s"}), "did you mean 'rate_hz'? ");
   EXPECT_EQ(did_you_mean("colour", {"rate_hz", "offset_s"}), "");
+  // A key without its unit suffix.
+  EXPECT_EQ(did_you_mean("rate", {"rate_hz", "offset_s"}), "did you mean 'rate_hz'? ");
+  EXPECT_EQ(did_you_mean("size", {"size_m", "wall_height_m"}), "did you mean 'size_m'? ");
 }
 
 }  // namespace

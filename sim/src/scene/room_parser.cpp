@@ -52,7 +52,11 @@ std::optional<std::string> camera_position_problem(const Room& room, const Eigen
   if (std::abs(p.x()) <= hx - m && std::abs(p.y()) <= hy - m && p.z() >= m && p.z() <= room.wall_height_m - m)
     return std::nullopt;
   const bool outside = std::abs(p.x()) > hx || std::abs(p.y()) > hy || p.z() < 0 || p.z() > room.wall_height_m;
-  return "camera at " + xyz(p) + " m is " + (outside ? "outside the room" : "inside a wall (or the floor)") +
+  const char* where = outside                                ? "outside the room"
+                      : p.z() < m                            ? "in the floor"
+                      : p.z() > room.wall_height_m - m       ? "at the top of the walls"
+                                                             : "inside a wall";
+  return "camera at " + xyz(p) + " m is " + where +
          ": keep it at least " + num(m) + " m inside x in [" + num(-hx) + ", " + num(hx) + "], y in [" + num(-hy) +
          ", " + num(hy) + "], z in [0, " + num(room.wall_height_m) + "]";
 }

@@ -349,6 +349,11 @@ void MapReader::finish() const {
 // ---- names ----
 
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& valid) {
+  // Keys carry their unit (rate_hz, offset_s, size_m): a key without its suffix is the likeliest slip.
+  for (const auto& v : valid)
+    if (v.size() > name.size() + 1 && v.compare(0, name.size(), name) == 0 && v[name.size()] == '_' &&
+        v.find('_', name.size() + 1) == std::string::npos)
+      return "did you mean '" + v + "'? ";
   std::size_t best = std::string::npos;
   const std::string* best_name = nullptr;
   for (const auto& v : valid) {

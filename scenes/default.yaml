@@ -1,0 +1,43 @@
+# The demo scene: four Kinect v2 high in the corners of a 5 x 5 m room, looking at its centre,
+# and two people performing CMU motion-capture clips. docs/scene-format.md describes every key.
+duration_s: 10
+seed: 1
+
+room:
+  size_m: [5, 5]
+  wall_height_m: 2.8
+
+# What every camera gets unless it says otherwise. The Kinects are not synchronised: each has
+# its own phase (offset_s), a little capture jitter and the occasional dropped frame.
+camera_defaults:
+  model: {preset: kinect_v2, colour_resolution: qhd}
+  clock: {rate_hz: 30, jitter_s: 0.001, drop_probability: 0.005}
+  sensor: kinect_v2
+
+cameras:
+  - name: C0
+    pose: {position: [-2.3, -2.3, 2.4], look_at: [0, 0, 1]}
+    clock: {offset_s: 0.0}
+  - name: C1
+    pose: {position: [2.3, -2.3, 2.4], look_at: [0, 0, 1]}
+    clock: {offset_s: 0.009}
+  - name: C2
+    pose: {position: [2.3, 2.3, 2.4], look_at: [0, 0, 1]}
+    clock: {offset_s: 0.017}
+  - name: C3
+    pose: {position: [-2.3, 2.3, 2.4], look_at: [0, 0, 1]}
+    clock: {offset_s: 0.026}
+
+people:
+  # CMU 01_01 jumps forward about 3.7 m in its first 8 s: it starts near one wall and crosses the room.
+  - name: P0
+    body: {kind: mannequin, height_m: 1.78}
+    motion: {clip: "assimp:BVH/01_01.bvh", rig_map: rigs/cmu_bvh.yaml}
+    placement: {xy_m: [-1.0, 1.85], heading_deg: 0}
+    appearance: {shirt: [40, 90, 170], trousers: [50, 50, 60]}
+  # CMU 01_03 moves within about 1.6 m x 1.6 m.
+  - name: P1
+    body: {kind: mannequin, height_m: 1.65}
+    motion: {clip: "assimp:BVH/01_03.bvh", rig_map: rigs/cmu_bvh.yaml}
+    placement: {xy_m: [1.6, -1.0], heading_deg: 0}
+    appearance: {shirt: [190, 50, 40], trousers: [30, 40, 80]}
