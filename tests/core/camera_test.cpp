@@ -1,5 +1,7 @@
 // Pinhole + Brown distortion: round-trip properties over whole images, for the Kinect v2 presets
 // and for the real calibrated unit of tests/fixtures/iai_kinect2.
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include "core/test_util.hpp"
@@ -51,6 +53,7 @@ TEST(PinholeCamera, ProjectOfUnprojectIsIdentityOverTheWholeImage) {
       }
     });
     EXPECT_LT(worst_px, 1e-6) << name;
+    std::printf("  %-20s worst project(unproject(uv)) - uv: %.2e px over %d samples\n", name.c_str(), worst_px, n);
     EXPECT_GT(n, 3 * 200 * 200) << name << ": grid too coarse";
   }
 }
@@ -63,6 +66,7 @@ TEST(PinholeCamera, DistortionRoundTripWithinAThousandthOfAPixelOverTheWholeImag
       worst_px = std::max(worst_px, (distort_pixel(cam, undistort_pixel(cam, uv)) - uv).norm());
     });
     EXPECT_LT(worst_px, 1e-3) << name;
+    std::printf("  %-20s worst distort(undistort(uv)) - uv: %.2e px\n", name.c_str(), worst_px);
   }
 }
 

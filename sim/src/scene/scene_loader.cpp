@@ -25,6 +25,11 @@ YAML::Node settings_section(MapReader& r, const char* key) {
   return YAML::Node();
 }
 
+// The `name:` value of a camera or person entry that has already been parsed (so it has one).
+Value name_value(const Value& entry) {
+  return Value(entry.node()["name"], entry.file(), entry.path() + ".name", entry.mark());
+}
+
 Scene parse_root(const YAML::Node& root, const std::string& file, const std::filesystem::path& base_dir) {
   const Value doc(root, file, "", SourceMark{file, 1, 1});
   MapReader r = doc.as_map(
@@ -45,9 +50,7 @@ Scene parse_root(const YAML::Node& root, const std::string& file, const std::fil
     SceneCamera cam = scene::parse_camera(c, defaults, s.room, base_dir);
     for (const auto& other : s.cameras)
       if (other.name == cam.name)
-        c.as_map({"name", "model", "pose", "clock", "sensor", "calibration_error"})
-            .get("name")
-            .fail("duplicate camera name '" + cam.name + "' (first at line " + std::to_string(other.mark.line) + ")");
+        name_value(c).fail("duplicate camera name '" + cam.name + "' (first at line " + std::to_string(other.mark.line) + ")");
     s.cameras.push_back(std::move(cam));
   }
 
@@ -56,9 +59,7 @@ Scene parse_root(const YAML::Node& root, const std::string& file, const std::fil
       PersonSpec person = scene::parse_person(p, static_cast<int>(s.people.size()), s.room, base_dir);
       for (const auto& other : s.people)
         if (other.name == person.name)
-          p.as_map({"name", "body", "motion", "placement", "appearance"})
-              .get("name")
-              .fail("duplicate person name '" + person.name + "' (first at line " + std::to_string(other.mark.line) +
+          name_value(p).fail("duplicate person name '" + person.name + "' (first at line " + std::to_string(other.mark.line) +
                     ")");
       s.people.push_back(std::move(person));
     }
