@@ -144,7 +144,11 @@ SkinnedBody build_mannequin(const HumanModel& m) {
   // --- Head: an ellipsoid behind and above the nose (HEAD), rigid to the face bone; hair on the
   // crown and back of the head.
   {
-    const Eigen::Vector3d centre = J(Joint::Head) - fwd * 0.085 * s + up * 0.03 * s;
+    // The crown at the rig's head top (so the body is height_m tall), kept 8-14.5 cm above the
+    // nose so that a rig with an odd head end still gets a head-sized head.
+    const double top_z = std::clamp(L.head_top.z(), J(Joint::Head).z() + 0.08 * s, J(Joint::Head).z() + 0.145 * s);
+    Eigen::Vector3d centre = J(Joint::Head) - fwd * 0.085 * s;
+    centre.z() = top_z - 0.115 * s;
     const std::size_t first = B.body.rest.positions_m.size();
     append_ellipsoid(centre, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.10, 0.08, 0.115) * s, 16, 24,
                      B.skin(m.face_bone), BodyPart::Head, look.skin, B.body);
