@@ -158,3 +158,69 @@ TEST(AssetBody, GltfFixtureLoadsItsRotationOnlyAnimation) {
 
 }  // namespace
 }  // namespace mvskel::sim
+
+namespace mvskel::sim {
+namespace {
+
+PersonSpec zae_person() {
+  PersonSpec spec = testing::cmu_person();
+  spec.body.kind = BodyKind::Human;
+  spec.body.max_triangles = 6000;
+  return spec;
+}
+
+TEST(HumanZaeBody, IsSimplifiedToTheBudgetAndLabelled) {
+  const Human h = make_human(zae_person());
+  const TriangleMesh& rest = h.model->body.rest;
+  EXPECT_LE(rest.triangle_count(), 6000u);
+  EXPECT_GT(rest.triangle_count(), 3000u);
+  float lo = 1e9f, hi = -1e9f;
+  for (const auto& p : rest.positions_m) lo = std::min(lo, p.z()), hi = std::max(hi, p.z());
+  EXPECT_NEAR(hi - lo, 1.75f, 1e-3f);
+  int torso = 0;
+  for (const BodyPart p : rest.parts) torso += p == BodyPart::Torso;
+  EXPECT_GT(torso, 200);
+}
+
+// Retargeting keeps the target's (the mesh's) bone lengths at every instant, while the bones'
+// directions follow the clip.
+TEST(HumanZaeBody, RetargetingKeepsTheMeshBoneLengthsAndTheClipDirections) {
+  const Human h = make_human(zae_person());
+  const Human clip_only = make_human(testing::cmu_person());
+  const PersonPose rest_like = pose_at(h, 0.0);
+  const auto len = [](const PersonPose& p, Joint a, Joint b) { return (p.p_world_m[index(a)] - p.p_world_m[index(b)]).norm(); };
+  const auto dir = [](const PersonPose& p, Joint a, Joint b) { return (p.p_world_m[index(b)] - p.p_world_m[index(a)]).normalized(); };
+  const std::vector<std::pair<Joint, Joint>> limbs = {{Joint::RShoulder, Joint::RElbow}, {Joint::RElbow, Joint::RWrist},
+                                                      {Joint::LHip, Joint::LKnee}, {Joint::LKnee, Joint::LAnkle},
+                                                      {Joint::Neck, Joint::Head}};
+  for (double t = 0.0; t < 20.0; t += 0.7) {
+    const PersonPose p = pose_at(h, t), c = pose_at(clip_only, t);
+    for (const auto& [a, b] : limbs) {
+      EXPECT_NEAR(len(p, a, b), len(rest_like, a, b), 1e-9) << t;
+      EXPECT_GT(dir(p, a, b).dot(dir(c, a, b)), 0.9999) << t;
+    }
+  }
+}
+
+TEST(HumanZaeBody, SkinFollowsTheRetargetedBones) {
+  const Human h = make_human(zae_person());
+  TriangleMesh mesh;
+  for (double t : {0.0, 5.0, 12.0}) {
+    pose_mesh(h, t, mesh);
+    const auto segs = bone_segments_at(h, t);
+    double worst = 0;
+    for (const auto& p : mesh.positions_m) {
+      double best = 1e9;
+      for (const auto& s : segs) {
+        const Eigen::Vector3d ab = s.b_m - s.a_m, q = p.cast<double>();
+        const double u = std::clamp((q - s.a_m).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+        best = std::min(best, (q - (s.a_m + u * ab)).norm());
+      }
+      worst = std::max(worst, best);
+    }
+    EXPECT_LT(worst, 0.25) << t;
+  }
+}
+
+}  // namespace
+}  // namespace mvskel::sim

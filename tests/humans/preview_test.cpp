@@ -7,7 +7,7 @@
 namespace mvskel::sim {
 namespace {
 
-TEST(Preview, DrawsTwoPeopleAroundTheirJoints) {
+TEST(Preview, DrawsThreePeopleAroundTheirJoints) {
   PersonSpec a = testing::cmu_person();
   a.placement.xy_m = {-0.6, 0.0};
   PersonSpec b = testing::boxing_person();
@@ -16,8 +16,13 @@ TEST(Preview, DrawsTwoPeopleAroundTheirJoints) {
   b.placement.heading_deg = 180.0;
   b.appearance.shirt = {180, 40, 40};
   b.body.height_m = 1.65;
-  const std::vector<Human> people = {make_human(a), make_human(b)};
-  const cv::Mat img = preview_image(people, 3.5, {4.0, -3.0, 1.7}, {0.0, 0.0, 1.0});
+  PersonSpec c = testing::cmu_person("01_03.bvh");
+  c.id = 5;
+  c.body.kind = BodyKind::Human;
+  c.placement.xy_m = {0.0, -1.2};
+  c.appearance.shirt = {30, 150, 60};
+  const std::vector<Human> people = {make_human(a), make_human(b), make_human(c)};
+  const cv::Mat img = preview_image(people, 3.5, {3.2, -2.6, 1.6}, {0.0, -0.3, 0.9});
   ASSERT_EQ(img.type(), CV_8UC3);
   cv::imwrite(std::string(MVSKEL_BINARY_DIR) + "/humans_preview.png", img);
   // Shirt-coloured pixels of person b (shaded, so roughly red) are present.

@@ -116,8 +116,4 @@ SkinnedBody build_asset_body(const HumanModel& m) {
   return body;
 }
 
-SkinnedBody build_human_zae_body(const HumanModel& m) {
-  throw InputError(m.spec.mark, "body kind 'human' (Collada/human.zae auto-rigging) is not implemented yet");
-}
-
 }  // namespace mvskel::sim

@@ -234,12 +234,23 @@ BonePose& scratch_pose() {
 }
 }  // namespace
 
+static RetargetPose& scratch_retarget() {
+  thread_local RetargetPose pose;
+  return pose;
+}
+
 PersonPose pose_at(const Human& human, double t_s) {
   const HumanModel& m = *human.model;
   BonePose& pose = scratch_pose();
   pose_bones(m, t_s, pose);
   PersonPose out;
   out.person_id = human.person_id;
+  if (m.retarget) {
+    RetargetPose& rp = scratch_retarget();
+    retarget_pose(m, pose, rp);
+    out.p_world_m = rp.joint_world;
+    return out;
+  }
   for (int j = 0; j < kNumJoints; ++j) out.p_world_m[j] = carried_point(pose, m.joint_bone[j], m.joint_local[j]);
   return out;
 }
@@ -249,7 +260,8 @@ std::array<Eigen::Vector3d, 17> coco17_at(const Human& human, double t_s) {
   const PersonPose p = pose_at(human, t_s);
   BonePose& pose = scratch_pose();  // still holds t_s's bones
   std::array<Eigen::Vector3d, 17> out{};
-  for (int i = 0; i < kNumFacePoints; ++i) out[i] = carried_point(pose, m.face_bone, m.face_local[i]);
+  for (int i = 0; i < kNumFacePoints; ++i)
+    out[i] = m.retarget ? scratch_retarget().face_world[i] : carried_point(pose, m.face_bone, m.face_local[i]);
   for (int c = kNumFacePoints; c < 17; ++c) out[c] = p.p_world_m[index(*coco17_to_paper(c))];
   return out;
 }
@@ -257,6 +269,12 @@ std::array<Eigen::Vector3d, 17> coco17_at(const Human& human, double t_s) {
 void pose_mesh(const Human& human, double t_s, TriangleMesh& out) {
   BonePose& pose = scratch_pose();
   pose_bones(*human.model, t_s, pose);
+  if (human.model->retarget) {
+    RetargetPose& rp = scratch_retarget();
+    retarget_pose(*human.model, pose, rp);
+    skin_with(human.model->body, rp.skin.data(), out);
+    return;
+  }
   skin_body(human.model->body, pose, out);
 }
 
@@ -264,6 +282,11 @@ std::vector<BoneSegment> bone_segments_at(const Human& human, double t_s) {
   const HumanModel& m = *human.model;
   BonePose& pose = scratch_pose();
   pose_bones(m, t_s, pose);
+  if (m.retarget) {
+    RetargetPose& rp = scratch_retarget();
+    retarget_pose(m, pose, rp);
+    return rp.segments;
+  }
   std::vector<BoneSegment> out;
   for (int i = 0; i < m.clip.skeleton.size(); ++i) {
     const int p = m.clip.skeleton.parent[i];

@@ -6,6 +6,7 @@
 // instant; "world" = the scene, after the placement (xy, heading, path).
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -32,6 +33,8 @@ struct SkinnedBody {
   std::vector<Eigen::Affine3d> inverse_bind;
 };
 
+struct Retarget;  // a body with its own rest pose (human_body.cpp)
+
 struct HumanModel {
   PersonSpec spec;
   MotionClip clip;
@@ -46,6 +49,9 @@ struct HumanModel {
   Eigen::Vector2d root_start_xy = Eigen::Vector2d::Zero();  // body frame, at scene time 0
   std::vector<Eigen::Affine3d> rest_global_body;            // T_body_clip * rest globals
   SkinnedBody body;
+  // Set for bodies rigged to their own rest skeleton (BodyKind::Human): the ground truth and the
+  // skin then follow the retargeted skeleton, whose bone lengths are the body's.
+  std::shared_ptr<const Retarget> retarget;
 };
 
 // Bone transforms of one instant: clip-local, clip-global, and the world placement.
@@ -67,12 +73,24 @@ inline Eigen::Vector3d carried_point(const BonePose& pose, int bone, const Eigen
 
 // Linear-blend skinning of `body` with the posed bones into `out` (buffers reused).
 void skin_body(const SkinnedBody& body, const BonePose& pose, TriangleMesh& out);
+using SkinMatrix = Eigen::Matrix<float, 3, 4>;  // world from body rest, per skin bone
+void skin_with(const SkinnedBody& body, const SkinMatrix* bone_matrices, TriangleMesh& out);
+
+// The retargeted skeleton at one instant (world frame).
+struct RetargetPose {
+  std::vector<SkinMatrix> skin;                      // per skin bone of the body
+  JointArray<Eigen::Vector3d> joint_world{};
+  std::array<Eigen::Vector3d, kNumFacePoints> face_world{};
+  std::vector<BoneSegment> segments;
+};
+void retarget_pose(const HumanModel& model, const BonePose& pose, RetargetPose& out);
 
 // The bodies (mannequin.cpp, asset_body.cpp, human_body.cpp): built from a model whose clip, rig
 // and frames are set up, in the body frame's rest pose.
 SkinnedBody build_mannequin(const HumanModel& model);
 SkinnedBody build_asset_body(const HumanModel& model);
-SkinnedBody build_human_zae_body(const HumanModel& model);
+// Builds the body and sets model.retarget.
+SkinnedBody build_human_zae_body(HumanModel& model);
 
 // Rest-pose body-frame landmarks the bodies are built around (human.cpp).
 struct RestLandmarks {

@@ -6,12 +6,15 @@
 namespace mvskel::sim {
 
 void skin_body(const SkinnedBody& body, const BonePose& pose, TriangleMesh& out) {
-  using Mat34 = Eigen::Matrix<float, 3, 4>;
-  thread_local std::vector<Mat34> skin;
+  thread_local std::vector<SkinMatrix> skin;
   skin.resize(body.skin_bones.size());
   for (std::size_t b = 0; b < body.skin_bones.size(); ++b)
     skin[b] = (pose.T_world_clip * pose.global[body.skin_bones[b]] * body.inverse_bind[b]).matrix().topRows<3>().cast<float>();
+  skin_with(body, skin.data(), out);
+}
 
+void skin_with(const SkinnedBody& body, const SkinMatrix* bone_m, TriangleMesh& out) {
+  using Mat34 = SkinMatrix;
   const std::size_t n = body.rest.positions_m.size();
   // Same sizes after the first call: these assignments copy without reallocating. Colours, parts
   // and indices are copied every time so one mesh may be reused for several people.
@@ -26,9 +29,15 @@ void skin_body(const SkinnedBody& body, const BonePose& pose, TriangleMesh& out)
   Eigen::Vector3f* n_out = out.normals.data();
   for (std::size_t v = 0; v < n; ++v) {
     const SkinInfluence& inf = body.influence[v];
-    Mat34 m = inf.weight[0] * skin[inf.bone[0]];
-    for (int k = 1; k < 4; ++k)
-      if (inf.weight[k] > 0.0f) m += inf.weight[k] * skin[inf.bone[k]];
+    Mat34 blended;
+    const Mat34* mp = &bone_m[inf.bone[0]];
+    if (inf.weight[1] > 0.0f) {  // most vertices follow one bone: no blend needed
+      blended = inf.weight[0] * bone_m[inf.bone[0]];
+      for (int k = 1; k < 4; ++k)
+        if (inf.weight[k] > 0.0f) blended += inf.weight[k] * bone_m[inf.bone[k]];
+      mp = &blended;
+    }
+    const Mat34& m = *mp;
     p_out[v] = m.leftCols<3>() * p_in[v] + m.col(3);
     const Eigen::Vector3f nv = m.leftCols<3>() * n_in[v];
     const float len2 = nv.squaredNorm();
