@@ -1,6 +1,6 @@
 // CPU linear-blend skinning: v' = sum_i w_i M_i v with M_i = T_world_clip * G_i(t) * bind_i^-1.
-// Float 3x4 matrices blended per vertex; normals by the blended linear part, renormalised
-// (bones are rigid and uniformly scaled, so the inverse transpose is not needed).
+// Float 3x4 matrices blended per vertex; normals by the blended linear part, renormalised where
+// bones blend (each bone's matrix is a rigid motion, so the inverse transpose is not needed).
 #include "humans/human_model.hpp"
 
 namespace mvskel::sim {
@@ -29,19 +29,22 @@ void skin_with(const SkinnedBody& body, const SkinMatrix* bone_m, TriangleMesh& 
   Eigen::Vector3f* n_out = out.normals.data();
   for (std::size_t v = 0; v < n; ++v) {
     const SkinInfluence& inf = body.influence[v];
-    Mat34 blended;
-    const Mat34* mp = &bone_m[inf.bone[0]];
-    if (inf.weight[1] > 0.0f) {  // most vertices follow one bone: no blend needed
-      blended = inf.weight[0] * bone_m[inf.bone[0]];
-      for (int k = 1; k < 4; ++k)
-        if (inf.weight[k] > 0.0f) blended += inf.weight[k] * bone_m[inf.bone[k]];
-      mp = &blended;
+    const Eigen::Vector3f& p = p_in[v];
+    const Eigen::Vector3f& q = n_in[v];
+    if (inf.weight[1] <= 0.0f) {
+      // One bone (most vertices): a rigid motion, so the normal stays unit length.
+      const Mat34& m = bone_m[inf.bone[0]];
+      p_out[v] = m.leftCols<3>() * p + m.col(3);
+      n_out[v] = m.leftCols<3>() * q;
+      continue;
     }
-    const Mat34& m = *mp;
-    p_out[v] = m.leftCols<3>() * p_in[v] + m.col(3);
-    const Eigen::Vector3f nv = m.leftCols<3>() * n_in[v];
+    Mat34 m = inf.weight[0] * bone_m[inf.bone[0]];
+    for (int k = 1; k < 4; ++k)
+      if (inf.weight[k] > 0.0f) m += inf.weight[k] * bone_m[inf.bone[k]];
+    p_out[v] = m.leftCols<3>() * p + m.col(3);
+    const Eigen::Vector3f nv = m.leftCols<3>() * q;
     const float len2 = nv.squaredNorm();
-    n_out[v] = len2 > 0.0f ? Eigen::Vector3f(nv / std::sqrt(len2)) : n_in[v];
+    n_out[v] = len2 > 0.0f ? Eigen::Vector3f(nv / std::sqrt(len2)) : q;
   }
 }
 
