@@ -7,6 +7,7 @@
 // smoothly with the vertex's distance to each bone relative to that bone's thickness.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -181,8 +182,10 @@ Landmarks load_landmarks(const std::filesystem::path& file) {
 }  // namespace
 
 SkinnedBody build_human_zae_body(HumanModel& m) {
-  const std::filesystem::path file = m.spec.body.asset.empty() ? std::filesystem::path("/usr/share/assimp/models/Collada/human.zae")
-                                                               : m.spec.body.asset;
+  // Default: the assimp-testmodels copy ($MVSKEL_ASSIMP_MODELS_DIR overrides the Debian folder).
+  const char* models = std::getenv("MVSKEL_ASSIMP_MODELS_DIR");
+  const std::filesystem::path models_dir = models != nullptr && *models != '\0' ? models : "/usr/share/assimp/models";
+  const std::filesystem::path file = m.spec.body.asset.empty() ? models_dir / "Collada" / "human.zae" : m.spec.body.asset;
   if (!std::filesystem::is_regular_file(file)) throw InputError(m.spec.mark, "body mesh '" + file.string() + "' does not exist");
   Landmarks L = load_landmarks(default_rigs_dir() / "human_zae_landmarks.yaml");
   Assimp::Importer importer;
