@@ -20,6 +20,7 @@ TEST(Preview, DrawsThreePeopleAroundTheirJoints) {
   c.id = 5;
   c.body.kind = BodyKind::Human;
   c.placement.xy_m = {0.0, -1.2};
+  c.placement.keep_root_translation = false;  // stays in the picture
   c.appearance.shirt = {30, 150, 60};
   const std::vector<Human> people = {make_human(a), make_human(b), make_human(c)};
   const cv::Mat img = preview_image(people, 3.5, {3.2, -2.6, 1.6}, {0.0, -0.3, 0.9});
