@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "scene/coverage.hpp"
+#include "mvskel/sim/coverage.hpp"
 #include "scene/scene_test_util.hpp"
 
 namespace mvskel::sim {

@@ -14,7 +14,7 @@
 #include "subcommand.hpp"
 // The coverage computation is private to mvskel_sim (sim/src/scene/); tools/CMakeLists.txt does
 // not put sim/src on the include path, so it is reached relative to this file.
-#include "../../sim/src/scene/coverage.hpp"
+#include "mvskel/sim/coverage.hpp"
 
 namespace {
 

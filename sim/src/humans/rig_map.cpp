@@ -142,8 +142,8 @@ RigMap load_rig_map(const std::filesystem::path& file) {
 
 std::filesystem::path default_rigs_dir() {
   if (const char* env = std::getenv("MVSKEL_RIGS_DIR"); env != nullptr && *env != '\0') return env;
-  // This file is sim/src/humans/rig_map.cpp in the source tree; the maps are in scenes/rigs/.
-  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path().parent_path() / "scenes" / "rigs";
+  // The shipped maps live in the source tree's scenes/rigs/ (MVSKEL_SOURCE_DIR is set by CMake).
+  return std::filesystem::path(MVSKEL_SOURCE_DIR) / "scenes" / "rigs";
 }
 
 }  // namespace mvskel::sim

@@ -1,4 +1,4 @@
-#include "scene/coverage.hpp"
+#include "mvskel/sim/coverage.hpp"
 
 #include <algorithm>
 #include <cmath>
