@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "mvskel/core/error.hpp"
@@ -16,12 +17,18 @@ constexpr int kMaxImageSidePx = 16384;
 // plane is that of the triangle seen at the nearest ideal pixel; if it would move z by more than
 // 10 % (the ray's own hit lies on another surface across an edge, or the plane is near edge-on),
 // the pixel keeps the z rendered at the ideal pixel instead of extrapolating a wrong surface.
-inline float depth_on_ray(const float* plane, const Eigen::Vector2f& xy) {
+// Background pixels have a zero plane and z_centre = 0 and stay 0.
+inline float depth_on_ray(const float* plane, const LensLookup& ray) {
   const float z_centre = plane[3];
-  if (!(z_centre > 0.0f)) return 0.0f;
-  const float inverse_z = plane[0] * xy.x() + plane[1] * xy.y() + plane[2];
+  const float inverse_z = plane[0] * ray.x + plane[1] * ray.y + plane[2];
   const float z = inverse_z > 0.0f ? 1.0f / inverse_z : 0.0f;
   return std::abs(z - z_centre) <= 0.1f * z_centre ? z : z_centre;
+}
+
+// Runs rows(begin, end) over the image's rows on OpenCV's thread pool, in stripes of ~32 rows.
+template <class Rows>
+void for_rows(int height, const Rows& rows) {
+  cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& r) { rows(r.start, r.end); }, height / 32.0);
 }
 
 }  // namespace
@@ -55,8 +62,7 @@ LensResampler make_lens_resampler(const PinholeCamera& camera, const std::string
   lens.output = camera;
   const int w = camera.width_px, h = camera.height_px;
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  lens.source.resize(n);
-  lens.ray_xy.resize(n);
+  lens.lookup.resize(n);
 
   if (camera.distortion.is_zero()) {
     lens.identity = true;
@@ -64,9 +70,8 @@ LensResampler make_lens_resampler(const PinholeCamera& camera, const std::string
     for (int v = 0; v < h; ++v)
       for (int u = 0; u < w; ++u) {
         const std::size_t i = static_cast<std::size_t>(v) * w + u;
-        lens.source[i] = static_cast<std::int32_t>(i);
-        lens.ray_xy[i] = Eigen::Vector2f(static_cast<float>((u - camera.cx_px) / camera.fx_px),
-                                         static_cast<float>((v - camera.cy_px) / camera.fy_px));
+        lens.lookup[i] = {static_cast<std::int32_t>(i), static_cast<float>((u - camera.cx_px) / camera.fx_px),
+                          static_cast<float>((v - camera.cy_px) / camera.fy_px)};
       }
     return lens;
   }
@@ -107,9 +112,8 @@ LensResampler make_lens_resampler(const PinholeCamera& camera, const std::string
       const double iu = ideal.x() - u0, iv = ideal.y() - v0;  // in the rendered image
       const int su = std::clamp(static_cast<int>(std::lround(iu)), 0, iw - 1);
       const int sv = std::clamp(static_cast<int>(std::lround(iv)), 0, ih - 1);
-      lens.source[i] = sv * iw + su;
-      lens.ray_xy[i] = Eigen::Vector2f(static_cast<float>((ideal.x() - camera.cx_px) / camera.fx_px),
-                                       static_cast<float>((ideal.y() - camera.cy_px) / camera.fy_px));
+      lens.lookup[i] = {sv * iw + su, static_cast<float>((ideal.x() - camera.cx_px) / camera.fx_px),
+                        static_cast<float>((ideal.y() - camera.cy_px) / camera.fy_px)};
       map_x.at<float>(v, u) = static_cast<float>(iu);
       map_y.at<float>(v, u) = static_cast<float>(iv);
     }
@@ -126,23 +130,25 @@ void resample_depth_view(const LensResampler& lens, const float* plane, const st
   out.instance.create(h, w, CV_16UC1);
   out.part.create(h, w, CV_8UC1);
   constexpr float kUnit = 1.0f / 65535.0f;
-  for (int v = 0; v < h; ++v) {
-    float* depth = out.depth_m.ptr<float>(v);
-    float* cos_incidence = out.cos_incidence.ptr<float>(v);
-    float* albedo = out.albedo.ptr<float>(v);
-    std::uint16_t* instance = out.instance.ptr<std::uint16_t>(v);
-    std::uint8_t* part = out.part.ptr<std::uint8_t>(v);
-    const std::size_t row = static_cast<std::size_t>(v) * w;
-    for (int u = 0; u < w; ++u) {
-      const std::size_t s = static_cast<std::size_t>(lens.source[row + u]);
-      const std::uint16_t* label = labels + 4 * s;
-      depth[u] = depth_on_ray(plane + 4 * s, lens.ray_xy[row + u]);
-      instance[u] = label[0];
-      part[u] = static_cast<std::uint8_t>(label[1]);
-      cos_incidence[u] = label[2] * kUnit;
-      albedo[u] = label[3] * kUnit;
+  for_rows(h, [&](int v_begin, int v_end) {
+    for (int v = v_begin; v < v_end; ++v) {
+      float* depth = out.depth_m.ptr<float>(v);
+      float* cos_incidence = out.cos_incidence.ptr<float>(v);
+      float* albedo = out.albedo.ptr<float>(v);
+      std::uint16_t* instance = out.instance.ptr<std::uint16_t>(v);
+      std::uint8_t* part = out.part.ptr<std::uint8_t>(v);
+      const LensLookup* lookup = lens.lookup.data() + static_cast<std::size_t>(v) * w;
+      for (int u = 0; u < w; ++u) {
+        const auto s = static_cast<std::size_t>(lookup[u].source);
+        const std::uint16_t* label = labels + 4 * s;
+        depth[u] = depth_on_ray(plane + 4 * s, lookup[u]);
+        instance[u] = label[0];
+        part[u] = static_cast<std::uint8_t>(label[1]);
+        cos_incidence[u] = label[2] * kUnit;
+        albedo[u] = label[3] * kUnit;
+      }
     }
-  }
+  });
 }
 
 void resample_colour_view(const LensResampler& lens, const cv::Mat& bgra, const float* plane,
@@ -157,18 +163,20 @@ void resample_colour_view(const LensResampler& lens, const cv::Mat& bgra, const 
   out.depth_m.create(h, w, CV_32FC1);
   out.instance.create(h, w, CV_16UC1);
   out.part.create(h, w, CV_8UC1);
-  for (int v = 0; v < h; ++v) {
-    float* depth = out.depth_m.ptr<float>(v);
-    std::uint16_t* instance = out.instance.ptr<std::uint16_t>(v);
-    std::uint8_t* part = out.part.ptr<std::uint8_t>(v);
-    const std::size_t row = static_cast<std::size_t>(v) * w;
-    for (int u = 0; u < w; ++u) {
-      const std::size_t s = static_cast<std::size_t>(lens.source[row + u]);
-      depth[u] = depth_on_ray(plane + 4 * s, lens.ray_xy[row + u]);
-      instance[u] = labels[2 * s];
-      part[u] = static_cast<std::uint8_t>(labels[2 * s + 1]);
+  for_rows(h, [&](int v_begin, int v_end) {
+    for (int v = v_begin; v < v_end; ++v) {
+      float* depth = out.depth_m.ptr<float>(v);
+      std::uint16_t* instance = out.instance.ptr<std::uint16_t>(v);
+      std::uint8_t* part = out.part.ptr<std::uint8_t>(v);
+      const LensLookup* lookup = lens.lookup.data() + static_cast<std::size_t>(v) * w;
+      for (int u = 0; u < w; ++u) {
+        const auto s = static_cast<std::size_t>(lookup[u].source);
+        depth[u] = depth_on_ray(plane + 4 * s, lookup[u]);
+        instance[u] = labels[2 * s];
+        part[u] = static_cast<std::uint8_t>(labels[2 * s + 1]);
+      }
     }
-  }
+  });
 }
 
 }  // namespace mvskel::sim::render

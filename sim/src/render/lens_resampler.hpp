@@ -22,13 +22,18 @@ namespace mvskel::sim::render {
 void validate_camera(const PinholeCamera& camera, const std::string& what);
 bool same_intrinsics(const PinholeCamera& a, const PinholeCamera& b);
 
+// Where one output pixel takes its values from.
+struct LensLookup {
+  std::int32_t source;  // index of the nearest ideal pixel
+  float x, y;           // the output pixel's exact undistorted ray (X/Z, Y/Z)
+};
+
 struct LensResampler {
   PinholeCamera output;   // the real camera, distortion included
   PinholeCamera ideal;    // what GL renders: no distortion, same fx, fy, shifted centre, larger size
   bool identity = false;  // no distortion: ideal == output and pixel i is pixel i
-  std::vector<std::int32_t> source;    // per output pixel, the nearest ideal pixel's index
-  std::vector<Eigen::Vector2f> ray_xy; // per output pixel, its exact undistorted (X/Z, Y/Z)
-  cv::Mat colour_map1, colour_map2;    // cv::remap maps (fixed point) for the bilinear colour remap
+  std::vector<LensLookup> lookup;    // per output pixel, row-major
+  cv::Mat colour_map1, colour_map2;  // cv::remap maps (fixed point) for the bilinear colour remap
 };
 
 // Precomputes the maps for one camera (done once per distinct intrinsics). margin_px of extra

@@ -29,6 +29,11 @@ namespace {
 
 constexpr int kMaxPersonId = 65534;  // instance label id + 1 must fit CV_16U
 
+// Directions towards the colour pass's two lights in the world (z up): a key light high above
+// one side of the room and a weaker fill from the opposite side (shaders.cpp weighs them).
+const Eigen::Vector3d kKeyLightWorld = Eigen::Vector3d(0.35, 0.55, 0.87).normalized();
+const Eigen::Vector3d kFillLightWorld = Eigen::Vector3d(-2.0, -1.0, 2.0).normalized();
+
 std::vector<AttachmentFormat> depth_pass_attachments() {
   return {{GL_RGBA32F, GL_RGBA, GL_FLOAT, false, {}},
           {GL_RGBA16UI, GL_RGBA_INTEGER, GL_UNSIGNED_SHORT, true, {}}};
@@ -132,16 +137,20 @@ struct Renderer::Impl {
     program.use();
     const Eigen::Matrix4f camera_from_world = render::camera_from_world(T_world_camera);
     const Eigen::Matrix4f clip_from_camera = render::clip_from_camera(view.lens.ideal, options.near_m, options.far_m);
-    const Eigen::Vector3f eye_world = T_world_camera.translation().cast<float>();
+    const Eigen::Matrix3d R_camera_world = T_world_camera.linear().transpose();
+    const Eigen::Vector3f key_light = (R_camera_world * kKeyLightWorld).cast<float>();
+    const Eigen::Vector3f fill_light = (R_camera_world * kFillLightWorld).cast<float>();
     program.set_camera_from_world(camera_from_world.data());
     program.set_clip_from_camera(clip_from_camera.data());
-    program.set_eye_world(eye_world.data());
-    program.set_instance_label(0);
-    for (const auto& mesh : scene_meshes) mesh->draw();
+    program.set_lights_camera(key_light.data(), fill_light.data());
+    // People first: they are usually in front of the room, whose fragments behind them then
+    // fail the early depth test before shading.
     for (const PersonMeshRef& p : people) {
       program.set_instance_label(static_cast<unsigned>(p.person_id) + 1);
       person_meshes.at(p.person_id)->draw();
     }
+    program.set_instance_label(0);
+    for (const auto& mesh : scene_meshes) mesh->draw();
     gl.check("drawing a view");
   }
 };

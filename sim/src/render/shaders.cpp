@@ -7,26 +7,40 @@
 namespace mvskel::sim::render {
 namespace {
 
-// Positions and normals arrive posed in the world frame; the vertex shader moves them into the
-// camera frame (OpenCV axes) and projects with the pinhole K (render/gl_projection.hpp).
-constexpr const char* kVertexShader = R"(#version 330 core
-layout(location = 0) in vec3 position_world;
-layout(location = 1) in vec3 normal_world;
-layout(location = 2) in vec3 albedo_rgb;
-layout(location = 3) in uint body_part;
-uniform mat4 camera_from_world;
-uniform mat4 clip_from_camera;
-out vec3 p_camera;
-out vec3 n_camera;
-out vec3 p_world;
-out vec3 n_world;
-out vec3 albedo;
-flat out uint part;
+// Positions and normals arrive posed in the world frame; the vertex shaders move them into the
+// camera frame (OpenCV axes) and project with the pinhole K (render/gl_projection.hpp). Each pass
+// passes on only the varyings its fragment shader reads: on llvmpipe triangle setup cost grows
+// with their number and dominates the cost of a person.
+#define MVSKEL_VERTEX_INPUTS_GLSL                       \
+  "#version 330 core\n"                                 \
+  "layout(location = 0) in vec3 position_world;\n"      \
+  "layout(location = 1) in vec3 normal_world;\n"        \
+  "layout(location = 2) in vec3 albedo_rgb;\n"          \
+  "layout(location = 3) in uint body_part;\n"           \
+  "uniform mat4 camera_from_world;\n"                   \
+  "uniform mat4 clip_from_camera;\n"                    \
+  "out vec3 p_camera;\n"                                \
+  "out vec3 n_camera;\n"                                \
+  "flat out uint part;\n"
+
+// Albedo for the depth pass is the Rec. 709 luma of the vertex colour: the sensor model uses it
+// as the surface's IR reflectance (dark surfaces drop out, shared/notes/kinect-v2.md).
+constexpr const char* kDepthVertexShader = MVSKEL_VERTEX_INPUTS_GLSL R"(
+out float reflectance;
 void main() {
   p_camera = (camera_from_world * vec4(position_world, 1.0)).xyz;
   n_camera = mat3(camera_from_world) * normal_world;
-  p_world = position_world;
-  n_world = normal_world;
+  reflectance = dot(albedo_rgb, vec3(0.2126, 0.7152, 0.0722));
+  part = body_part;
+  gl_Position = clip_from_camera * vec4(p_camera, 1.0);
+}
+)";
+
+constexpr const char* kColourVertexShader = MVSKEL_VERTEX_INPUTS_GLSL R"(
+out vec3 albedo;
+void main() {
+  p_camera = (camera_from_world * vec4(position_world, 1.0)).xyz;
+  n_camera = mat3(camera_from_world) * normal_world;
   albedo = albedo_rgb;
   part = body_part;
   gl_Position = clip_from_camera * vec4(p_camera, 1.0);
@@ -49,10 +63,8 @@ void main() {
 
 // Depth pass. Target 0: the plane (a, b, c) and z at the pixel centre. Target 1 (16-bit integers):
 // instance (person id + 1, 0 = room), body part, cos(incidence) and albedo in 1/65535 steps.
-// Albedo is the Rec. 709 luma of the vertex colour: the sensor model uses it as IR reflectance.
 constexpr const char* kDepthFragmentShader = "#version 330 core\n"
-    "in vec3 p_camera;\nin vec3 n_camera;\nin vec3 p_world;\nin vec3 n_world;\nin vec3 albedo;\n"
-    "flat in uint part;\n"
+    "in vec3 p_camera;\nin vec3 n_camera;\nin float reflectance;\nflat in uint part;\n"
     "uniform uint instance_label;\n"
     "layout(location = 0) out vec4 plane_out;\n"
     "layout(location = 1) out uvec4 label_out;\n"
@@ -62,41 +74,39 @@ void main() {
   plane_out = inverse_depth_plane(p_camera, face);
   vec3 n = dot(n_camera, n_camera) > 1e-12 ? normalize(n_camera) : normalize(face);
   float cos_incidence = min(abs(dot(n, normalize(p_camera))), 1.0);
-  float reflectance = clamp(dot(albedo, vec3(0.2126, 0.7152, 0.0722)), 0.0, 1.0);
   label_out = uvec4(instance_label, part, uint(cos_incidence * 65535.0 + 0.5),
-                    uint(reflectance * 65535.0 + 0.5));
+                    uint(clamp(reflectance, 0.0, 1.0) * 65535.0 + 0.5));
 }
 )";
 
-// Colour pass: Lambert under a key and a fill light fixed in the world (z up) plus ambient and a
-// weak head light so that faces turned from both lights still show shape, and a mild Blinn-Phong
-// highlight from the key light. No shadows. Written as B, G, R, A so the readback is a plain copy
-// into an OpenCV BGRA image.
+// Colour pass: Lambert under a key and a fill light fixed in the world (z up; the renderer hands
+// their directions over in the camera frame) plus ambient and a weak head light so that faces
+// turned from both lights still show shape, and a mild Blinn-Phong highlight from the key light.
+// No shadows. Written as B, G, R, A so the readback is a plain copy into an OpenCV BGRA image.
 constexpr const char* kColourFragmentShader = "#version 330 core\n"
-    "in vec3 p_camera;\nin vec3 n_camera;\nin vec3 p_world;\nin vec3 n_world;\nin vec3 albedo;\n"
-    "flat in uint part;\n"
+    "in vec3 p_camera;\nin vec3 n_camera;\nin vec3 albedo;\nflat in uint part;\n"
     "uniform uint instance_label;\n"
-    "uniform vec3 eye_world;\n"
+    "uniform vec3 key_light_camera;\n"
+    "uniform vec3 fill_light_camera;\n"
     "layout(location = 0) out vec4 bgra_out;\n"
     "layout(location = 1) out vec4 plane_out;\n"
     "layout(location = 2) out uvec2 label_out;\n"
     MVSKEL_PLANE_GLSL R"(
-const vec3 kKeyDirection = vec3(0.3216, 0.5054, 0.8006);    // normalize(0.35, 0.55, 0.87)
-const vec3 kFillDirection = vec3(-0.6667, -0.3333, 0.6667);  // normalize(-2, -1, 2)
 void main() {
   vec3 face;
   plane_out = inverse_depth_plane(p_camera, face);
-  vec3 n = dot(n_world, n_world) > 1e-12 ? normalize(n_world) : vec3(0.0, 0.0, 1.0);
+  vec3 n = dot(n_camera, n_camera) > 1e-12 ? normalize(n_camera) : normalize(face);
   if (!gl_FrontFacing) n = -n;
-  vec3 v = normalize(eye_world - p_world);
-  float light = 0.30 + 0.55 * max(dot(n, kKeyDirection), 0.0) + 0.25 * max(dot(n, kFillDirection), 0.0)
+  vec3 v = -normalize(p_camera);
+  float light = 0.30 + 0.55 * max(dot(n, key_light_camera), 0.0) + 0.25 * max(dot(n, fill_light_camera), 0.0)
               + 0.15 * max(dot(n, v), 0.0);
-  float highlight = 0.08 * pow(max(dot(n, normalize(kKeyDirection + v)), 0.0), 24.0);
+  float highlight = 0.08 * pow(max(dot(n, normalize(key_light_camera + v)), 0.0), 24.0);
   vec3 rgb = clamp(albedo * light + vec3(highlight), 0.0, 1.0);
   bgra_out = vec4(rgb.b, rgb.g, rgb.r, 1.0);
   label_out = uvec2(instance_label, part);
 }
 )";
+
 
 GLuint compile(const GlFunctions& gl, GLenum type, const char* source, const char* name) {
   const GLuint shader = gl.CreateShader(type);
@@ -119,7 +129,8 @@ GLuint compile(const GlFunctions& gl, GLenum type, const char* source, const cha
 
 ShaderProgram::ShaderProgram(const GlFunctions& gl, Pass pass) : gl_(gl) {
   const char* name = pass == Pass::Depth ? "depth pass" : "colour pass";
-  const GLuint vs = compile(gl, GL_VERTEX_SHADER, kVertexShader, name);
+  const GLuint vs =
+      compile(gl, GL_VERTEX_SHADER, pass == Pass::Depth ? kDepthVertexShader : kColourVertexShader, name);
   GLuint fs = 0;
   try {
     fs = compile(gl, GL_FRAGMENT_SHADER, pass == Pass::Depth ? kDepthFragmentShader : kColourFragmentShader, name);
@@ -146,7 +157,8 @@ ShaderProgram::ShaderProgram(const GlFunctions& gl, Pass pass) : gl_(gl) {
   camera_from_world_ = gl.GetUniformLocation(id_, "camera_from_world");
   clip_from_camera_ = gl.GetUniformLocation(id_, "clip_from_camera");
   instance_label_ = gl.GetUniformLocation(id_, "instance_label");
-  eye_world_ = gl.GetUniformLocation(id_, "eye_world");
+  key_light_ = gl.GetUniformLocation(id_, "key_light_camera");
+  fill_light_ = gl.GetUniformLocation(id_, "fill_light_camera");
   gl.check(name);
 }
 

@@ -25,14 +25,16 @@ class ShaderProgram {
   void set_camera_from_world(const float* m) const { gl_.UniformMatrix4fv(camera_from_world_, 1, GL_FALSE, m); }
   void set_clip_from_camera(const float* m) const { gl_.UniformMatrix4fv(clip_from_camera_, 1, GL_FALSE, m); }
   void set_instance_label(unsigned label) const { gl_.Uniform1ui(instance_label_, label); }
-  void set_eye_world(const float* xyz) const {
-    if (eye_world_ >= 0) gl_.Uniform3fv(eye_world_, 1, xyz);
+  // Unit directions towards the colour pass's key and fill lights, in the camera frame.
+  void set_lights_camera(const float* key_xyz, const float* fill_xyz) const {
+    if (key_light_ >= 0) gl_.Uniform3fv(key_light_, 1, key_xyz);
+    if (fill_light_ >= 0) gl_.Uniform3fv(fill_light_, 1, fill_xyz);
   }
 
  private:
   const GlFunctions& gl_;
   GLuint id_ = 0;
-  GLint camera_from_world_ = -1, clip_from_camera_ = -1, instance_label_ = -1, eye_world_ = -1;
+  GLint camera_from_world_ = -1, clip_from_camera_ = -1, instance_label_ = -1, key_light_ = -1, fill_light_ = -1;
 };
 
 }  // namespace mvskel::sim::render
