@@ -148,6 +148,23 @@ TEST(Renderer, ChangedColoursAndPartsOfAPersonAreReuploaded) {
   EXPECT_EQ(cv::mean(after.part, mask_after)[0], static_cast<double>(BodyPart::Head));
 }
 
+TEST(Renderer, ColourIsBgrAndTheBackgroundIsTheOptionsColour) {
+  Renderer r(RendererOptions{.background = {10, 20, 30}});
+  const RigCamera cam = corner_camera();
+  const TriangleMesh red = person_box({0.0, 0.0, 0.85}, {230, 20, 20}, BodyPart::Torso);
+  const PersonMeshRef people[] = {{0, &red}};
+  const ColourView c = r.render_colour(cam, people);
+  const cv::Mat person = c.instance == 1;
+  ASSERT_GT(cv::countNonZero(person), 1000);
+  const cv::Scalar mean = cv::mean(c.bgr, person);
+  EXPECT_GT(mean[2], 3 * mean[0]);  // red lands in OpenCV's third channel
+  EXPECT_GT(mean[2], 3 * mean[1]);
+  const cv::Mat nothing = c.depth_m == 0;
+  ASSERT_GT(cv::countNonZero(nothing), 100000);
+  const cv::Scalar background = cv::mean(c.bgr, nothing);
+  EXPECT_EQ(background, cv::Scalar(30, 20, 10, 0));
+}
+
 TEST(Renderer, OutputBuffersAreReusedWhenTheSizeMatches) {
   Renderer r;
   r.set_scene_meshes(build_room_meshes(Room{}));

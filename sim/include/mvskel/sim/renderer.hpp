@@ -22,7 +22,7 @@ struct RendererOptions {
   // TriangleMesh's contract is counter-clockwise from outside, so back faces are culled; turn it
   // off for meshes that break the contract (single-sided quads seen from behind).
   bool cull_back_faces = true;
-  Rgb8 background{0, 0, 0};  // colour where nothing was hit (depth 0 there)
+  Rgb8 background{205, 205, 200};  // colour where nothing was hit (depth 0 there): a pale ceiling
 };
 
 // A posed person for one render: its mesh in the world frame and its id (instance label id + 1).
