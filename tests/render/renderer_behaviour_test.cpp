@@ -1,5 +1,6 @@
 // The renderer's behaviour around the pixels: determinism, several contexts, empty input,
 // changed meshes, and clear errors for bad input.
+#include <cmath>
 #include <cstring>
 #include <functional>
 #include <memory>
@@ -214,6 +215,9 @@ TEST(Renderer, BadInputGivesAClearError) {
   broken.indices.pop_back();
   EXPECT_THAT(error_of([&] { r.set_scene_meshes({&broken, 1}); }), HasSubstr("scene mesh 0 mesh: indices has 35"));
   EXPECT_THAT(error_of([] { Renderer bad(RendererOptions{.near_m = 0.0}); }), HasSubstr("near_m"));
+  Isometry3 nan_pose = Isometry3::Identity();
+  nan_pose.translation().x() = std::nan("");
+  EXPECT_THAT(error_of([&] { DepthView v; r.render_depth(cam.calib.depth, nan_pose, {}, v); }), HasSubstr("not finite"));
   // A lens whose model folds over inside the image cannot be rendered.
   PinholeCamera folded = kinect_v2_preset().depth;
   folded.distortion = {-2.0, 0, 0, 0, 0};

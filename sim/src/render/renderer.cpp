@@ -88,7 +88,9 @@ struct Renderer::Impl {
     colour_views.clear();
   }
 
-  ViewResources& resources(const PinholeCamera& camera, Pass pass, const std::string& what) {
+  ViewResources& resources(const PinholeCamera& camera, const Isometry3& T_world_camera, Pass pass,
+                           const std::string& what) {
+    if (!T_world_camera.matrix().allFinite()) throw InputError(what + ": pose T_world_camera is not finite");
     auto& cache = pass == Pass::Depth ? depth_views : colour_views;
     for (auto& r : cache)
       if (render::same_intrinsics(r->lens.output, camera)) return *r;
@@ -182,7 +184,7 @@ void Renderer::render_depth(const PinholeCamera& camera, const Isometry3& T_worl
                             std::span<const PersonMeshRef> people, DepthView& out) {
   Impl& r = *impl_;
   r.context->make_current();
-  ViewResources& view = r.resources(camera, Pass::Depth, "depth camera");
+  ViewResources& view = r.resources(camera, T_world_camera, Pass::Depth, "depth camera");
   r.upload_people(people);
   r.draw(r.depth_program, view, T_world_camera, people);
   view.target->read(0, view.plane.data());
@@ -195,7 +197,7 @@ void Renderer::render_colour(const PinholeCamera& camera, const Isometry3& T_wor
                              std::span<const PersonMeshRef> people, ColourView& out) {
   Impl& r = *impl_;
   r.context->make_current();
-  ViewResources& view = r.resources(camera, Pass::Colour, "colour camera");
+  ViewResources& view = r.resources(camera, T_world_camera, Pass::Colour, "colour camera");
   r.upload_people(people);
   r.draw(r.colour_program, view, T_world_camera, people);
   view.target->read(0, view.bgra.data);

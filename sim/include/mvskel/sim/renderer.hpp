@@ -28,6 +28,8 @@ struct RendererOptions {
 // A posed person for one render: its mesh in the world frame and its id (instance label id + 1).
 // Static attributes (colours, parts, indices) are uploaded once per id and again only when they
 // change; positions and normals every call. Pass the same person with the same id every frame.
+// GPU buffers are kept for every id ever rendered (a few hundred kB per person) until the
+// Renderer is destroyed.
 struct PersonMeshRef {
   int person_id = 0;                  // 0 .. 65534
   const TriangleMesh* mesh = nullptr; // not null
@@ -54,7 +56,7 @@ class Renderer {
   // The same for any pinhole camera at any pose. The overloads taking `out` write into its Mats,
   // reallocating only if the size or type differs: the fastest path for a stream, but the Mats'
   // previous contents are overwritten (clone what you keep). Throws InputError for an empty or
-  // invalid camera, a bad person id or a malformed mesh.
+  // invalid camera, a non-finite pose, a bad person id or a malformed mesh.
   void render_depth(const PinholeCamera& camera, const Isometry3& T_world_camera,
                     std::span<const PersonMeshRef> people, DepthView& out);
   void render_colour(const PinholeCamera& camera, const Isometry3& T_world_camera,
