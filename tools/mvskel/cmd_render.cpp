@@ -1,0 +1,89 @@
+// `mvskel render scene.yaml -o DIR [--frames N] [--cameras a,b]`: renders a scene into a folder of
+// colour, depth (EXR metres and 16-bit PNG millimetres), registered depth, label images,
+// per-camera calibration (iai_kinect2 layout) and ground truth (JSON lines), with a manifest.
+#include <iostream>
+#include <sstream>
+
+#include "mvskel/core/calib_io.hpp"
+#include "mvskel/sim/recorder.hpp"
+#include "mvskel/sim/scene_loader.hpp"
+#include "mvskel/sim/simulator.hpp"
+#include "progress.hpp"
+#include "subcommand.hpp"
+
+namespace {
+
+std::vector<std::string> split_names(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+struct RenderArgs {
+  std::string scene;
+  std::string out_dir;
+  int frames = -1;
+  std::string cameras;
+  double duration_s = 0;
+  bool jpeg = false;
+};
+
+int run_render(const RenderArgs& a) {
+  using namespace mvskel;
+  const sim::Scene scene = sim::load_scene(a.scene);
+  sim::SimulatorOptions opts;
+  opts.cameras = split_names(a.cameras);
+  opts.max_frames_per_camera = a.frames;
+  if (a.duration_s > 0) opts.duration_s = a.duration_s;
+  sim::Simulator simulator(scene, opts);
+
+  std::vector<std::string> names;
+  for (const auto& c : scene.cameras) names.push_back(c.name);
+  // Per-camera calibration as the tracker would be handed it (tracker_rig: with any injected
+  // calibration error), in iai_kinect2's layout, plus the world pose.
+  const CameraRig handed = scene.tracker_rig();
+  for (const auto& cam : handed.cameras) write_iai_kinect2(std::filesystem::path(a.out_dir) / cam.name / "calib", cam.calib);
+
+  nlohmann::json info = {{"file", scene.path.string()}, {"seed", scene.seed}, {"duration_s", simulator.duration_s()},
+                         {"people", scene.people.size()}, {"renderer", simulator.renderer_description()}};
+  nlohmann::json poses = nlohmann::json::object();
+  for (const auto& cam : handed.cameras) {
+    const Eigen::Matrix4d m = cam.T_world_colour.matrix();
+    nlohmann::json rows = nlohmann::json::array();
+    for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+    poses[cam.name] = rows;
+  }
+  info["T_world_colour"] = poses;
+
+  sim::RecorderOptions ropts;
+  ropts.jpeg_colour = a.jpeg;
+  sim::Recorder recorder(a.out_dir, names, info, ropts);
+  cli::ProgressBar bar("render", simulator.capture_count());
+  sim::SimulatedCapture capture;
+  while (simulator.next(capture)) {
+    recorder.write(capture);
+    bar.update(simulator.delivered());
+  }
+  bar.finish();
+  recorder.finish();
+  std::cout << "rendered " << recorder.written() << " captures of " << scene.cameras.size() << " cameras into "
+            << a.out_dir << " (manifest.json, frames.jsonl, ground_truth.jsonl)\n";
+  return 0;
+}
+
+const mvskel::cli::Registration reg{{"render", "Render a scene into a folder of Kinect frames and ground truth",
+  [](CLI::App& app) -> std::function<int()> {
+    auto args = std::make_shared<RenderArgs>();
+    app.add_option("scene", args->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
+    app.add_option("-o,--out", args->out_dir, "Output folder")->required();
+    app.add_option("--frames", args->frames, "Captures per camera (default: the whole duration)")->check(CLI::PositiveNumber);
+    app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names");
+    app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(CLI::PositiveNumber);
+    app.add_flag("--jpeg", args->jpeg, "Colour as JPEG (quality 95) instead of PNG");
+    return [args] { return run_render(*args); };
+  }}};
+
+}  // namespace
