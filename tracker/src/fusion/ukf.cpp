@@ -1,0 +1,121 @@
+#include "mvskel/tracker/ukf.hpp"
+
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+
+namespace mvskel {
+namespace {
+
+constexpr int kN = 6;
+using Sigma = Eigen::Matrix<double, kN, 2 * kN + 1>;
+
+// Lower Cholesky factor of a covariance; a covariance that rounding has pushed to semi-definite
+// gets a tiny diagonal load (relative 1e-12 of its trace) instead of failing.
+Eigen::Matrix<double, kN, kN> sqrt_cov(const Eigen::Matrix<double, kN, kN>& P) {
+  Eigen::LLT<Eigen::Matrix<double, kN, kN>> llt(P);
+  if (llt.info() == Eigen::Success) return llt.matrixL();
+  Eigen::Matrix<double, kN, kN> loaded = P;
+  loaded.diagonal().array() += 1e-12 * std::max(P.trace(), 1e-12);
+  llt.compute(loaded);
+  if (llt.info() != Eigen::Success) throw std::runtime_error("JointUkf: covariance is not positive definite");
+  return llt.matrixL();
+}
+
+void symmetrise(Eigen::Matrix<double, kN, kN>& P) { P = 0.5 * (P + P.transpose()).eval(); }
+
+}  // namespace
+
+Eigen::Matrix<double, 6, 6> cv_process_noise(double dt, double q) {
+  Eigen::Matrix<double, 6, 6> Q = Eigen::Matrix<double, 6, 6>::Zero();
+  const double a = q * dt * dt * dt / 3.0, b = q * dt * dt / 2.0, c = q * dt;
+  for (int i = 0; i < 3; ++i) {
+    Q(i, i) = a;
+    Q(i, i + 3) = Q(i + 3, i) = b;
+    Q(i + 3, i + 3) = c;
+  }
+  return Q;
+}
+
+JointUkf::JointUkf(const UkfParams& params) : params_(params) {
+  lambda_ = params.alpha * params.alpha * (kN + params.kappa) - kN;
+  if (!(kN + lambda_ > 0.0)) throw std::invalid_argument("JointUkf: alpha^2 (n + kappa) must be > 0");
+  wm0_ = lambda_ / (kN + lambda_);
+  wc0_ = wm0_ + (1.0 - params.alpha * params.alpha + params.beta);
+  wi_ = 0.5 / (kN + lambda_);
+}
+
+void JointUkf::initialise(double stamp_s, const Eigen::Vector3d& p, const Eigen::Matrix3d& R, double vvar) {
+  x_.head<3>() = p;
+  x_.tail<3>().setZero();
+  P_.setZero();
+  P_.topLeftCorner<3, 3>() = R;
+  P_.bottomRightCorner<3, 3>().diagonal().setConstant(vvar);
+  stamp_s_ = stamp_s;
+  initialised_ = true;
+}
+
+void JointUkf::predicted(double stamp_s, double q, State& x, Covariance& P) const {
+  const double dt = std::max(0.0, stamp_s - stamp_s_);
+  if (dt == 0.0) {
+    x = x_;
+    P = P_;
+    return;
+  }
+  // Sigma points of the current state through the constant-velocity transition f(x) = (p + v dt, v).
+  const Eigen::Matrix<double, kN, kN> L = std::sqrt(kN + lambda_) * sqrt_cov(P_);
+  Sigma X;
+  X.col(0) = x_;
+  for (int i = 0; i < kN; ++i) {
+    X.col(1 + i) = x_ + L.col(i);
+    X.col(1 + kN + i) = x_ - L.col(i);
+  }
+  X.topRows<3>() += dt * X.bottomRows<3>();
+  x = wm0_ * X.col(0);
+  for (int i = 1; i <= 2 * kN; ++i) x += wi_ * X.col(i);
+  P = wc0_ * (X.col(0) - x) * (X.col(0) - x).transpose();
+  for (int i = 1; i <= 2 * kN; ++i) P += wi_ * (X.col(i) - x) * (X.col(i) - x).transpose();
+  P += cv_process_noise(dt, q);
+  symmetrise(P);
+}
+
+void JointUkf::predict(double stamp_s, double q) {
+  State x;
+  Covariance P;
+  predicted(stamp_s, q, x, P);
+  x_ = x;
+  P_ = P;
+  stamp_s_ = std::max(stamp_s_, stamp_s);
+}
+
+double JointUkf::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R) {
+  // Unscented measurement update with h(x) = p.
+  const Eigen::Matrix<double, kN, kN> L = std::sqrt(kN + lambda_) * sqrt_cov(P_);
+  Sigma X;
+  X.col(0) = x_;
+  for (int i = 0; i < kN; ++i) {
+    X.col(1 + i) = x_ + L.col(i);
+    X.col(1 + kN + i) = x_ - L.col(i);
+  }
+  const Eigen::Matrix<double, 3, 2 * kN + 1> Z = X.topRows<3>();
+  Eigen::Vector3d zm = wm0_ * Z.col(0);
+  for (int i = 1; i <= 2 * kN; ++i) zm += wi_ * Z.col(i);
+  Eigen::Matrix3d S = wc0_ * (Z.col(0) - zm) * (Z.col(0) - zm).transpose();
+  Eigen::Matrix<double, kN, 3> Pxz = wc0_ * (X.col(0) - x_) * (Z.col(0) - zm).transpose();
+  for (int i = 1; i <= 2 * kN; ++i) {
+    S += wi_ * (Z.col(i) - zm) * (Z.col(i) - zm).transpose();
+    Pxz += wi_ * (X.col(i) - x_) * (Z.col(i) - zm).transpose();
+  }
+  S += R;
+  const Eigen::LLT<Eigen::Matrix3d> S_llt(S);
+  if (S_llt.info() != Eigen::Success) throw std::runtime_error("JointUkf: innovation covariance is not positive definite");
+  const Eigen::Vector3d nu = z - zm;
+  // K = Pxz S^-1, computed as (S^-1 Pxz^T)^T with the Cholesky factor.
+  const Eigen::Matrix<double, kN, 3> K = S_llt.solve(Pxz.transpose()).transpose();
+  x_ += K * nu;
+  P_ -= K * S * K.transpose();
+  symmetrise(P_);
+  return nu.dot(S_llt.solve(nu));
+}
+
+}  // namespace mvskel
