@@ -42,6 +42,8 @@ bool before(const Detection& a, const Detection& b) {
 
 }  // namespace
 
+constexpr std::size_t kReservedSkeletons = 16;
+
 struct Fusion::Impl {
   CameraRig rig;
   FusionSettings s;
@@ -83,6 +85,17 @@ struct Fusion::Impl {
       }
     }
     alive.reserve(static_cast<std::size_t>(n));
+    // Scratch sized for kReservedSkeletons per detection up front, so memory stays flat from the
+    // start unless a detection carries more people than that.
+    world.resize(kReservedSkeletons);
+    for (auto* v : {&cost, &d2}) v->reserve(static_cast<std::size_t>(n) * kReservedSkeletons);
+    pred_x.reserve(static_cast<std::size_t>(n));
+    pred_P.reserve(static_cast<std::size_t>(n));
+    row_to_col.reserve(static_cast<std::size_t>(n));
+    skeleton_taken.reserve(kReservedSkeletons);
+    associations.reserve(kReservedSkeletons);
+    occupied_xy.reserve(static_cast<std::size_t>(n) + kReservedSkeletons);
+    hungarian.reserve(std::max(n, static_cast<int>(kReservedSkeletons)));
     for (auto* v : {&created, &removed}) v->reserve(static_cast<std::size_t>(n));
   }
 
@@ -103,7 +116,9 @@ struct Fusion::Impl {
     int slot;
     if (free_pool.empty()) {
       slot = static_cast<int>(pool.size());
-      pool.push_back(d);
+      pool.emplace_back();
+      pool.back().skeletons.reserve(kReservedSkeletons);
+      pool.back() = d;
     } else {
       slot = free_pool.back();
       free_pool.pop_back();
@@ -206,7 +221,7 @@ struct Fusion::Impl {
         const double m2 = nu.dot(llt.solve(nu));
         const std::size_t k = r * ns + j;
         d2[k] = m2;
-        if (!(m2 <= gate)) continue;
+        if (!(m2 <= gate) || nu.norm() > s.association.max_distance_m) continue;
         double c = m2;
         if (s.association.log_det_term) c += std::log(S.determinant());
         c += s.association.confidence_weight * (1.0 - static_cast<double>(w.confidence));

@@ -137,10 +137,11 @@ FusionSettings parse_fusion_settings(const YAML::Node& node, const std::string& 
 
   if (top.has("association")) {
     const Section a = top.child("association");
-    a.only({"gate_probability", "log_det_term", "confidence_weight", "centroid_sigma_m",
+    a.only({"gate_probability", "max_distance_m", "log_det_term", "confidence_weight", "centroid_sigma_m",
             "centroid_accel_psd_m2ps3", "centroid_velocity_variance_m2ps2"});
     auto& o = s.association;
     a.number("gate_probability", o.gate_probability, 0.5, 1.0 - 1e-12);
+    a.number("max_distance_m", o.max_distance_m, 0.0, 1000.0, true);
     a.boolean("log_det_term", o.log_det_term);
     a.number("confidence_weight", o.confidence_weight, 0.0, kBig);
     a.number("centroid_sigma_m", o.centroid_sigma_m, 0.0, 10.0, true);

@@ -99,6 +99,13 @@ double HungarianSolver::solve(std::span<const double> cost, int rows, int cols, 
   return total;
 }
 
+void HungarianSolver::reserve(int max_side) {
+  const std::size_t n = static_cast<std::size_t>(std::max(max_side, 0)) + 1;
+  for (auto* v : {&u_, &v_, &minv_}) v->reserve(n);
+  for (auto* v : {&p_, &way_}) v->reserve(n);
+  used_.reserve(n);
+}
+
 std::vector<int> HungarianSolver::solve(const std::vector<double>& cost, int rows, int cols) {
   std::vector<int> out(static_cast<std::size_t>(std::max(rows, 0)), -1);
   solve(std::span<const double>(cost), rows, cols, std::span<int>(out));

@@ -27,6 +27,9 @@ struct MeasurementNoise {
 
 struct AssociationSettings {
   double gate_probability = 0.999;     // the gate is chi_square_quantile(p, 2): 13.8155
+  // A second, Euclidean gate on the ground plane: a track unseen for a while has a wide covariance
+  // and would pass the chi-square gate for a detection anywhere in the room.
+  double max_distance_m = 1.5;
   bool log_det_term = true;            // cost = d^2 + ln det S (the negative log-likelihood)
   double confidence_weight = 0.0;      // + w (1 - skeleton confidence), the original's extra term
   double centroid_sigma_m = 0.10;      // spread of the centroid about the body axis (posture)

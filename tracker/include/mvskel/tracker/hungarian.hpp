@@ -20,6 +20,10 @@ class HungarianSolver {
   // std::invalid_argument (a cost that compares as nothing is a bug upstream).
   double solve(std::span<const double> cost, int rows, int cols, std::span<int> row_to_col);
 
+  // Sizes the workspace for matrices up to max_side x max_side, so even the first solve of such a
+  // size does not allocate.
+  void reserve(int max_side);
+
   // Convenience for tests and tools: allocates the result.
   std::vector<int> solve(const std::vector<double>& cost, int rows, int cols);
 
