@@ -168,10 +168,7 @@ FusionSettings parse_fusion_settings(const YAML::Node& node, const std::string& 
       u.only({"alpha", "beta", "kappa"});
       u.number("alpha", o.ukf.alpha, 0.0, 10.0, true);
       u.number("beta", o.ukf.beta, 0.0, 10.0);
-      u.number("kappa", o.ukf.kappa, -5.9, 100.0);
-      if (!(o.ukf.alpha * o.ukf.alpha * (6.0 + o.ukf.kappa) > 0.0))
-        throw InputError(mark_of(u.has("kappa") ? node["joint_filter"]["ukf"]["kappa"] : node["joint_filter"]["ukf"], file),
-                         "'tracker.joint_filter.ukf': alpha^2 (6 + kappa) must be > 0");
+      u.number("kappa", o.ukf.kappa, -5.9, 100.0);  // with alpha > 0: alpha^2 (6 + kappa) > 0
     }
   }
   if (top.has("life_cycle")) {
