@@ -313,13 +313,14 @@ void for_each_line(const std::filesystem::path& file, F&& f) {
 
 }  // namespace
 
-void for_each_detection(const std::filesystem::path& file, const std::function<void(Detection&&)>& sink) {
-  for_each_line(file, [&](const std::string& line, const SourceMark& where) { sink(parse_detection_line(line, where)); });
+void for_each_detection(const std::filesystem::path& file,
+                        const std::function<void(Detection&&, const SourceMark&)>& sink) {
+  for_each_line(file, [&](const std::string& line, const SourceMark& where) { sink(parse_detection_line(line, where), where); });
 }
 
 std::vector<Detection> read_detections(const std::filesystem::path& file) {
   std::vector<Detection> out;
-  for_each_detection(file, [&](Detection&& d) { out.push_back(std::move(d)); });
+  for_each_detection(file, [&](Detection&& d, const SourceMark&) { out.push_back(std::move(d)); });
   return out;
 }
 

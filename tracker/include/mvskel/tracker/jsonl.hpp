@@ -32,8 +32,10 @@ Detection parse_detection_line(const std::string& line, const SourceMark& where)
 std::string format_track_line(const TrackFrame& frame);
 TrackFrame parse_track_line(const std::string& line, const SourceMark& where);
 
-// Reads a detections file line by line, calling `sink` for each (blank lines are skipped).
-void for_each_detection(const std::filesystem::path& file, const std::function<void(Detection&&)>& sink);
+// Reads a detections file line by line, calling `sink` for each with its file:line (blank lines
+// are skipped), so a caller's own checks can name the line too.
+void for_each_detection(const std::filesystem::path& file,
+                        const std::function<void(Detection&&, const SourceMark&)>& sink);
 std::vector<Detection> read_detections(const std::filesystem::path& file);
 std::vector<TrackFrame> read_tracks(const std::filesystem::path& file);
 

@@ -1,0 +1,107 @@
+// `mvskel fuse`: the fusion node on a file of detections (docs/formats.md) -> a file of tracks.
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <optional>
+
+#include <yaml-cpp/yaml.h>
+
+#include "mvskel/core/error.hpp"
+#include "mvskel/tracker/fusion.hpp"
+#include "mvskel/tracker/jsonl.hpp"
+#include "mvskel/tracker/rig_io.hpp"
+#include "subcommand.hpp"
+
+namespace {
+
+struct Options {
+  std::string detections, rig, settings, output;
+  double rate_hz = 0.0;
+  bool validated_only = false;
+};
+
+mvskel::FusionSettings load_settings(const std::string& file) {
+  if (file.empty()) return {};
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::ParserException& e) {
+    throw mvskel::InputError({file, e.mark.line + 1, e.mark.column + 1}, e.msg);
+  } catch (const YAML::Exception& e) {
+    throw mvskel::InputError({file, 0, 0}, e.what());
+  }
+  if (!root.IsMap() || !root["tracker"])
+    throw mvskel::InputError({file, 0, 0}, "no 'tracker:' section (give a scene file or a file with one)");
+  return mvskel::parse_fusion_settings(root["tracker"], file);
+}
+
+int run(const Options& o) {
+  using namespace mvskel;
+  const CameraRig rig = read_rig_file(o.rig);
+  Fusion fusion(rig, load_settings(o.settings));
+  AtomicLineWriter out(o.output);
+  std::vector<TrackEstimate> tracks;
+  std::uint64_t lines = 0;
+  const auto write = [&](double t, int camera, std::uint64_t frame) {
+    fusion.tracks_at(t, tracks);
+    if (o.validated_only) std::erase_if(tracks, [](const TrackEstimate& e) { return !e.validated; });
+    out.write_line(format_track_line({t, camera, frame, tracks}));
+    ++lines;
+  };
+
+  // Grid output (--rate-hz): the tracks at t = k / rate, each written once every detection with a
+  // stamp up to t has been applied.
+  double next_grid = std::numeric_limits<double>::quiet_NaN(), last_applied = -std::numeric_limits<double>::infinity();
+  const auto emit_grid_before = [&](double stamp) {
+    if (std::isnan(next_grid)) next_grid = std::ceil(stamp * o.rate_hz) / o.rate_hz;
+    for (; next_grid < stamp; next_grid = (std::round(next_grid * o.rate_hz) + 1.0) / o.rate_hz) write(next_grid, -1, 0);
+  };
+  FusionHooks hooks;
+  if (o.rate_hz > 0.0) {
+    hooks.before_apply = emit_grid_before;
+    hooks.after_apply = [&](const FusionUpdate& u) { last_applied = u.detection->stamp_s; };
+  } else {
+    hooks.after_apply = [&](const FusionUpdate& u) {
+      write(u.detection->stamp_s, u.detection->camera_index, u.detection->frame_index);
+    };
+  }
+  fusion.set_hooks(hooks);
+
+  for_each_detection(o.detections, [&](Detection&& d, const SourceMark& where) {
+    if (d.camera_index >= static_cast<int>(rig.cameras.size()))
+      throw InputError(where, "camera_index " + std::to_string(d.camera_index) + " is not in the rig " + o.rig + " (" +
+                                  std::to_string(rig.cameras.size()) + " cameras)");
+    const std::string& expected = rig.cameras[static_cast<std::size_t>(d.camera_index)].name;
+    if (!d.camera_name.empty() && d.camera_name != expected)
+      throw InputError(where, "camera_name '" + d.camera_name + "' but the rig's camera " +
+                                  std::to_string(d.camera_index) + " is '" + expected + "'");
+    fusion.push(d);
+  });
+  fusion.flush();
+  if (o.rate_hz > 0.0 && std::isfinite(last_applied))
+    emit_grid_before(std::nextafter(last_applied, std::numeric_limits<double>::infinity()));
+  out.commit();
+
+  const FusionStats& s = fusion.stats();
+  std::cerr << "mvskel fuse: " << s.detections_applied << " detections applied, " << s.detections_dropped_late
+            << " dropped as late; " << s.tracks_created << " tracks created, " << s.tracks_removed << " removed, "
+            << s.tracks_refused_full << " refused (track set full); " << s.skeletons_associated << "/"
+            << s.skeletons_received << " skeletons associated; " << lines << " lines written to " << o.output << "\n";
+  return 0;
+}
+
+const mvskel::cli::Registration reg{{"fuse", "Fuse detections (JSON lines) from N cameras into tracks (JSON lines)",
+  [](CLI::App& app) -> std::function<int()> {
+    auto o = std::make_shared<Options>();
+    app.add_option("detections", o->detections, "Detections file (JSON lines, docs/formats.md)")->required()->check(CLI::ExistingFile);
+    app.add_option("--rig", o->rig, "Rig file: cameras with name and T_world_colour (OpenCV YAML, docs/formats.md)")
+        ->required()->check(CLI::ExistingFile);
+    app.add_option("--settings", o->settings, "YAML file with a 'tracker:' section (a scene file will do)")->check(CLI::ExistingFile);
+    app.add_option("-o,--output", o->output, "Tracks file to write (JSON lines)")->required();
+    app.add_option("--rate-hz", o->rate_hz, "Write tracks on a fixed time grid instead of after every detection")
+        ->check(CLI::NonNegativeNumber);
+    app.add_flag("--validated-only", o->validated_only, "Leave out tracks not yet validated");
+    return [o] { return run(*o); };
+  }}};
+
+}  // namespace
