@@ -4,6 +4,7 @@
 // Gaussian noise on every lifted joint. Generated here from the trajectories, so the tests know
 // the truth without the simulator.
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <vector>
 
@@ -68,6 +69,7 @@ inline CameraRig ring_rig(int cameras) {
 }
 
 struct Options {
+  double start_s = 0.0;  // frames in [start_s, duration_s]: long runs are generated in chunks
   double duration_s = 5.0;
   double rate_hz = 30.0;
   double noise_sigma_m = 0.02;
@@ -80,10 +82,12 @@ inline std::vector<Detection> generate(const CameraRig& rig, const std::vector<W
   std::vector<Detection> out;
   const int nc = static_cast<int>(rig.cameras.size());
   for (int c = 0; c < nc; ++c) {
-    Rng rng = Rng::stream(o.seed, 77, static_cast<std::uint64_t>(c));
+    const auto first = static_cast<std::uint64_t>(std::max(0.0, std::floor(o.start_s * o.rate_hz)));
+    Rng rng = Rng::stream(o.seed, 77, static_cast<std::uint64_t>(c), first);
     const Isometry3 T_camera_world = rig.cameras[c].T_world_colour.inverse();
-    for (std::uint64_t k = 0;; ++k) {
+    for (std::uint64_t k = first;; ++k) {
       const double t = (static_cast<double>(k) + static_cast<double>(c) / nc) / o.rate_hz;
+      if (t < o.start_s) continue;
       if (t > o.duration_s) break;
       Detection d;
       d.camera_index = c;

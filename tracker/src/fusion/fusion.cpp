@@ -43,6 +43,7 @@ bool before(const Detection& a, const Detection& b) {
 }  // namespace
 
 constexpr std::size_t kReservedSkeletons = 16;
+constexpr std::size_t kReservedPending = 64;  // buffered detections: window x rate x cameras
 
 struct Fusion::Impl {
   CameraRig rig;
@@ -85,6 +86,9 @@ struct Fusion::Impl {
       }
     }
     alive.reserve(static_cast<std::size_t>(n));
+    queue.reserve(kReservedPending);
+    free_pool.reserve(kReservedPending);
+    pool.reserve(kReservedPending);
     // Scratch sized for kReservedSkeletons per detection up front, so memory stays flat from the
     // start unless a detection carries more people than that.
     world.resize(kReservedSkeletons);

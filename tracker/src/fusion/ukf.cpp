@@ -40,9 +40,11 @@ Eigen::Matrix<double, 6, 6> cv_process_noise(double dt, double q) {
 JointUkf::JointUkf(const UkfParams& params) : params_(params) {
   lambda_ = params.alpha * params.alpha * (kN + params.kappa) - kN;
   if (!(kN + lambda_ > 0.0)) throw std::invalid_argument("JointUkf: alpha^2 (n + kappa) must be > 0");
-  wm0_ = lambda_ / (kN + lambda_);
-  wc0_ = wm0_ + (1.0 - params.alpha * params.alpha + params.beta);
-  wi_ = 0.5 / (kN + lambda_);
+  const double wi = 0.5 / (kN + lambda_);
+  wm_.setConstant(wi);
+  wc_.setConstant(wi);
+  wm_[0] = lambda_ / (kN + lambda_);
+  wc_[0] = wm_[0] + (1.0 - params.alpha * params.alpha + params.beta);
 }
 
 void JointUkf::initialise(double stamp_s, const Eigen::Vector3d& p, const Eigen::Matrix3d& R, double vvar) {
@@ -71,10 +73,10 @@ void JointUkf::predicted(double stamp_s, double q, State& x, Covariance& P) cons
     X.col(1 + kN + i) = x_ - L.col(i);
   }
   X.topRows<3>() += dt * X.bottomRows<3>();
-  x = wm0_ * X.col(0);
-  for (int i = 1; i <= 2 * kN; ++i) x += wi_ * X.col(i);
-  P = wc0_ * (X.col(0) - x) * (X.col(0) - x).transpose();
-  for (int i = 1; i <= 2 * kN; ++i) P += wi_ * (X.col(i) - x) * (X.col(i) - x).transpose();
+  x = X * wm_;
+  // Weighted deviations as one fixed-size product D W D^T (vectorised; no temporaries on the heap).
+  const Sigma D = X.colwise() - x;
+  P.noalias() = D * wc_.asDiagonal() * D.transpose();
   P += cv_process_noise(dt, q);
   symmetrise(P);
 }
@@ -98,14 +100,13 @@ double JointUkf::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R) {
     X.col(1 + kN + i) = x_ - L.col(i);
   }
   const Eigen::Matrix<double, 3, 2 * kN + 1> Z = X.topRows<3>();
-  Eigen::Vector3d zm = wm0_ * Z.col(0);
-  for (int i = 1; i <= 2 * kN; ++i) zm += wi_ * Z.col(i);
-  Eigen::Matrix3d S = wc0_ * (Z.col(0) - zm) * (Z.col(0) - zm).transpose();
-  Eigen::Matrix<double, kN, 3> Pxz = wc0_ * (X.col(0) - x_) * (Z.col(0) - zm).transpose();
-  for (int i = 1; i <= 2 * kN; ++i) {
-    S += wi_ * (Z.col(i) - zm) * (Z.col(i) - zm).transpose();
-    Pxz += wi_ * (X.col(i) - x_) * (Z.col(i) - zm).transpose();
-  }
+  const Eigen::Vector3d zm = Z * wm_;
+  const Eigen::Matrix<double, 3, 2 * kN + 1> DZ = (Z.colwise() - zm) * wc_.asDiagonal();
+  const Sigma DX = X.colwise() - x_;
+  Eigen::Matrix3d S;
+  S.noalias() = DZ * (Z.colwise() - zm).transpose();
+  Eigen::Matrix<double, kN, 3> Pxz;
+  Pxz.noalias() = DX * DZ.transpose();
   S += R;
   const Eigen::LLT<Eigen::Matrix3d> S_llt(S);
   if (S_llt.info() != Eigen::Success) throw std::runtime_error("JointUkf: innovation covariance is not positive definite");

@@ -54,7 +54,7 @@ class JointUkf {
  private:
   UkfParams params_;
   double lambda_ = 0.0;
-  double wm0_ = 0.0, wc0_ = 0.0, wi_ = 0.0;
+  Eigen::Matrix<double, 13, 1> wm_, wc_;  // sigma-point weights for the mean and the covariance
   State x_ = State::Zero();
   Covariance P_ = Covariance::Identity();
   double stamp_s_ = 0.0;
