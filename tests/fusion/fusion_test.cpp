@@ -127,6 +127,28 @@ TEST(Fusion, DetectionsOutOfOrderWithinTheWindowGiveExactlyTheInOrderResult) {
   EXPECT_EQ(f1.stats().tracks_created, f2.stats().tracks_created);
 }
 
+TEST(Fusion, QueriesAtAnyTimeDoNotChangeTheState) {
+  const CameraRig rig = synthetic::ring_rig(2);
+  Walker p;
+  p.velocity_mps = {0.5, 0.5};
+  synthetic::Options o;
+  o.duration_s = 2.0;
+  const auto detections = synthetic::generate(rig, {p}, o);
+  Fusion quiet(rig, FusionSettings{}), queried(rig, FusionSettings{});
+  const auto want = run_recording(quiet, detections);
+  std::vector<std::string> got;
+  Rng rng(4);
+  queried.set_hooks({[&](double next) { (void)queried.tracks_at(next + rng.uniform(-1.0, 3.0)); },
+                     [&](const FusionUpdate& u) {
+                       (void)queried.tracks_at(u.detection->stamp_s + rng.uniform(0.0, 2.0));
+                       got.push_back(format_track_line({u.detection->stamp_s, u.detection->camera_index,
+                                                        u.detection->frame_index, queried.tracks_at(u.detection->stamp_s)}));
+                     }});
+  for (const Detection& d : detections) queried.push(d);
+  queried.flush();
+  EXPECT_EQ(got, want);
+}
+
 TEST(Fusion, TooLateDetectionsAreDroppedAndCountedWithoutEffect) {
   const CameraRig rig = synthetic::ring_rig(2);
   Walker p;
