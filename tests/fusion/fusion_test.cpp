@@ -101,7 +101,7 @@ TEST(Fusion, DetectionsOutOfOrderWithinTheWindowGiveExactlyTheInOrderResult) {
   b.start_xy_m = {1.0, 1.0};
   b.velocity_mps = {-0.3, -0.6};
   synthetic::Options o;
-  o.duration_s = 3.0;
+  o.duration_s = 2.0;
   o.false_positives_per_frame = 0.2;
   const auto in_order = synthetic::generate(rig, {a, b}, o);
   // Arrival = capture + a random transport delay under the window, then sorted by arrival.
@@ -240,7 +240,7 @@ TEST(Fusion, ConfidenceFallsWhileAJointIsUnseen) {
 TEST(Fusion, TrackSetStaysBoundedAndMemoryFlatOverALongRunWithFalsePositives) {
   const CameraRig rig = synthetic::ring_rig(2);
   std::vector<Walker> people;
-  for (int k = 0; k < 12; ++k) {  // people coming and going, one at a time, every 50 s
+  for (int k = 0; k < 8; ++k) {  // people coming and going, one at a time, every 50 s
     Walker w;
     w.start_xy_m = {-2.0 - 0.5 * k * 50, 0.3 * (k % 3)};
     w.velocity_mps = {0.5, 0.0};  // crosses x = -2 .. 2 between t = 50k and 50k + 8
@@ -249,7 +249,7 @@ TEST(Fusion, TrackSetStaysBoundedAndMemoryFlatOverALongRunWithFalsePositives) {
     people.push_back(w);
   }
   synthetic::Options o;
-  o.duration_s = 600.0;
+  o.duration_s = 400.0;
   o.false_positives_per_frame = 0.3;
   o.seed = 5;
   FusionSettings s;

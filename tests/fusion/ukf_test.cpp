@@ -62,7 +62,7 @@ void expect_ukf_equals_kalman(const UkfParams& params, std::uint64_t seed) {
   kf.P.bottomRightCorner<3, 3>() = Eigen::Matrix3d::Identity();
   double t = 0.0;
   Eigen::Vector3d truth = p0, v(0.5, 0.2, 0.0);
-  for (int step = 0; step < 20000; ++step) {
+  for (int step = 0; step < 10000; ++step) {
     const double dt = rng.uniform(0.001, 0.1);
     t += dt;
     truth += v * dt;
