@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "../fusion/synthetic.hpp"
 #include "mvskel/tracker/fusion.hpp"
@@ -13,14 +14,15 @@ namespace {
 
 using namespace mvskel;
 
-// n people in a grid 1.2 m apart walking together (their separation never changes), seen by two
-// cameras at 30 Hz each; every detection message holds all n skeletons.
+// n people in a grid 1.2 m apart drifting slowly together (their separation never changes, and
+// they stay in front of both cameras), seen by two cameras at 30 Hz each; every detection message
+// holds all n skeletons and every skeleton is associated.
 std::vector<synthetic::Walker> crowd(int n) {
   std::vector<synthetic::Walker> people;
   for (int i = 0; i < n; ++i) {
     synthetic::Walker w;
-    w.start_xy_m = {-2.4 + 1.2 * (i % 5), -2.4 + 1.2 * (i / 5)};
-    w.velocity_mps = {0.3, 0.1};
+    w.start_xy_m = {-2.4 + 1.2 * (i % 5), -1.8 + 1.2 * (i / 5)};
+    w.velocity_mps = {0.02, 0.01};
     people.push_back(w);
   }
   return people;
@@ -42,6 +44,11 @@ void BM_FusionPerDetectionMessage(benchmark::State& state) {
   Fusion fusion(rig, s);
   const std::size_t warm = 60;  // 1 s: tracks exist and are validated
   for (std::size_t i = 0; i < warm; ++i) fusion.push(detections[i]);
+  std::uint64_t skeletons = 0, associated = 0;
+  fusion.set_hooks({nullptr, [&](const FusionUpdate& u) {
+                      skeletons += u.detection->skeletons.size();
+                      associated += u.associations.size();
+                    }});
   std::vector<double> us;
   us.reserve(detections.size());
   std::size_t i = warm;
@@ -51,11 +58,15 @@ void BM_FusionPerDetectionMessage(benchmark::State& state) {
     const auto t1 = std::chrono::steady_clock::now();
     us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
   }
+  double sum = 0.0;
+  for (double v : us) sum += v;
+  state.counters["mean_us"] = sum / static_cast<double>(us.size());
   state.counters["p50_us"] = percentile(us, 0.5);
   state.counters["p90_us"] = percentile(us, 0.9);
   state.counters["p99_us"] = percentile(us, 0.99);
   state.counters["p50_us_per_person"] = percentile(us, 0.5) / people;
   state.counters["tracks"] = static_cast<double>(fusion.tracks_alive());
+  state.counters["associated_fraction"] = skeletons ? static_cast<double>(associated) / static_cast<double>(skeletons) : 0.0;
   if (fusion.tracks_alive() != static_cast<std::size_t>(people)) state.SkipWithError("track count differs from people");
 }
 BENCHMARK(BM_FusionPerDetectionMessage)->Arg(1)->Arg(5)->Arg(20)->Iterations(2000)->Unit(benchmark::kMicrosecond);

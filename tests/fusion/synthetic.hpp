@@ -101,9 +101,9 @@ inline std::vector<Detection> generate(const CameraRig& rig, const std::vector<W
         for (int i = 0; i < kNumJoints; ++i) {
           const Joint j = static_cast<Joint>(i);
           DetectedJoint& dj = s.joints[i];
-          dj.valid = valid(j);
           Eigen::Vector3d p = T_camera_world * world(j);
           p += Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()) * o.noise_sigma_m;
+          dj.valid = valid(j) && p.z() > 0.3;  // nothing behind (or at) the camera
           if (!dj.valid) continue;
           dj.p_camera_m = p;
           dj.uv_px = project(rig.cameras[c].calib.colour, p);

@@ -1,8 +1,10 @@
 #include "mvskel/tracker/ukf.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 namespace mvskel {
 namespace {
@@ -74,9 +76,11 @@ void JointUkf::predicted(double stamp_s, double q, State& x, Covariance& P) cons
   }
   X.topRows<3>() += dt * X.bottomRows<3>();
   x = X * wm_;
-  // Weighted deviations as one fixed-size product D W D^T (vectorised; no temporaries on the heap).
+  // Weighted deviations as one fixed-size product D W D^T. lazyProduct: coefficient-based, which
+  // for 6x13 operands is several times faster than Eigen's blocked GEMM path.
   const Sigma D = X.colwise() - x;
-  P.noalias() = D * wc_.asDiagonal() * D.transpose();
+  const Sigma DW = D * wc_.asDiagonal();
+  P = DW.lazyProduct(D.transpose());
   P += cv_process_noise(dt, q);
   symmetrise(P);
 }
@@ -101,22 +105,22 @@ double JointUkf::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R) {
   }
   const Eigen::Matrix<double, 3, 2 * kN + 1> Z = X.topRows<3>();
   const Eigen::Vector3d zm = Z * wm_;
-  const Eigen::Matrix<double, 3, 2 * kN + 1> DZ = (Z.colwise() - zm) * wc_.asDiagonal();
+  const Eigen::Matrix<double, 3, 2 * kN + 1> DZ = Z.colwise() - zm;
+  const Eigen::Matrix<double, 3, 2 * kN + 1> DZW = DZ * wc_.asDiagonal();
   const Sigma DX = X.colwise() - x_;
-  Eigen::Matrix3d S;
-  S.noalias() = DZ * (Z.colwise() - zm).transpose();
-  Eigen::Matrix<double, kN, 3> Pxz;
-  Pxz.noalias() = DX * DZ.transpose();
-  S += R;
+  const Eigen::Matrix3d S = DZW.lazyProduct(DZ.transpose()) + R;
+  const Eigen::Matrix<double, kN, 3> Pxz = DX.lazyProduct(DZW.transpose());
   const Eigen::LLT<Eigen::Matrix3d> S_llt(S);
   if (S_llt.info() != Eigen::Success) throw std::runtime_error("JointUkf: innovation covariance is not positive definite");
+  // S is 3x3 and positive definite (checked above): its closed-form inverse is exact enough and
+  // cheaper than triangular solves. K = Pxz S^-1; K S K^T = K Pxz^T.
+  const Eigen::Matrix3d S_inv = S.inverse();
   const Eigen::Vector3d nu = z - zm;
-  // K = Pxz S^-1, computed as (S^-1 Pxz^T)^T with the Cholesky factor.
-  const Eigen::Matrix<double, kN, 3> K = S_llt.solve(Pxz.transpose()).transpose();
+  const Eigen::Matrix<double, kN, 3> K = Pxz.lazyProduct(S_inv);
   x_ += K * nu;
-  P_ -= K * S * K.transpose();
+  P_ -= K.lazyProduct(Pxz.transpose());
   symmetrise(P_);
-  return nu.dot(S_llt.solve(nu));
+  return nu.dot(S_inv * nu);
 }
 
 }  // namespace mvskel
