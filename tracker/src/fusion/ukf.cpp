@@ -1,0 +1,126 @@
+#include "mvskel/tracker/ukf.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+namespace mvskel {
+namespace {
+
+constexpr int kN = 6;
+using Sigma = Eigen::Matrix<double, kN, 2 * kN + 1>;
+
+// Lower Cholesky factor of a covariance; a covariance that rounding has pushed to semi-definite
+// gets a tiny diagonal load (relative 1e-12 of its trace) instead of failing.
+Eigen::Matrix<double, kN, kN> sqrt_cov(const Eigen::Matrix<double, kN, kN>& P) {
+  Eigen::LLT<Eigen::Matrix<double, kN, kN>> llt(P);
+  if (llt.info() == Eigen::Success) return llt.matrixL();
+  Eigen::Matrix<double, kN, kN> loaded = P;
+  loaded.diagonal().array() += 1e-12 * std::max(P.trace(), 1e-12);
+  llt.compute(loaded);
+  if (llt.info() != Eigen::Success) throw std::runtime_error("JointUkf: covariance is not positive definite");
+  return llt.matrixL();
+}
+
+void symmetrise(Eigen::Matrix<double, kN, kN>& P) { P = 0.5 * (P + P.transpose()).eval(); }
+
+}  // namespace
+
+Eigen::Matrix<double, 6, 6> cv_process_noise(double dt, double q) {
+  Eigen::Matrix<double, 6, 6> Q = Eigen::Matrix<double, 6, 6>::Zero();
+  const double a = q * dt * dt * dt / 3.0, b = q * dt * dt / 2.0, c = q * dt;
+  for (int i = 0; i < 3; ++i) {
+    Q(i, i) = a;
+    Q(i, i + 3) = Q(i + 3, i) = b;
+    Q(i + 3, i + 3) = c;
+  }
+  return Q;
+}
+
+JointUkf::JointUkf(const UkfParams& params) : params_(params) {
+  lambda_ = params.alpha * params.alpha * (kN + params.kappa) - kN;
+  if (!(kN + lambda_ > 0.0)) throw std::invalid_argument("JointUkf: alpha^2 (n + kappa) must be > 0");
+  const double wi = 0.5 / (kN + lambda_);
+  wm_.setConstant(wi);
+  wc_.setConstant(wi);
+  wm_[0] = lambda_ / (kN + lambda_);
+  wc_[0] = wm_[0] + (1.0 - params.alpha * params.alpha + params.beta);
+}
+
+void JointUkf::initialise(double stamp_s, const Eigen::Vector3d& p, const Eigen::Matrix3d& R, double vvar) {
+  x_.head<3>() = p;
+  x_.tail<3>().setZero();
+  P_.setZero();
+  P_.topLeftCorner<3, 3>() = R;
+  P_.bottomRightCorner<3, 3>().diagonal().setConstant(vvar);
+  stamp_s_ = stamp_s;
+  initialised_ = true;
+}
+
+void JointUkf::predicted(double stamp_s, double q, State& x, Covariance& P) const {
+  const double dt = std::max(0.0, stamp_s - stamp_s_);
+  if (dt == 0.0) {
+    x = x_;
+    P = P_;
+    return;
+  }
+  // Sigma points of the current state through the constant-velocity transition f(x) = (p + v dt, v).
+  const Eigen::Matrix<double, kN, kN> L = std::sqrt(kN + lambda_) * sqrt_cov(P_);
+  Sigma X;
+  X.col(0) = x_;
+  for (int i = 0; i < kN; ++i) {
+    X.col(1 + i) = x_ + L.col(i);
+    X.col(1 + kN + i) = x_ - L.col(i);
+  }
+  X.topRows<3>() += dt * X.bottomRows<3>();
+  x = X * wm_;
+  // Weighted deviations as one fixed-size product D W D^T. lazyProduct: coefficient-based, which
+  // for 6x13 operands is several times faster than Eigen's blocked GEMM path.
+  const Sigma D = X.colwise() - x;
+  const Sigma DW = D * wc_.asDiagonal();
+  P = DW.lazyProduct(D.transpose());
+  P += cv_process_noise(dt, q);
+  symmetrise(P);
+}
+
+void JointUkf::predict(double stamp_s, double q) {
+  State x;
+  Covariance P;
+  predicted(stamp_s, q, x, P);
+  x_ = x;
+  P_ = P;
+  stamp_s_ = std::max(stamp_s_, stamp_s);
+}
+
+double JointUkf::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R) {
+  // Unscented measurement update with h(x) = p.
+  const Eigen::Matrix<double, kN, kN> L = std::sqrt(kN + lambda_) * sqrt_cov(P_);
+  Sigma X;
+  X.col(0) = x_;
+  for (int i = 0; i < kN; ++i) {
+    X.col(1 + i) = x_ + L.col(i);
+    X.col(1 + kN + i) = x_ - L.col(i);
+  }
+  const Eigen::Matrix<double, 3, 2 * kN + 1> Z = X.topRows<3>();
+  const Eigen::Vector3d zm = Z * wm_;
+  const Eigen::Matrix<double, 3, 2 * kN + 1> DZ = Z.colwise() - zm;
+  const Eigen::Matrix<double, 3, 2 * kN + 1> DZW = DZ * wc_.asDiagonal();
+  const Sigma DX = X.colwise() - x_;
+  const Eigen::Matrix3d S = DZW.lazyProduct(DZ.transpose()) + R;
+  const Eigen::Matrix<double, kN, 3> Pxz = DX.lazyProduct(DZW.transpose());
+  const Eigen::LLT<Eigen::Matrix3d> S_llt(S);
+  if (S_llt.info() != Eigen::Success) throw std::runtime_error("JointUkf: innovation covariance is not positive definite");
+  // S is 3x3 and positive definite (checked above): its closed-form inverse is exact enough and
+  // cheaper than triangular solves. K = Pxz S^-1; K S K^T = K Pxz^T.
+  const Eigen::Matrix3d S_inv = S.inverse();
+  const Eigen::Vector3d nu = z - zm;
+  const Eigen::Matrix<double, kN, 3> K = Pxz.lazyProduct(S_inv);
+  x_ += K * nu;
+  P_ -= K.lazyProduct(Pxz.transpose());
+  symmetrise(P_);
+  return nu.dot(S_inv * nu);
+}
+
+}  // namespace mvskel
