@@ -15,7 +15,7 @@ foreach(area_dir ${MVSKEL_TEST_AREAS})
     continue()
   endif()
   add_executable(test_${area} ${area_sources})
-  target_link_libraries(test_${area} PRIVATE mvskel_sim mvskel_tracker mvskel_warnings
+  target_link_libraries(test_${area} PRIVATE mvskel_pipeline mvskel_sim mvskel_tracker mvskel_warnings
                         GTest::gtest GTest::gtest_main GTest::gmock opencv_imgcodecs opencv_imgproc)
   target_include_directories(test_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/sim/src
                              ${CMAKE_SOURCE_DIR}/tracker/src)
@@ -31,7 +31,7 @@ if(MVSKEL_BUILD_BENCHMARKS)
   foreach(src ${bench_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(bench_${name} ${src})
-    target_link_libraries(bench_${name} PRIVATE mvskel_sim mvskel_tracker benchmark::benchmark
+    target_link_libraries(bench_${name} PRIVATE mvskel_pipeline mvskel_sim mvskel_tracker benchmark::benchmark
                           opencv_imgproc)
     target_include_directories(bench_${name} PRIVATE ${CMAKE_SOURCE_DIR}/sim/src ${CMAKE_SOURCE_DIR}/tracker/src)
     set_target_properties(bench_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -98,3 +98,16 @@ class PoseNetBackend final : public PoseBackend2D {
 std::unique_ptr<PoseBackend2D> make_cnn_backend(const CnnSettings& settings);
 
 }  // namespace mvskel
+
+namespace YAML {
+class Node;
+}
+
+namespace mvskel {
+
+// The `detector.cnn:` section of a scene file, strictly: keys are CnnSettings' field names
+// (model: movenet | posenet; tiling: full_frame | tiles_2x1 | person_crops), an unknown key,
+// wrong type or value out of range is an InputError at `file`:line:col. A null node gives defaults.
+CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file);
+
+}  // namespace mvskel
