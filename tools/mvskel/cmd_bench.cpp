@@ -1,0 +1,59 @@
+// `mvskel bench scene.yaml [-o DIR]`: the main job. Simulator -> detector per camera -> fusion
+// (UKF, with MAF_30 / MAF_40 and the raw single-view skeletons on the same detections), scored
+// against exact ground truth; a terminal summary, and in DIR a JSON with every figure, CSV tables
+// and a Markdown report with PNG plots.
+#include <iostream>
+#include <sstream>
+
+#include "mvskel/pipeline/bench.hpp"
+#include "mvskel/sim/scene_loader.hpp"
+#include "progress.hpp"
+#include "subcommand.hpp"
+
+namespace {
+
+struct BenchArgs {
+  std::string scene;
+  std::string out_dir;
+  double duration_s = 0;
+  std::string backend;
+  std::string cameras;
+};
+
+int run(const BenchArgs& a) {
+  using namespace mvskel;
+  const sim::Scene scene = sim::load_scene(a.scene);
+  pipeline::BenchOptions opts;
+  if (a.duration_s > 0) opts.duration_s = a.duration_s;
+  opts.backend = a.backend;
+  std::stringstream ss(a.cameras);
+  for (std::string name; std::getline(ss, name, ',');)
+    if (!name.empty()) opts.cameras.push_back(name);
+
+  std::unique_ptr<cli::ProgressBar> progress;
+  const pipeline::BenchResult r = pipeline::run_bench(scene, opts, [&](std::size_t done, std::size_t total) {
+    if (!progress) progress = std::make_unique<cli::ProgressBar>("bench", total);
+    progress->update(done);
+  });
+  if (progress) progress->finish();
+  std::cout << pipeline::bench_summary(r);
+  if (!a.out_dir.empty()) {
+    const auto report = pipeline::write_bench_report(a.out_dir, r);
+    std::cout << "report: " << report.string() << "\n";
+  }
+  return 0;
+}
+
+const mvskel::cli::Registration reg{{"bench", "Simulate, detect, fuse and score a scene end to end (the main job)",
+  [](CLI::App& app) -> std::function<int()> {
+    auto args = std::make_shared<BenchArgs>();
+    app.add_option("scene", args->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
+    app.add_option("-o,--out", args->out_dir, "Write the report (JSON, CSV, Markdown, PNG) into this folder");
+    app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(CLI::PositiveNumber);
+    app.add_option("--backend", args->backend, "Override the detector backend: simulated or cnn")
+        ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet"}));
+    app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names");
+    return [args] { return run(*args); };
+  }}};
+
+}  // namespace
