@@ -1,13 +1,10 @@
 // Atomic file output (HELPERS.md: write to a temp file in the same folder, then rename).
-#include <unistd.h>
-
-#include <atomic>
 #include <fstream>
-#include <system_error>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "mvskel/core/atomic_file.hpp"
 #include "mvskel/core/error.hpp"
 #include "mvskel/tracker/report.hpp"
 
@@ -15,35 +12,18 @@ namespace mvskel::eval {
 
 namespace fs = std::filesystem;
 
-namespace {
-std::atomic<unsigned> g_temp_counter{0};
-
-fs::path temp_path_for(const fs::path& path) {
-  // Same folder as the target, so the rename stays on one file system and is atomic (POSIX rename).
-  const std::string name = "." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                           std::to_string(g_temp_counter.fetch_add(1));
-  return path.parent_path() / name;
-}
-}  // namespace
-
 void write_file_atomically(const fs::path& path, const std::function<void(std::ostream&)>& writer) {
-  const fs::path tmp = temp_path_for(path);
-  try {
-    {
-      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-      if (!out) throw InputError(SourceMark{path.string(), 0, 0}, "cannot create " + tmp.string());
-      writer(out);
-      out.flush();
-      if (!out) throw InputError(SourceMark{path.string(), 0, 0}, "write failed");
-    }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) throw InputError(SourceMark{path.string(), 0, 0}, "cannot rename temp file: " + ec.message());
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw;
-  }
+  // Reports go into a folder the caller made: a missing one is the caller's mistake, not ours to
+  // create (core's write_via_temp would create it).
+  if (path.has_parent_path() && !fs::is_directory(path.parent_path()))
+    throw InputError(SourceMark{path.string(), 0, 0}, "folder does not exist: " + path.parent_path().string());
+  write_via_temp(path, [&](const fs::path& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(SourceMark{path.string(), 0, 0}, "cannot create " + tmp.string());
+    writer(out);
+    out.flush();
+    if (!out) throw InputError(SourceMark{path.string(), 0, 0}, "write failed");
+  });
 }
 
 void write_file_atomically(const fs::path& path, std::string_view contents) {
