@@ -14,8 +14,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+# -O2 rather than CMake's -O3 for Release: as fast here (Eigen fixed-size code, OpenCV does the
+# heavy image work) and it compiles noticeably quicker on CI's two cores.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags")
 
 option(MVSKEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MVSKEL_BUILD_TESTS "Build the unit and integration tests" ON)
@@ -40,10 +43,24 @@ find_path(MESHOPTIMIZER_INCLUDE_DIR meshoptimizer.h REQUIRED)
 # Warnings: clean under -Wall -Wextra -Wpedantic for our own code.
 add_library(mvskel_warnings INTERFACE)
 target_compile_options(mvskel_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 at -O2 reports impossible memcpy bounds inside std::string's operator+ (GCC bug 105329,
+# a false positive in libstdc++'s own code, not ours): silence that one diagnostic there.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(mvskel_warnings INTERFACE -Wno-stringop-overflow)
+endif()
 if(MVSKEL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# Precompiled headers: Eigen, OpenCV, yaml-cpp and nlohmann-json are in almost every file, and
+# parsing them dominates the build on two cores. Every target of ours takes this set.
+set(MVSKEL_PCH_HEADERS <vector> <string> <memory> <functional> <map> <optional> <Eigen/Core>
+    <Eigen/Geometry> <opencv2/core.hpp> <nlohmann/json.hpp> <yaml-cpp/yaml.h>)
+function(mvskel_use_pch target)
+  target_precompile_headers(${target} PRIVATE ${MVSKEL_PCH_HEADERS} ${ARGN})
+endfunction()
 
 # Where shipped data lives, so programs and tests find scenes and rig files from any directory.
 set(MVSKEL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -3,7 +3,7 @@
 #   make test   install packages, build, run the whole test suite with ctest
 BUILD ?= build
 JOBS ?= $(shell nproc)
-CMAKE_FLAGS ?= -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+CMAKE_FLAGS ?= -G Ninja -DCMAKE_BUILD_TYPE=Release
 
 .PHONY: deps build test demo models bench asan clean
 

@@ -10,3 +10,4 @@ target_link_libraries(mvskel_sim
   PUBLIC mvskel_core
   PRIVATE mvskel_warnings assimp::assimp PkgConfig::OSMESA ${MESHOPTIMIZER_LIBRARY}
           opencv_imgproc opencv_imgcodecs OpenEXR::OpenEXR Threads::Threads)
+mvskel_use_pch(mvskel_sim)

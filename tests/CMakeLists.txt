@@ -21,6 +21,7 @@ foreach(area_dir ${MVSKEL_TEST_AREAS})
                              ${CMAKE_SOURCE_DIR}/tracker/src)
   target_compile_definitions(test_${area} PRIVATE MVSKEL_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
                              MVSKEL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  mvskel_use_pch(test_${area} <gtest/gtest.h>)
   gtest_discover_tests(test_${area} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS ${area})
 endforeach()

@@ -9,3 +9,4 @@ target_include_directories(mvskel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mvskel)
 target_link_libraries(mvskel PRIVATE mvskel_pipeline mvskel_sim mvskel_tracker mvskel_warnings CLI11::CLI11
                                      spdlog::spdlog fmt::fmt opencv_imgcodecs opencv_imgproc Threads::Threads)
 set_target_properties(mvskel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+mvskel_use_pch(mvskel <CLI/CLI.hpp>)

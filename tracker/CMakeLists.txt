@@ -9,3 +9,4 @@ target_include_directories(mvskel_tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(mvskel_tracker
   PUBLIC mvskel_core
   PRIVATE mvskel_warnings opencv_imgproc opencv_imgcodecs opencv_dnn opencv_calib3d Threads::Threads)
+mvskel_use_pch(mvskel_tracker)

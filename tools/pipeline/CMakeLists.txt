@@ -4,3 +4,4 @@ file(GLOB MVSKEL_PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(mvskel_pipeline STATIC ${MVSKEL_PIPELINE_SOURCES})
 target_include_directories(mvskel_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mvskel_pipeline PUBLIC mvskel_sim mvskel_tracker PRIVATE mvskel_warnings)
+mvskel_use_pch(mvskel_pipeline)

@@ -10,3 +10,4 @@ target_link_libraries(mvskel_core
   PRIVATE mvskel_warnings opencv_imgproc opencv_calib3d)
 target_compile_definitions(mvskel_core PUBLIC MVSKEL_SOURCE_DIR="${MVSKEL_SOURCE_DIR}"
                                               MVSKEL_ASSIMP_MODELS_DIR="${MVSKEL_ASSIMP_MODELS_DIR}")
+mvskel_use_pch(mvskel_core)

@@ -15,9 +15,15 @@ std::filesystem::path temp_name_for(const std::filesystem::path& path) {
   // Unique per process and call, in the target's folder so rename() stays on one file system.
   // The extension is kept so writers that pick a format by extension (cv::imwrite) still work.
   static std::atomic<unsigned> counter{0};
+  std::string name = ".";
+  name += path.stem().string();
+  name += ".tmp";
+  name += std::to_string(::getpid());
+  name += '_';
+  name += std::to_string(counter++);
+  name += path.extension().string();
   std::filesystem::path tmp = path;
-  tmp.replace_filename("." + path.stem().string() + ".tmp" + std::to_string(::getpid()) + "_" +
-                       std::to_string(counter++) + path.extension().string());
+  tmp.replace_filename(name);
   return tmp;
 }
 

@@ -5,8 +5,12 @@ namespace mvskel {
 std::string to_string(const SourceMark& mark) {
   std::string s = mark.file.empty() ? std::string("<input>") : mark.file;
   if (mark.line > 0) {
-    s += ":" + std::to_string(mark.line);
-    if (mark.column > 0) s += ":" + std::to_string(mark.column);
+    s += ':';
+    s += std::to_string(mark.line);
+    if (mark.column > 0) {
+      s += ':';
+      s += std::to_string(mark.column);
+    }
   }
   return s;
 }
