@@ -1,6 +1,7 @@
 // `mvskel render scene.yaml -o DIR [--frames N] [--cameras a,b]`: renders a scene into a folder of
 // colour, depth (EXR metres and 16-bit PNG millimetres), registered depth, label images,
 // per-camera calibration (iai_kinect2 layout) and ground truth (JSON lines), with a manifest.
+#include <csignal>
 #include <iostream>
 #include <sstream>
 
@@ -12,6 +13,13 @@
 #include "subcommand.hpp"
 
 namespace {
+
+// SIGINT / SIGTERM (Ctrl-C, `timeout`, a batch scheduler) end the run between captures, not in
+// the middle of one: the capture being written is finished, so no temp file is left behind and
+// frames.jsonl lists only complete frames; the manifest is not written, so the folder reads as
+// incomplete.
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void request_stop(int sig) { g_stop_signal = sig; }
 
 std::vector<std::string> split_names(const std::string& list) {
   std::vector<std::string> out;
@@ -33,6 +41,8 @@ struct RenderArgs {
 
 int run_render(const RenderArgs& a) {
   using namespace mvskel;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   const sim::Scene scene = sim::load_scene(a.scene);
   sim::SimulatorOptions opts;
   opts.cameras = split_names(a.cameras);
@@ -63,9 +73,14 @@ int run_render(const RenderArgs& a) {
   sim::Recorder recorder(a.out_dir, names, info, ropts);
   cli::ProgressBar bar("render", simulator.capture_count());
   sim::SimulatedCapture capture;
-  while (simulator.next(capture)) {
+  while (g_stop_signal == 0 && simulator.next(capture)) {
     recorder.write(capture);
     bar.update(simulator.delivered());
+  }
+  if (g_stop_signal != 0) {
+    std::cerr << "\ninterrupted after " << recorder.written() << " of " << simulator.capture_count()
+              << " captures; " << a.out_dir << " holds only complete frames and no manifest\n";
+    return 128 + g_stop_signal;
   }
   bar.finish();
   recorder.finish();
