@@ -1,0 +1,139 @@
+// Ground truth agrees with what was rendered and measured: visible joints lie on their person's
+// mask, measured depth at a visible joint is the body surface just in front of it, and the
+// colour/depth stamps are the ones the clock gave.
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "sim_test_util.hpp"
+
+namespace mvskel::sim {
+namespace {
+
+cv::Point floor_px(const Eigen::Vector2d& uv) {
+  return {static_cast<int>(std::floor(uv.x())), static_cast<int>(std::floor(uv.y()))};
+}
+bool inside(const cv::Mat& m, cv::Point p) { return p.x >= 0 && p.y >= 0 && p.x < m.cols && p.y < m.rows; }
+
+TEST(SimulatorTruth, VisibleJointsLieOnTheirPersonsInstanceMask) {
+  SimulatorOptions o;
+  o.max_frames_per_camera = 4;
+  Simulator simulator(test::TinyScene{}.parse(), o);
+  int visible = 0, in_view = 0;
+  SimulatedCapture c;
+  while (simulator.next(c)) {
+    const RigCamera& cam = simulator.true_rig().cameras[static_cast<std::size_t>(c.frame.camera_index)];
+    const cv::Mat& instance = c.truth.instance_colour;
+    ASSERT_EQ(instance.type(), CV_16UC1);
+    ASSERT_EQ(instance.cols, cam.calib.colour.width_px);
+    ASSERT_EQ(instance.rows, cam.calib.colour.height_px);
+    ASSERT_EQ(c.truth.people.size(), 1u);
+    for (const PersonView& pv : c.truth.people) {
+      const auto id = static_cast<std::uint16_t>(pv.person_id + 1);
+      EXPECT_EQ(pv.mask_area_px, cv::countNonZero(instance == id));
+      for (int j = 0; j < kNumJoints; ++j) {
+        const bool projects_inside = pv.p_colour_m[j].z() > 0 && cam.calib.colour.contains(pv.uv_colour_px[j]);
+        EXPECT_EQ(pv.visibility[j] == Visibility::OutOfView, !projects_inside) << joint_name(static_cast<Joint>(j));
+        if (projects_inside) ++in_view;
+        if (pv.visibility[j] != Visibility::Visible) continue;
+        ++visible;
+        const cv::Point px = floor_px(pv.uv_colour_px[j]);
+        ASSERT_TRUE(inside(instance, px));
+        EXPECT_EQ(instance.at<std::uint16_t>(px), id)
+            << joint_name(static_cast<Joint>(j)) << " of person " << pv.person_id << " marked visible off its mask in "
+            << c.frame.camera_name << " frame " << c.frame.frame_index;
+      }
+    }
+  }
+  // Non-trivial: the person stands in both cameras' views, most joints facing one of them.
+  EXPECT_GE(in_view, 4 * kNumJoints);
+  EXPECT_GT(visible, 4 * kNumJoints / 2) << "too few visible joints for the check to mean anything";
+}
+
+// With the ideal sensor, depth measured at a visible joint's pixel is the body surface in front of
+// it: nearer than the joint, but within a body's half-thickness (0.3 m is generous).
+TEST(SimulatorTruth, IdealDepthAtVisibleJointsIsTheBodySurfaceInFrontOfThem) {
+  test::TinyScene s;
+  s.defaults = "  sensor: ideal\n";
+  SimulatorOptions o;
+  o.max_frames_per_camera = 4;
+  Simulator simulator(s.parse(), o);
+  int depth_checked = 0, depth_visible = 0, registered_checked = 0, registered_visible = 0;
+  SimulatedCapture c;
+  while (simulator.next(c)) {
+    const RigCamera& cam = simulator.true_rig().cameras[static_cast<std::size_t>(c.frame.camera_index)];
+    const Isometry3 T_depth_world = cam.T_world_depth().inverse();
+    for (const PersonView& pv : c.truth.people) {
+      const auto id = static_cast<std::uint16_t>(pv.person_id + 1);
+      for (int j = 0; j < kNumJoints; ++j) {
+        if (pv.visibility[j] != Visibility::Visible) continue;
+        const std::string name(joint_name(static_cast<Joint>(j)));
+
+        // Depth image: visibility is the colour view's, and the depth camera sits 5 cm aside at a
+        // lower resolution, so a joint at the silhouette may miss the person there; only pixels
+        // that show this person in the depth labels are compared.
+        ++depth_visible;
+        const cv::Point pd = floor_px(pv.uv_depth_px[j]);
+        if (inside(c.depth_instance, pd) && c.depth_instance.at<std::uint16_t>(pd) == id) {
+          ++depth_checked;
+          const double z_joint = (T_depth_world * pv.p_world_m[j]).z();
+          const double z_measured = c.frame.depth_m.at<float>(pd);
+          EXPECT_LT(z_measured, z_joint) << name;
+          EXPECT_GT(z_measured, z_joint - 0.3) << name;
+        }
+
+        // Registered depth at the colour projection, against the colour-camera z.
+        ++registered_visible;
+        const cv::Point pc = floor_px(pv.uv_colour_px[j]);
+        const double z_registered = c.frame.registered_depth_m.at<float>(pc);
+        if (z_registered > 0) {
+          ++registered_checked;
+          EXPECT_LT(z_registered, pv.p_colour_m[j].z()) << name;
+          EXPECT_GT(z_registered, pv.p_colour_m[j].z() - 0.3) << name;
+        }
+      }
+    }
+  }
+  ASSERT_GT(depth_visible, 0);
+  EXPECT_GE(depth_checked, depth_visible * 8 / 10) << "visible joints rarely land on the person in the depth image";
+  EXPECT_GE(registered_checked, registered_visible * 8 / 10) << "registered depth missing at visible joints";
+}
+
+// The colour image is captured colour_depth_offset_s after the depth image; truth is sampled at
+// the colour stamp, and the depth image is rendered at the depth stamp (unchanged by the offset).
+TEST(SimulatorTruth, ColourDepthOffsetSeparatesTheStampsAndTruthFollowsColour) {
+  test::TinyScene s;
+  s.duration_s = 0.5;
+  const Scene together = s.parse();
+  s.defaults = "  clock: {colour_depth_offset_s: 0.04}\n";
+  const Scene apart = s.parse();
+
+  SimulatorOptions o;
+  o.max_frames_per_camera = 3;
+  Simulator simulator(apart, o);
+  const auto same_time = test::run_all(together, o);
+  std::size_t i = 0;
+  int colour_differs = 0;
+  SimulatedCapture c;
+  while (simulator.next(c)) {
+    ASSERT_LT(i, same_time.size());
+    const SimulatedCapture& ref = same_time[i++];
+    EXPECT_NEAR(c.frame.colour_stamp_s - c.frame.stamp_s, 0.04, 1e-12);
+    EXPECT_EQ(c.truth.stamp_s, c.frame.colour_stamp_s);
+    EXPECT_EQ(c.frame.stamp_s, ref.frame.stamp_s);
+    const auto poses = simulator.poses_at(c.frame.colour_stamp_s);
+    ASSERT_EQ(poses.size(), c.truth.people.size());
+    for (std::size_t p = 0; p < poses.size(); ++p)
+      for (int j = 0; j < kNumJoints; ++j) EXPECT_EQ(c.truth.people[p].p_world_m[j], poses[p].p_world_m[j]);
+    // Depth: same stamp, same camera and frame index => the same rendering and the same noise.
+    EXPECT_TRUE(test::same_bytes(c.depth_instance, ref.depth_instance));
+    EXPECT_TRUE(test::same_bytes(c.frame.depth_m, ref.frame.depth_m));
+    if (!test::same_bytes(c.truth.instance_colour, ref.truth.instance_colour)) ++colour_differs;
+  }
+  EXPECT_EQ(i, same_time.size());
+  EXPECT_GT(colour_differs, 0) << "colour should be rendered 40 ms later, with the person moved";
+}
+
+}  // namespace
+}  // namespace mvskel::sim
