@@ -1,7 +1,9 @@
 // Ground truth agrees with what was rendered and measured: visible joints lie on their person's
 // mask, measured depth at a visible joint is the body surface just in front of it, and the
 // colour/depth stamps are the ones the clock gave.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -46,6 +48,7 @@ TEST(SimulatorTruth, VisibleJointsLieOnTheirPersonsInstanceMask) {
       }
     }
   }
+  std::printf("joints in view: %d, visible: %d\n", in_view, visible);
   // Non-trivial: the person stands in both cameras' views, most joints facing one of them.
   EXPECT_GE(in_view, 4 * kNumJoints);
   EXPECT_GT(visible, 4 * kNumJoints / 2) << "too few visible joints for the check to mean anything";
@@ -60,6 +63,7 @@ TEST(SimulatorTruth, IdealDepthAtVisibleJointsIsTheBodySurfaceInFrontOfThem) {
   o.max_frames_per_camera = 4;
   Simulator simulator(s.parse(), o);
   int depth_checked = 0, depth_visible = 0, registered_checked = 0, registered_visible = 0;
+  double worst_depth_gap_m = 0, worst_registered_gap_m = 0;  // joint z minus measured z
   SimulatedCapture c;
   while (simulator.next(c)) {
     const RigCamera& cam = simulator.true_rig().cameras[static_cast<std::size_t>(c.frame.camera_index)];
@@ -79,6 +83,7 @@ TEST(SimulatorTruth, IdealDepthAtVisibleJointsIsTheBodySurfaceInFrontOfThem) {
           ++depth_checked;
           const double z_joint = (T_depth_world * pv.p_world_m[j]).z();
           const double z_measured = c.frame.depth_m.at<float>(pd);
+          worst_depth_gap_m = std::max(worst_depth_gap_m, z_joint - z_measured);
           EXPECT_LT(z_measured, z_joint) << name;
           EXPECT_GT(z_measured, z_joint - 0.3) << name;
         }
@@ -89,12 +94,16 @@ TEST(SimulatorTruth, IdealDepthAtVisibleJointsIsTheBodySurfaceInFrontOfThem) {
         const double z_registered = c.frame.registered_depth_m.at<float>(pc);
         if (z_registered > 0) {
           ++registered_checked;
+          worst_registered_gap_m = std::max(worst_registered_gap_m, pv.p_colour_m[j].z() - z_registered);
           EXPECT_LT(z_registered, pv.p_colour_m[j].z()) << name;
           EXPECT_GT(z_registered, pv.p_colour_m[j].z() - 0.3) << name;
         }
       }
     }
   }
+  std::printf("visible joints: %d; on the person in the depth image: %d (worst gap %.3f m); with registered "
+              "depth: %d (worst gap %.3f m)\n",
+              depth_visible, depth_checked, worst_depth_gap_m, registered_checked, worst_registered_gap_m);
   ASSERT_GT(depth_visible, 0);
   EXPECT_GE(depth_checked, depth_visible * 8 / 10) << "visible joints rarely land on the person in the depth image";
   EXPECT_GE(registered_checked, registered_visible * 8 / 10) << "registered depth missing at visible joints";
