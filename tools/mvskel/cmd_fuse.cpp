@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "mvskel/core/error.hpp"
+#include "mvskel/sim/scene_loader.hpp"
 #include "mvskel/tracker/fusion.hpp"
 #include "mvskel/tracker/jsonl.hpp"
 #include "mvskel/tracker/rig_io.hpp"
@@ -15,7 +16,7 @@
 namespace {
 
 struct Options {
-  std::string detections, rig, settings, output;
+  std::string detections, rig, settings, scene, output;
   double rate_hz = 0.0;
   bool validated_only = false;
 };
@@ -37,8 +38,17 @@ mvskel::FusionSettings load_settings(const std::string& file) {
 
 int run(const Options& o) {
   using namespace mvskel;
-  const CameraRig rig = read_rig_file(o.rig);
-  Fusion fusion(rig, load_settings(o.settings));
+  // --scene: the rig the tracker is handed (with any injected calibration error) and the scene's
+  // `tracker:` section; --rig and --settings, when also given, take precedence over it.
+  std::optional<sim::Scene> scene;
+  if (!o.scene.empty()) scene = sim::load_scene(o.scene);
+  if (o.rig.empty() && !scene) throw InputError("mvskel fuse: give the cameras with --rig or --scene");
+  const CameraRig rig = o.rig.empty() ? scene->tracker_rig() : read_rig_file(o.rig);
+  const std::string rig_source = o.rig.empty() ? o.scene : o.rig;
+  FusionSettings settings;
+  if (!o.settings.empty()) settings = load_settings(o.settings);
+  else if (scene && scene->tracker) settings = parse_fusion_settings(scene->tracker, o.scene);
+  Fusion fusion(rig, settings);
   AtomicLineWriter out(o.output);
   std::vector<TrackEstimate> tracks;
   std::uint64_t lines = 0;
@@ -69,7 +79,7 @@ int run(const Options& o) {
 
   for_each_detection(o.detections, [&](Detection&& d, const SourceMark& where) {
     if (d.camera_index >= static_cast<int>(rig.cameras.size()))
-      throw InputError(where, "camera_index " + std::to_string(d.camera_index) + " is not in the rig " + o.rig + " (" +
+      throw InputError(where, "camera_index " + std::to_string(d.camera_index) + " is not in the rig " + rig_source + " (" +
                                   std::to_string(rig.cameras.size()) + " cameras)");
     const std::string& expected = rig.cameras[static_cast<std::size_t>(d.camera_index)].name;
     if (!d.camera_name.empty() && d.camera_name != expected)
@@ -95,7 +105,8 @@ const mvskel::cli::Registration reg{{"fuse", "Fuse detections (JSON lines) from 
     auto o = std::make_shared<Options>();
     app.add_option("detections", o->detections, "Detections file (JSON lines, docs/formats.md)")->required()->check(CLI::ExistingFile);
     app.add_option("--rig", o->rig, "Rig file: cameras with name and T_world_colour (OpenCV YAML, docs/formats.md)")
-        ->required()->check(CLI::ExistingFile);
+        ->check(CLI::ExistingFile);
+    app.add_option("--scene", o->scene, "Scene file: the tracker's rig and its `tracker:` settings (instead of --rig)");
     app.add_option("--settings", o->settings, "YAML file with a 'tracker:' section (a scene file will do)")->check(CLI::ExistingFile);
     app.add_option("-o,--output", o->output, "Tracks file to write (JSON lines)")->required();
     app.add_option("--rate-hz", o->rate_hz, "Write tracks on a fixed time grid instead of after every detection")

@@ -1,17 +1,22 @@
 // `mvskel render scene.yaml -o DIR [--frames N] [--cameras a,b]`: renders a scene into a folder of
 // colour, depth (EXR metres and 16-bit PNG millimetres), registered depth, label images,
-// per-camera calibration (iai_kinect2 layout) and ground truth (JSON lines), with a manifest.
+// per-camera calibration (iai_kinect2 layout), the rig file and ground truth (JSON lines), with a
+// manifest.
 #include <iostream>
 #include <sstream>
 
 #include "mvskel/core/calib_io.hpp"
 #include "mvskel/sim/recorder.hpp"
+#include "mvskel/tracker/rig_io.hpp"
 #include "mvskel/sim/scene_loader.hpp"
 #include "mvskel/sim/simulator.hpp"
 #include "progress.hpp"
 #include "subcommand.hpp"
 
 namespace {
+
+// Kinect v2 QHD colour stream (half of 1920x1080).
+constexpr int kQhdWidth_px = 960, kQhdHeight_px = 540;
 
 std::vector<std::string> split_names(const std::string& list) {
   std::vector<std::string> out;
@@ -43,9 +48,19 @@ int run_render(const RenderArgs& a) {
   std::vector<std::string> names;
   for (const auto& c : scene.cameras) names.push_back(c.name);
   // Per-camera calibration as the tracker would be handed it (tracker_rig: with any injected
-  // calibration error), in iai_kinect2's layout, plus the world pose.
+  // calibration error), in iai_kinect2's layout, plus the world pose. iai_kinect2 files hold the
+  // full-resolution colour intrinsics (readers scale them for QHD, as kinect2_bridge does), so a
+  // QHD colour camera is written at twice its size; `mvskel detect` picks the scale from the
+  // colour images. rig.yaml (tracker/rig_io.hpp) has names, poses and the colour intrinsics as
+  // rendered, for `mvskel fuse --rig DIR/rig.yaml`.
   const CameraRig handed = scene.tracker_rig();
-  for (const auto& cam : handed.cameras) write_iai_kinect2(std::filesystem::path(a.out_dir) / cam.name / "calib", cam.calib);
+  for (const auto& cam : handed.cameras) {
+    KinectCalibration files = cam.calib;
+    if (files.colour.width_px == kQhdWidth_px && files.colour.height_px == kQhdHeight_px)
+      files.colour = scale_to_resolution(files.colour, 2 * kQhdWidth_px, 2 * kQhdHeight_px);
+    write_iai_kinect2(std::filesystem::path(a.out_dir) / cam.name / "calib", files);
+  }
+  write_rig_file(std::filesystem::path(a.out_dir) / "rig.yaml", handed);
 
   nlohmann::json info = {{"file", scene.path.string()}, {"seed", scene.seed}, {"duration_s", simulator.duration_s()},
                          {"people", scene.people.size()}, {"renderer", simulator.renderer_description()}};
@@ -70,7 +85,7 @@ int run_render(const RenderArgs& a) {
   bar.finish();
   recorder.finish();
   std::cout << "rendered " << recorder.written() << " captures of " << scene.cameras.size() << " cameras into "
-            << a.out_dir << " (manifest.json, frames.jsonl, ground_truth.jsonl)\n";
+            << a.out_dir << " (manifest.json, frames.jsonl, ground_truth.jsonl, rig.yaml)\n";
   return 0;
 }
 

@@ -144,4 +144,49 @@ RgbdFrame load_recorded_frame(const RecordedCaptureEntry& e) {
   return f;
 }
 
+RecordedTruthReader::RecordedTruthReader(const fs::path& dir) : file_(dir / "ground_truth.jsonl"), in_(file_) {
+  if (!in_) throw InputError({file_.string(), 0, 0}, "cannot open the ground truth (rendered folder without ground_truth.jsonl?)");
+}
+
+FrameTruth RecordedTruthReader::next(const RecordedCaptureEntry& e) {
+  std::string line;
+  do {
+    if (!std::getline(in_, line))
+      throw InputError({file_.string(), line_no_, 0}, "ends before the capture of camera '" + e.camera_name +
+                                                           "' frame " + std::to_string(e.frame_index) +
+                                                           " listed in frames.jsonl");
+    ++line_no_;
+  } while (line.empty());
+  const SourceMark where{file_.string(), line_no_, 0};
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(line);
+  } catch (const nlohmann::json::exception& ex) {
+    throw InputError(where, std::string("bad ground-truth record: ") + ex.what());
+  }
+  FrameTruth t = truth_from_json(j, where);
+  if (t.camera_index != e.camera_index || t.frame_index != e.frame_index)
+    throw InputError(where, "camera " + std::to_string(t.camera_index) + " frame " + std::to_string(t.frame_index) +
+                                " but frames.jsonl lists camera " + std::to_string(e.camera_index) + " frame " +
+                                std::to_string(e.frame_index) + " here (the two files must be in the same order)");
+
+  const auto label = [&](const fs::path& path, const char* name, int type) {
+    if (path.empty())
+      throw InputError(where, "frames.jsonl lists no " + std::string(name) + " label image for camera '" +
+                                  e.camera_name + "' frame " + std::to_string(e.frame_index) +
+                                  " (render with label images)");
+    cv::Mat img = read_image(path, cv::IMREAD_UNCHANGED);
+    if (img.type() != type)
+      throw InputError({path.string(), 0, 0}, std::string(name) + " label image has OpenCV type " +
+                                                  std::to_string(img.type()) + ", expected " +
+                                                  (type == CV_16UC1 ? "CV_16UC1" : "CV_8UC1"));
+    return img;
+  };
+  t.instance_colour = label(e.colour_instance, "colour_instance", CV_16UC1);
+  t.part_colour = label(e.colour_part, "colour_part", CV_8UC1);
+  if (t.instance_colour.size() != t.part_colour.size())
+    throw InputError({e.colour_part.string(), 0, 0}, "colour_part label image is not the size of colour_instance");
+  return t;
+}
+
 }  // namespace mvskel::sim

@@ -61,4 +61,20 @@ std::vector<RecordedCaptureEntry> read_frame_index(const std::filesystem::path& 
 // Loads the images of one entry into a frame.
 RgbdFrame load_recorded_frame(const RecordedCaptureEntry& entry);
 
+// The ground truth of a rendered folder (ground_truth.jsonl), read line by line in step with the
+// entries of frames.jsonl (the recorder writes both in the same order), with the colour label
+// images the simulated detector needs (instance ids CV_16UC1, body parts CV_8UC1). A line whose
+// camera or frame differs from the entry's, a missing line or label file, or a label image of the
+// wrong type or size is an InputError naming the file (and line).
+class RecordedTruthReader {
+ public:
+  explicit RecordedTruthReader(const std::filesystem::path& dir);
+  FrameTruth next(const RecordedCaptureEntry& entry);
+
+ private:
+  std::filesystem::path file_;
+  std::ifstream in_;
+  int line_no_ = 0;
+};
+
 }  // namespace mvskel::sim
