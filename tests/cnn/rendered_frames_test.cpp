@@ -10,8 +10,8 @@
 //   FullFrame    24/24 people, median 13.9 px, p90 49.8 px, 66 % within 20 px
 //   Tiles2x1     24/24 people, median  9.1 px, p90 42.2 px, 76 % within 20 px
 //   PersonCrops  24/24 people, median  6.8 px, p90 42.6 px, 75 % within 20 px
-// The p90 tail is mostly arm joints put on the wrong side (the mannequin has no face, so front and
-// back are ambiguous). The bounds below are these figures with margin. Skips without the
+// The p90 tail comes from shoulders, elbows and wrists (per-joint p90 of 20-120 px; left/right
+// confusions are a likely cause, not yet measured). The bounds below are these figures with margin. Skips without the
 // `make models` cache.
 #include <gtest/gtest.h>
 
