@@ -3,6 +3,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/core/eigen.hpp>
 
+#include "mvskel/core/atomic_file.hpp"
 #include "mvskel/core/error.hpp"
 
 namespace mvskel {
@@ -29,9 +30,7 @@ Eigen::Matrix<double, R, C> read_matrix(const cv::FileNode& n, const std::filesy
 }  // namespace
 
 void write_rig_file(const std::filesystem::path& file, const CameraRig& rig) {
-  std::filesystem::path temp = file;
-  temp += ".tmp.yaml";
-  {
+  write_via_temp(file, [&](const std::filesystem::path& temp) {
     cv::FileStorage fs(temp.string(), cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
     if (!fs.isOpened()) throw InputError(mark(file), "cannot open for writing");
     fs << "cameras" << "[";
@@ -46,8 +45,7 @@ void write_rig_file(const std::filesystem::path& file, const CameraRig& rig) {
     }
     fs << "]";
     fs.release();
-  }
-  std::filesystem::rename(temp, file);
+  });
 }
 
 CameraRig read_rig_file(const std::filesystem::path& file) {
