@@ -100,12 +100,12 @@ BenchResult run_bench(const sim::Scene& scene, const BenchOptions& options, cons
     const double t = d.stamp_s;
     fusion.tracks_at(t, tracks);
     const std::vector<PersonPose> truth = simulator.poses_at(t);
-    r.pose.add(eval::kMethodUkf, t, truth, track_people(tracks, 0));
+    const std::vector<eval::EstimatedPerson> ukf = track_people(tracks, 0);
+    r.pose.add(eval::kMethodUkf, t, truth, ukf);
     for (int k : fusion_settings.maf_windows) {
       const std::string name = "MAF_" + std::to_string(k);
       r.pose.add(name, t, truth, track_people(tracks, k));
     }
-    const auto ukf = track_people(tracks, 0);
     r.tracking->update_people(static_cast<std::int64_t>(r.stamp_of_frame.size()), truth, ukf, options.mot_gate_m);
     r.stamp_of_frame.push_back(t);
     r.buffering_latency_s.add(newest_stamp_s - t);
