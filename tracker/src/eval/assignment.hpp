@@ -1,6 +1,6 @@
 #pragma once
 // Rectangular linear assignment (Kuhn-Munkres with potentials, O(n^2 m)) for the evaluator's
-// matchings. Private to eval: the fusion has its own Hungarian; the coordinator may unify them.
+// matchings: the fusion's HungarianSolver with the evaluator's conventions (private to eval).
 #include <utility>
 #include <vector>
 
