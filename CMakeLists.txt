@@ -16,9 +16,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# -O2 rather than CMake's -O3 for Release: as fast here (Eigen fixed-size code, OpenCV does the
-# heavy image work) and it compiles noticeably quicker on CI's two cores.
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags")
+# Release keeps CMake's own -O3 -DNDEBUG (every figure in docs/ was measured with it; -O2 was once
+# set here, after project(), where it had no effect).
 
 option(MVSKEL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MVSKEL_BUILD_TESTS "Build the unit and integration tests" ON)
