@@ -281,7 +281,11 @@ TEST(Fusion, MovingAverageBaselineIsTheMeanOfTheLastKObservationsOnTheSameAssoci
   o.duration_s = 3.0;
   o.noise_sigma_m = 0.05;
   const auto detections = synthetic::generate(rig, {p}, o);
-  Fusion fusion(rig, FusionSettings{});
+  // The per-joint outlier gate off, so the track applies every observation (with it on, the
+  // baseline gets exactly the observations the gate lets through: outlier_gate_test.cpp).
+  FusionSettings s;
+  s.joint_filter.outlier_gate_probability = 0.0;
+  Fusion fusion(rig, s);
   std::vector<Eigen::Vector3d> head;  // every world observation of the head the track received
   int checked = 0;
   fusion.set_hooks({nullptr, [&](const FusionUpdate& u) {

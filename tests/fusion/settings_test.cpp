@@ -38,6 +38,8 @@ tracker:
     accel_psd_m2ps3: 5
     initial_velocity_variance_m2ps2: 0.5
     reset_after_s: 2
+    outlier_gate_probability: 0.99
+    outlier_reset_after: 7
     noise: {sigma_lateral_m: 0.01, sigma_depth_m: 0.02, lateral_per_m: 0.003, depth_per_m2: 0.004}
     ukf: {alpha: 0.5, beta: 1, kappa: 2}
   life_cycle: {min_confidence: 0.5, min_valid_joints: 6, validate_after: 5, timeout_validated_s: 4,
@@ -53,6 +55,8 @@ tracker:
   EXPECT_EQ(s.association.centroid_velocity_variance_m2ps2, 2.0);
   EXPECT_EQ(s.joint_filter.accel_psd_m2ps3, 5.0);
   EXPECT_EQ(s.joint_filter.reset_after_s, 2.0);
+  EXPECT_EQ(s.joint_filter.outlier_gate_probability, 0.99);
+  EXPECT_EQ(s.joint_filter.outlier_reset_after, 7);
   EXPECT_EQ(s.joint_filter.noise.depth_per_m2, 0.004);
   EXPECT_EQ(s.joint_filter.ukf.kappa, 2.0);
   EXPECT_EQ(s.life_cycle.min_valid_joints, 6);
@@ -83,6 +87,9 @@ TEST(FusionSettings, OutOfRangeIsAnError) {
   EXPECT_EQ(error_of("tracker:\n  association:\n    gate_probability: 1.0\n").substr(0, 16), "scene.yaml:3:23:");
   EXPECT_NE(error_of("tracker:\n  association:\n    gate_probability: 1.0\n").find("out of range"), std::string::npos);
   EXPECT_NE(error_of("tracker:\n  joint_filter:\n    accel_psd_m2ps3: 0\n").find("scene.yaml:3:22:"), std::string::npos);
+  EXPECT_NE(error_of("tracker:\n  joint_filter:\n    outlier_gate_probability: 1.5\n").find("scene.yaml:3:31:"),
+            std::string::npos);
+  EXPECT_NE(error_of("tracker:\n  joint_filter:\n    outlier_reset_after: 0\n").find("scene.yaml:3:26:"), std::string::npos);
   EXPECT_NE(error_of("tracker:\n  life_cycle:\n    min_valid_joints: 16\n").find("scene.yaml:3:23:"), std::string::npos);
   EXPECT_NE(error_of("tracker:\n  maf_windows: [30, 30]\n").find("scene.yaml:2:21: 'tracker.maf_windows' lists 30 twice"),
             std::string::npos);

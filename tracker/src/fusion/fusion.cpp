@@ -30,6 +30,7 @@ struct Track {
   CentroidFilter centroid;
   JointArray<JointUkf> ukf;
   JointArray<double> joint_seen_s{};
+  JointArray<int> gated_run{};  // consecutive observations refused by the outlier gate, per joint
   std::vector<JointArray<MovingAverage>> maf;  // one set per MAF window, allocated with the slot
 };
 
@@ -49,6 +50,7 @@ struct Fusion::Impl {
   CameraRig rig;
   FusionSettings s;
   double gate = 0.0;
+  double joint_gate = std::numeric_limits<double>::infinity();  // per-joint outlier gate on d^2 (3 dof)
   FusionHooks hooks;
   FusionStats stats;
   std::uint64_t next_id = 1;
@@ -75,6 +77,8 @@ struct Fusion::Impl {
 
   Impl(CameraRig r, FusionSettings settings) : rig(std::move(r)), s(std::move(settings)) {
     gate = chi_square_quantile(s.association.gate_probability, 2);
+    if (s.joint_filter.outlier_gate_probability > 0.0)
+      joint_gate = chi_square_quantile(s.joint_filter.outlier_gate_probability, 3);
     const int n = s.life_cycle.max_tracks;
     slots.resize(static_cast<std::size_t>(n));
     for (Track& t : slots) {
@@ -243,13 +247,23 @@ struct Fusion::Impl {
       const fusion::WorldJoint& z = w.joints[i];
       if (!z.valid) continue;
       JointUkf& f = tr.ukf[i];
-      if (!f.initialised() || t - tr.joint_seen_s[i] > jf.reset_after_s) {
+      bool restart = !f.initialised() || t - tr.joint_seen_s[i] > jf.reset_after_s;
+      if (!restart) {
+        f.predict(t, jf.accel_psd_m2ps3);
+        const double d2 = f.update(z.p_world_m, z.R_world_m2, joint_gate);
+        if (!(d2 <= joint_gate)) {
+          // Refused: neither filter nor baseline sees it, and the joint does not count as seen.
+          ++stats.joints_gated_out;
+          if (++tr.gated_run[i] < jf.outlier_reset_after) continue;
+          ++stats.joints_reset_by_gate;
+          restart = true;
+        }
+      }
+      if (restart) {
         f.initialise(t, z.p_world_m, z.R_world_m2, jf.initial_velocity_variance_m2ps2);
         for (auto& set : tr.maf) set[i].clear();
-      } else {
-        f.predict(t, jf.accel_psd_m2ps3);
-        f.update(z.p_world_m, z.R_world_m2);
       }
+      tr.gated_run[i] = 0;
       for (auto& set : tr.maf) set[i].push(z.p_world_m);
       tr.joint_seen_s[i] = std::max(tr.joint_seen_s[i], t);
     }
@@ -296,6 +310,7 @@ struct Fusion::Impl {
       tr.validated = false;
       for (auto& f : tr.ukf) f.reset();
       tr.joint_seen_s.fill(t);
+      tr.gated_run.fill(0);
       for (auto& set : tr.maf)
         for (auto& m : set) m.clear();
       tr.centroid.initialise(t, w.centroid_xy_m, w.centroid_R_m2, s.association.centroid_velocity_variance_m2ps2);

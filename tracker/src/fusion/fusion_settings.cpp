@@ -150,11 +150,14 @@ FusionSettings parse_fusion_settings(const YAML::Node& node, const std::string& 
   }
   if (top.has("joint_filter")) {
     const Section j = top.child("joint_filter");
-    j.only({"accel_psd_m2ps3", "noise", "initial_velocity_variance_m2ps2", "reset_after_s", "ukf"});
+    j.only({"accel_psd_m2ps3", "noise", "initial_velocity_variance_m2ps2", "reset_after_s",
+            "outlier_gate_probability", "outlier_reset_after", "ukf"});
     auto& o = s.joint_filter;
     j.number("accel_psd_m2ps3", o.accel_psd_m2ps3, 0.0, kBig, true);
     j.number("initial_velocity_variance_m2ps2", o.initial_velocity_variance_m2ps2, 0.0, kBig, true);
     j.number("reset_after_s", o.reset_after_s, 0.0, 3600.0, true);
+    j.number("outlier_gate_probability", o.outlier_gate_probability, 0.0, 1.0 - 1e-12);
+    j.integer("outlier_reset_after", o.outlier_reset_after, 1, 1000000);
     if (j.has("noise")) {
       const Section n = j.child("noise");
       n.only({"sigma_lateral_m", "sigma_depth_m", "lateral_per_m", "depth_per_m2"});

@@ -94,7 +94,7 @@ void JointUkf::predict(double stamp_s, double q) {
   stamp_s_ = std::max(stamp_s_, stamp_s);
 }
 
-double JointUkf::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R) {
+double JointUkf::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R, double max_mahalanobis_sq) {
   // Unscented measurement update with h(x) = p.
   const Eigen::Matrix<double, kN, kN> L = std::sqrt(kN + lambda_) * sqrt_cov(P_);
   Sigma X;
@@ -116,11 +116,13 @@ double JointUkf::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R) {
   // cheaper than triangular solves. K = Pxz S^-1; K S K^T = K Pxz^T.
   const Eigen::Matrix3d S_inv = S.inverse();
   const Eigen::Vector3d nu = z - zm;
+  const double d2 = nu.dot(S_inv * nu);
+  if (!(d2 <= max_mahalanobis_sq)) return d2;  // gated out: the state stays as predicted
   const Eigen::Matrix<double, kN, 3> K = Pxz.lazyProduct(S_inv);
   x_ += K * nu;
   P_ -= K.lazyProduct(Pxz.transpose());
   symmetrise(P_);
-  return nu.dot(S_inv * nu);
+  return d2;
 }
 
 }  // namespace mvskel

@@ -31,6 +31,8 @@ struct FusionStats {
   std::uint64_t tracks_created = 0;
   std::uint64_t tracks_removed = 0;
   std::uint64_t tracks_refused_full = 0;   // max_tracks reached
+  std::uint64_t joints_gated_out = 0;      // observations refused by the per-joint outlier gate
+  std::uint64_t joints_reset_by_gate = 0;  // filters re-initialised after outlier_reset_after refusals
   std::size_t max_tracks_alive = 0;
 };
 

@@ -46,6 +46,14 @@ struct JointFilterSettings {
   // A joint unseen for longer is no longer output, and its next observation restarts its filter
   // (a constant-velocity extrapolation over seconds is meaningless).
   double reset_after_s = 1.0;
+  // Per-joint outlier gate (beyond the paper): an observation whose innovation has a squared
+  // Mahalanobis distance above chi_square_quantile(outlier_gate_probability, 3) is not applied
+  // (counted in FusionStats::joints_gated_out). 0 switches the gate off (the paper applies every
+  // valid joint). After outlier_reset_after consecutive gated observations of a joint its filter
+  // re-initialises at the observation: the filter, not the detector, has lost that joint.
+  // On by default: docs/fusion.md section 4 gives the measured effect.
+  double outlier_gate_probability = 0.999;
+  int outlier_reset_after = 5;
   UkfParams ukf;
 };
 

@@ -5,6 +5,8 @@
 // equals a Kalman filter (tests pin this to 1e-9); it is kept unscented as the paper's, so a
 // non-linear measurement (e.g. pixels + depth) can replace the position without changing the rest.
 // Fixed-size Eigen throughout: no heap allocation per predict or update.
+#include <limits>
+
 #include <Eigen/Core>
 
 namespace mvskel {
@@ -41,8 +43,10 @@ class JointUkf {
   // Moves the state to stamp_s (a stamp before the filter's own is treated as dt = 0).
   void predict(double stamp_s, double accel_psd_m2ps3);
   // Measurement update with a world position and its covariance; returns the squared Mahalanobis
-  // distance of the innovation.
-  double update(const Eigen::Vector3d& z_world_m, const Eigen::Matrix3d& R_m2);
+  // distance d^2 of the innovation. The update is applied only when d^2 <= max_mahalanobis_sq
+  // (an outlier gate; by default every measurement is applied).
+  double update(const Eigen::Vector3d& z_world_m, const Eigen::Matrix3d& R_m2,
+                double max_mahalanobis_sq = std::numeric_limits<double>::infinity());
 
   // The state predicted to stamp_s, without changing the filter (for queries at any time).
   void predicted(double stamp_s, double accel_psd_m2ps3, State& x, Covariance& P) const;
