@@ -1,9 +1,9 @@
 // The paper's qualitative claims (section IV, Table I) on our simulated data, end to end through
 // the real simulator, detector and fusion: the UKF's reprojection error on C0 is below MAF_30's
-// and MAF_40's in every network, and one person keeps one id in the 4-camera network.
-// The paper's third claim, a lower error with more cameras, does NOT hold on our data (the UKF's
-// error is about the same, ~25 px, with 1, 2 and 4 cameras: see the issue note and
-// `mvskel paper-table`), so it is printed, not asserted. The runs are short (CI).
+// and MAF_40's in every network; more cameras give a lower error (asserted on the 3D error,
+// MPJPE: the reprojection on C0 cannot show it, since with one camera C0 reprojects the very
+// joints it lifted, so their depth error is invisible there; `mvskel paper-table` prints both);
+// and one person keeps one id in the 4-camera network. The runs are short (CI).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -16,6 +16,7 @@ namespace {
 
 struct NetworkRun {
   double ukf_px, maf30_px, maf40_px;
+  double ukf_mm;
   std::int64_t switches;
   std::uint64_t tracks_created;
 };
@@ -30,17 +31,18 @@ NetworkRun run_network(const std::string& file, double duration_s) {
     return r.pose.find(method)->summary().overall.reprojection_px.mean();
   };
   const auto mot = r.tracking->summary();
-  NetworkRun n{px(eval::kMethodUkf), px(eval::kMethodMaf30), px(eval::kMethodMaf40), mot.switches,
+  NetworkRun n{px(eval::kMethodUkf), px(eval::kMethodMaf30), px(eval::kMethodMaf40),
+               r.pose.find(eval::kMethodUkf)->summary().overall.error_mm.mean(), mot.switches,
                r.fusion_stats.tracks_created};
-  std::printf("%s: UKF %.1f px, MAF_30 %.1f px, MAF_40 %.1f px, id switches %lld, tracks %llu\n", file.c_str(),
-              n.ukf_px, n.maf30_px, n.maf40_px, static_cast<long long>(n.switches),
+  std::printf("%s: UKF %.1f px %.1f mm, MAF_30 %.1f px, MAF_40 %.1f px, id switches %lld, tracks %llu\n",
+              file.c_str(), n.ukf_px, n.ukf_mm, n.maf30_px, n.maf40_px, static_cast<long long>(n.switches),
               static_cast<unsigned long long>(n.tracks_created));
   return n;
 }
 
 }  // namespace
 
-TEST(PaperClaims, UkfBeatsMovingAveragesAndOnePersonKeepsOneId) {
+TEST(PaperClaims, UkfBeatsMovingAveragesMoreCamerasAreBetterAndOnePersonKeepsOneId) {
   const double duration_s = 4.0;
   const NetworkRun one = run_network("paper_1cam.yaml", duration_s);
   const NetworkRun two = run_network("paper_2cam.yaml", duration_s);
@@ -49,6 +51,8 @@ TEST(PaperClaims, UkfBeatsMovingAveragesAndOnePersonKeepsOneId) {
     EXPECT_LT(n->ukf_px, n->maf30_px);
     EXPECT_LT(n->ukf_px, n->maf40_px);
   }
+  EXPECT_LT(four.ukf_mm, two.ukf_mm);
+  EXPECT_LT(two.ukf_mm, one.ukf_mm);
   EXPECT_EQ(four.switches, 0);
   EXPECT_EQ(four.tracks_created, 1u);
 }
