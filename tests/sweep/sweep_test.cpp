@@ -88,6 +88,10 @@ class SweepFiles : public ::testing::Test {
     }
     return "";
   }
+  // The error of a sweep on ci_tiny with one axis `path` over `values` (a YAML list).
+  std::string axis_error(const std::string& path, const std::string& values) {
+    return error_of("scene: " + kTinyScene + "\naxes:\n  - path: " + path + "\n    values: " + values + "\n");
+  }
   std::string file_label() const { return (dir_ / "sweep.yaml").string(); }
 
   fs::path dir_;
@@ -129,26 +133,19 @@ TEST_F(SweepFiles, PatchedSceneCarriesTheValuesAndKeepsTheFirstCameras) {
 }
 
 TEST_F(SweepFiles, UnknownPathNamesTheSweepFileLineColumnAndPath) {
-  const std::string e = error_of("scene: " + kTinyScene + "\naxes:\n"
-                                 "  - path: cameras[*].sensor.depth.axial_scal\n"
-                                 "    values: [1, 2]\n");
+  const std::string e = axis_error("cameras[*].sensor.depth.axial_scal", "[1, 2]");
   EXPECT_THAT(e, HasSubstr(file_label() + ":3:11: "));
   EXPECT_THAT(e, HasSubstr("cameras[*].sensor.depth.axial_scal"));
   EXPECT_THAT(e, HasSubstr("axial_scale"));  // the loader's suggestion
 }
 
 TEST_F(SweepFiles, UnknownDetectorFieldIsCaughtBeforeAnyRun) {
-  const std::string e = error_of("scene: " + kTinyScene + "\naxes:\n"
-                                 "  - path: detector.simulated.presett\n"
-                                 "    values: [harsh]\n");
-  EXPECT_THAT(e, HasSubstr(file_label() + ":"));
-  EXPECT_THAT(e, HasSubstr("presett"));
+  const std::string e = axis_error("detector.simulated.presett", "[harsh]");
+  EXPECT_THAT(e, HasSubstr(file_label() + ":3:11: path 'detector.simulated.presett' is not a field"));
 }
 
 TEST_F(SweepFiles, BadValueGetsTheLoadersErrorAtTheValue) {
-  const std::string e = error_of("scene: " + kTinyScene + "\naxes:\n"
-                                 "  - path: cameras[*].sensor.depth.axial_scale\n"
-                                 "    values: [1, -4]\n");
+  const std::string e = axis_error("cameras[*].sensor.depth.axial_scale", "[1, -4]");
   EXPECT_THAT(e, HasSubstr(file_label() + ":4:17: "));
   EXPECT_THAT(e, HasSubstr("-4"));
   EXPECT_THAT(e, HasSubstr("axial_scale"));
@@ -165,6 +162,10 @@ TEST_F(SweepFiles, EmptyValuesMissingSceneAndIndexPastTheEnd) {
               HasSubstr(file_label() + ":3:23: camera_count 5: the base scene has 2 cameras"));
   EXPECT_THAT(error_of("scene: " + kTinyScene + "\naxes:\n  - path: cameras[*].clock..rate_hz\n    values: [2]\n"),
               HasSubstr(file_label() + ":3:11: bad parameter path"));
+  EXPECT_THAT(error_of("scene: " + kTinyScene + "\naxes:\n  - {name: seed, path: seed, values: [1]}\n"),
+              HasSubstr(file_label() + ":3:5: axes[0]: axis name 'seed' is taken"));
+  EXPECT_THAT(error_of("scene: " + kTinyScene + "\naxes:\n  - {path: duration_s, values: [1]}\n  - {name: d2, path: duration_s, values: [2]}\n"),
+              HasSubstr(file_label() + ":4:22: path 'duration_s' is already an axis"));
   EXPECT_EQ(error_of("scene: " + kTinyScene + "\naxes:\n  - path: people[0].motion.speed\n    values: [0.5, 2]\n"), "");
 }
 

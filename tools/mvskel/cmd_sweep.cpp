@@ -53,15 +53,25 @@ std::string last_line(const std::string& text) {
   return nl == std::string::npos ? t : t.substr(nl + 1);
 }
 
-// Temporary files of atomic writes (".<stem>.tmp<pid>_<n>.<ext>") and of run logs left by an
-// interrupted run: never results, removed before and after a sweep.
-void remove_temporaries(const fs::path& dir) {
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (e.is_regular_file() && name.size() > 1 && name[0] == '.' && name.find(".tmp") != std::string::npos)
-      fs::remove(e.path(), ec);
+// Temporary files of atomic writes (".<stem>.tmp<pid>_<n>.<ext>", core/atomic_file.cpp) and of run
+// logs (".<run id>.log.tmp") left by an interrupted run: never results, removed before and after a
+// sweep. Only names this command writes are touched (DIR may hold other files).
+bool is_sweep_temporary(const std::string& name, bool in_runs) {
+  if (name.size() < 2 || name[0] != '.') return false;
+  const std::string rest = name.substr(1);
+  if (in_runs) {
+    return rest.size() > 16 && rest.find_first_not_of("0123456789abcdef") == 16 &&
+           (rest.compare(16, 4, ".tmp") == 0 || rest.compare(16, 8, ".log.tmp") == 0);
   }
+  for (const char* stem : {"results.tmp", "wall_times.tmp"})
+    if (rest.rfind(stem, 0) == 0) return true;
+  return rest.rfind("plot_", 0) == 0 && rest.find(".tmp") != std::string::npos;
+}
+
+void remove_temporaries(const fs::path& dir, bool in_runs) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.is_regular_file() && is_sweep_temporary(e.path().filename().string(), in_runs)) fs::remove(e.path(), ec);
 }
 
 // A stored result counts as finished only if it was made from the very same parameters and
@@ -132,8 +142,8 @@ int run_sweep(const SweepArgs& a) {
   const fs::path out = fs::absolute(a.out_dir.empty() ? sweep_file.stem().string() + "_sweep" : a.out_dir);
   const fs::path runs = out / "runs";
   fs::create_directories(runs);
-  remove_temporaries(out);
-  remove_temporaries(runs);
+  remove_temporaries(out, false);
+  remove_temporaries(runs, true);
 
   std::vector<json> results(points.size());
   std::vector<std::size_t> queue;
@@ -201,8 +211,8 @@ int run_sweep(const SweepArgs& a) {
                 << kept.string() << ")\n";
     }
   }
-  remove_temporaries(out);
-  remove_temporaries(runs);
+  remove_temporaries(out, false);
+  remove_temporaries(runs, true);
   write_tables(out, spec, points, results);
   const std::size_t finished = done;
   if (g_interrupted) {

@@ -109,10 +109,15 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
   const yaml::Value axes = r.get("axes");
   const std::vector<yaml::Value> axis_values = axes.as_sequence();
   if (axis_values.empty()) axes.fail("a sweep needs at least one axis");
-  std::set<std::string> names;
+  // The CSV's own columns are not axis names; one path is one axis (a second would overwrite it).
+  std::set<std::string> names = {"run", "run_id", "seed"}, paths;
   for (const yaml::Value& a : axis_values) {
     spec.axes.push_back(read_axis(a));
-    if (!names.insert(spec.axes.back().name).second) a.fail("duplicate axis name '" + spec.axes.back().name + "'");
+    const SweepAxis& axis = spec.axes.back();
+    if (!names.insert(axis.name).second)
+      a.fail("axis name '" + axis.name + "' is taken (by another axis, or a column: run, run_id, seed)");
+    if (!axis.camera_count && !paths.insert(axis.path).second)
+      throw InputError(axis.mark, "path '" + axis.path + "' is already an axis");
     if (spec.axes.back().camera_count && spec.axes.size() > 1)
       for (std::size_t i = 0; i + 1 < spec.axes.size(); ++i)
         if (spec.axes[i].camera_count) a.fail("only one camera_count axis");

@@ -122,7 +122,9 @@ std::vector<std::filesystem::path> write_sweep_plots(const std::filesystem::path
       }
       eval::PlotStyle style;
       style.title = metric + " vs " + x_axis.name +
-                    (points.size() > xs.size() * n_lines ? " (mean over seeds and other axes)" : "");
+                    (points.size() > xs.size() * n_lines
+                         ? (spec.seeds.size() > 1 ? " (mean over seeds and other axes)" : " (mean over the other axes)")
+                         : "");
       style.x_label = x_axis.name;
       if (!numeric) {
         style.x_label += " (";
