@@ -267,6 +267,16 @@ TEST_F(SweepCli, InterruptLeavesOnlyWholeFilesAndResumes) {
   EXPECT_EQ(read_csv(out / "results.csv").size(), 4u);
 }
 
+TEST_F(SweepCli, CheckListsTheRunsAndRunsNothing) {
+  const fs::path sweep = write("check.yaml", "scene: " + kTinyScene + "\nseeds: [1, 2]\naxes:\n"
+                                             "  - {path: 'people[0].motion.speed', values: [0.5, 2]}\n");
+  const CommandResult r = run("sweep '" + sweep.string() + "' --check -o '" + (dir_ / "out").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("4 runs: people[0].motion.speed (2) x seeds (2)"));
+  EXPECT_THAT(r.output, HasSubstr("people[0].motion.speed = 2, seed 2\nOK"));
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
 TEST_F(SweepCli, BadSweepFileStopsBeforeAnyRunWithExitCode2) {
   const fs::path sweep = write("bad.yaml", "scene: " + kTinyScene + "\naxes:\n"
                                            "  - path: cameras[*].sensor.depth.axial_scale\n"

@@ -37,6 +37,7 @@ struct SweepArgs {
   std::string sweep;
   std::string out_dir;
   int jobs = 0;
+  bool check_only = false;
 };
 
 std::string read_text(const fs::path& p) {
@@ -138,6 +139,12 @@ int run_sweep(const SweepArgs& a) {
   std::cout << "sweep " << a.sweep << ": " << points.size() << " runs: " << shape << ", base scene "
             << spec.base_scene.lexically_normal().string() << "\n";
   validate_sweep(spec, points);  // every value and every point through the loader, before any run
+  if (a.check_only) {
+    for (const SweepPoint& p : points)
+      std::cout << "run " << p.index << " " << p.run_id << ": " << describe(spec, point_parameters(spec, p)) << "\n";
+    std::cout << "OK\n";
+    return 0;
+  }
 
   const fs::path out = fs::absolute(a.out_dir.empty() ? sweep_file.stem().string() + "_sweep" : a.out_dir);
   const fs::path runs = out / "runs";
@@ -255,6 +262,7 @@ const mvskel::cli::Registration reg{{"sweep", "Run a grid of bench runs over sce
     app.add_option("sweep", args->sweep, "Sweep file (YAML, docs/sweep.md)")->required()->check(CLI::ExistingFile);
     app.add_option("-o,--out", args->out_dir, "Output folder (default: <sweep file stem>_sweep)");
     app.add_option("-j,--jobs", args->jobs, "Runs in parallel (default: the number of cores)")->check(CLI::PositiveNumber);
+    app.add_flag("--check", args->check_only, "Check the sweep file and every grid point, list the runs, run nothing");
     return [args] { return run_sweep(*args); };
   }}};
 
