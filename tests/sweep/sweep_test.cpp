@@ -255,7 +255,7 @@ TEST_F(SweepCli, InterruptLeavesOnlyWholeFilesAndResumes) {
       const std::string name = e.path().filename().string();
       EXPECT_NE(name[0], '.') << "temporary left behind: " << e.path();
       if (e.path().extension() == ".json") {
-        EXPECT_NO_THROW((void)nlohmann::json::parse(read_text(e.path()))) << e.path();
+        EXPECT_TRUE(nlohmann::json::accept(read_text(e.path()))) << "not whole JSON: " << e.path();
         ++whole;
       }
     }

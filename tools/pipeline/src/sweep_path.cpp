@@ -14,7 +14,11 @@ std::string prefix_of(const std::vector<ParamStep>& steps, std::size_t upto) {
     if (i) s += '.';
     s += steps[i].key;
     if (steps[i].index == ParamStep::Index::All) s += "[*]";
-    if (steps[i].index == ParamStep::Index::One) s += "[" + std::to_string(steps[i].position) + "]";
+    if (steps[i].index == ParamStep::Index::One) {
+      s += '[';
+      s += std::to_string(steps[i].position);
+      s += ']';
+    }
   }
   return s;
 }

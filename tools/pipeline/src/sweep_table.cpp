@@ -61,17 +61,24 @@ std::string file_safe(const std::string& name) {
 std::string sweep_results_csv(const SweepSpec& spec, const std::vector<SweepPoint>& points,
                               const std::vector<nlohmann::json>& results) {
   std::string out = "run,run_id,seed";
-  for (const SweepAxis& a : spec.axes) out += "," + eval::csv_escape(a.name);
-  for (const std::string& m : sweep_metric_names()) out += "," + m;
+  // Appended piecewise: GCC 12 warns falsely on `"," + std::string` at -O3 (its bug 105329).
+  const auto field = [&out](const std::string& v) {
+    out += ',';
+    out += v;
+  };
+  for (const SweepAxis& a : spec.axes) field(eval::csv_escape(a.name));
+  for (const std::string& m : sweep_metric_names()) field(m);
   out += "\n";
   for (std::size_t i = 0; i < points.size(); ++i) {
     const nlohmann::json& r = results.at(i);
     if (r.is_null()) continue;
-    out += std::to_string(points[i].index) + "," + points[i].run_id + "," + cell(r.at("seed"));
+    out += std::to_string(points[i].index);
+    field(points[i].run_id);
+    field(cell(r.at("seed")));
     for (std::size_t a = 0; a < spec.axes.size(); ++a)
-      out += "," + eval::csv_escape(value_label(spec.axes[a].values[points[i].value_index[a]]));
+      field(eval::csv_escape(value_label(spec.axes[a].values[points[i].value_index[a]])));
     const nlohmann::json& f = r.at("figures");
-    for (const std::string& m : sweep_metric_names()) out += "," + cell(f.contains(m) ? f.at(m) : nlohmann::json());
+    for (const std::string& m : sweep_metric_names()) field(cell(f.contains(m) ? f.at(m) : nlohmann::json()));
     out += "\n";
   }
   return out;
