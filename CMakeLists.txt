@@ -42,11 +42,13 @@ find_path(MESHOPTIMIZER_INCLUDE_DIR meshoptimizer.h REQUIRED)
 # Warnings: clean under -Wall -Wextra -Wpedantic for our own code.
 add_library(mvskel_warnings INTERFACE)
 target_compile_options(mvskel_warnings INTERFACE -Wall -Wextra -Wpedantic)
-# GCC 12 at -O2 reports impossible memcpy bounds inside std::string's operator+ (GCC bug 105329,
-# a false positive in libstdc++'s own code, not ours): silence that one diagnostic there.
+# GCC 12 at -O2/-O3 reports impossible memcpy bounds inside std::string's operator+ (GCC bug
+# 105329, a false positive in libstdc++'s own code, not ours), as -Wstringop-overflow and, for
+# `"literal" + std::string`, as -Warray-bounds and -Wrestrict (GCC bug 105651): silence those
+# three diagnostics on GCC 12 only.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
    AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  target_compile_options(mvskel_warnings INTERFACE -Wno-stringop-overflow)
+  target_compile_options(mvskel_warnings INTERFACE -Wno-stringop-overflow -Wno-array-bounds -Wno-restrict)
 endif()
 if(MVSKEL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

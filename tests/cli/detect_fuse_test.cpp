@@ -135,7 +135,9 @@ TEST_F(DetectFuse, TheFolderCalibrationGivesTheSameDetectionsAsTheScene) {
 TEST_F(DetectFuse, FuseAcceptsTheDetectionsWithTheFolderRigOrTheScene) {
   ASSERT_EQ(run("detect " + shell_arg(render_dir()) + " -o " + shell_arg(path("d.jsonl"))).exit_code, 0);
   const std::vector<Detection> dets = read_detections(path("d.jsonl"));
-  for (const std::string& cameras : {"--rig " + shell_arg(render_dir() / "rig.yaml"), "--scene " + shell_arg(kScene)}) {
+  // --calib is the name for the rig file (an alias of --rig).
+  for (const std::string& cameras : {"--rig " + shell_arg(render_dir() / "rig.yaml"),
+                                     "--calib " + shell_arg(render_dir() / "rig.yaml"), "--scene " + shell_arg(kScene)}) {
     const CommandResult r = run("fuse " + shell_arg(path("d.jsonl")) + " " + cameras + " -o " + shell_arg(path("tracks.jsonl")));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::vector<TrackFrame> frames = read_tracks(path("tracks.jsonl"));

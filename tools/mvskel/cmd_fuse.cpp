@@ -104,7 +104,7 @@ const mvskel::cli::Registration reg{{"fuse", "Fuse detections (JSON lines) from 
   [](CLI::App& app) -> std::function<int()> {
     auto o = std::make_shared<Options>();
     app.add_option("detections", o->detections, "Detections file (JSON lines, docs/formats.md)")->required()->check(CLI::ExistingFile);
-    app.add_option("--rig", o->rig, "Rig file: cameras with name and T_world_colour (OpenCV YAML, docs/formats.md)")
+    app.add_option("--rig,--calib", o->rig, "Rig file (the calibration of the network): cameras with name and T_world_colour (OpenCV YAML, docs/formats.md)")
         ->check(CLI::ExistingFile);
     app.add_option("--scene", o->scene, "Scene file: the tracker's rig and its `tracker:` settings (instead of --rig)");
     app.add_option("--settings", o->settings, "YAML file with a 'tracker:' section (a scene file will do)")->check(CLI::ExistingFile);
