@@ -6,6 +6,7 @@
 
 #include "mvskel/sim/rendered_view.hpp"
 #include "mvskel/sim/sensor_params.hpp"
+#include "sensor/depth_rows.hpp"
 
 namespace mvskel::sim::detail {
 
@@ -20,8 +21,9 @@ struct DepthPassKeys {
 // capped at 89 deg; exact (the pass evaluates it with a polynomial acos, pixel_model.hpp).
 double incidence_factor(double cos_incidence);
 
-// out: CV_32FC1, allocated by the caller at view.depth_m's size.
+// out: CV_32FC1, allocated by the caller at view.depth_m's size. `path` only picks the
+// instruction set (the frame is byte-identical on every path; tests compare them).
 void measure_depth_pass(const DepthNoiseParams& params, double fx_px, const DepthView& view,
-                        const DepthPassKeys& keys, cv::Mat& out);
+                        const DepthPassKeys& keys, cv::Mat& out, SimdPath path = SimdPath::Best);
 
 }  // namespace mvskel::sim::detail
