@@ -144,5 +144,54 @@ TEST(SimulatorTruth, ColourDepthOffsetSeparatesTheStampsAndTruthFollowsColour) {
   EXPECT_GT(colour_differs, 0) << "colour should be rendered 40 ms later, with the person moved";
 }
 
+// Depth captured 10 ms before colour: the depth-image projections are those of the pose at the
+// depth stamp (the instant the depth image shows), not at the colour stamp the rest of the truth
+// is sampled at.
+TEST(SimulatorTruth, DepthImageProjectionsFollowTheDepthStamp) {
+  test::TinyScene s;
+  s.duration_s = 0.5;
+  s.defaults = "  clock: {colour_depth_offset_s: 0.01}\n";
+  // Both cameras start 0.2 s in, clear of the clip's first frame (a reference pose the motion jumps from).
+  s.cameras =
+      "  - name: C0\n"
+      "    pose: {position: [-2.3, -2.3, 2.4], look_at: [0, 0, 1]}\n"
+      "    clock: {offset_s: 0.2}\n"
+      "  - name: C2\n"
+      "    pose: {position: [2.3, 2.3, 2.4], look_at: [0, 0, 1]}\n"
+      "    clock: {offset_s: 0.217}\n";
+  SimulatorOptions o;
+  o.max_frames_per_camera = 2;
+  Simulator simulator(s.parse(), o);
+  int joints = 0, moved = 0;
+  double largest_motion_px = 0;
+  SimulatedCapture c;
+  while (simulator.next(c)) {
+    const RigCamera& cam = simulator.true_rig().cameras[static_cast<std::size_t>(c.frame.camera_index)];
+    const Isometry3 T_depth_world = cam.T_world_depth().inverse();
+    ASSERT_NEAR(c.frame.colour_stamp_s - c.frame.stamp_s, 0.01, 1e-12);
+    const auto at_depth = simulator.poses_at(c.frame.stamp_s);
+    const auto at_colour = simulator.poses_at(c.frame.colour_stamp_s);
+    ASSERT_EQ(at_depth.size(), c.truth.people.size());
+    for (std::size_t p = 0; p < at_depth.size(); ++p) {
+      const PersonView& pv = c.truth.people[p];
+      for (int j = 0; j < kNumJoints; ++j) {
+        EXPECT_EQ(pv.p_world_m[j], at_colour[p].p_world_m[j]);
+        const Eigen::Vector3d p_d = T_depth_world * at_depth[p].p_world_m[j];
+        ASSERT_GT(p_d.z(), 0.1);
+        const Eigen::Vector2d expected = project(cam.calib.depth, p_d);
+        EXPECT_LT((pv.uv_depth_px[j] - expected).norm(), 1e-9)
+            << joint_name(static_cast<Joint>(j)) << " in " << c.frame.camera_name << " frame " << c.frame.frame_index;
+        const double motion_px = (project(cam.calib.depth, T_depth_world * at_colour[p].p_world_m[j]) - expected).norm();
+        largest_motion_px = std::max(largest_motion_px, motion_px);
+        ++joints;
+        if (motion_px > 0.05) ++moved;
+      }
+    }
+  }
+  std::printf("joints: %d, moved > 0.05 depth px in 10 ms: %d (largest %.3f px)\n", joints, moved, largest_motion_px);
+  // The check separates the stamps only if the person moves between them.
+  EXPECT_GT(moved, joints / 4);
+}
+
 }  // namespace
 }  // namespace mvskel::sim

@@ -1,3 +1,5 @@
+#include <stdexcept>
+
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
@@ -45,6 +47,33 @@ TEST(FrameTruth, ProjectionsMatchTheCameraModel) {
   EXPECT_TRUE(t.people[0].uv_colour_px[3].isApprox(project(cam.calib.colour, p_c)));
   const Eigen::Vector3d p_d = cam.T_world_depth().inverse() * pose.p_world_m[3];
   EXPECT_TRUE(t.people[0].uv_depth_px[3].isApprox(project(cam.calib.depth, p_d)));
+}
+
+// Colour and depth captured at different instants: everything but uv_depth_px follows the colour
+// stamp's pose, uv_depth_px the depth stamp's.
+TEST(FrameTruth, DepthProjectionsComeFromThePoseAtTheDepthStamp) {
+  const RigCamera cam = test_camera();
+  const PersonPose at_colour = person_at(3, {0, 3, 0});
+  const PersonPose at_depth = person_at(3, {0.05, 3, 0});  // 5 cm to the side, ~6 depth pixels
+  const FrameTruth t = make_frame_truth(cam, 0, 0, CapturePoses{2.0, std::span(&at_colour, 1), std::span(&at_depth, 1)},
+                                        blank_view(cam));
+  ASSERT_EQ(t.people.size(), 1u);
+  EXPECT_EQ(t.stamp_s, 2.0);
+  const Isometry3 T_colour_world = cam.T_world_colour.inverse(), T_depth_world = cam.T_world_depth().inverse();
+  for (int j = 0; j < kNumJoints; ++j) {
+    const PersonView& pv = t.people[0];
+    EXPECT_EQ(pv.p_world_m[j], at_colour.p_world_m[j]);
+    EXPECT_TRUE(pv.uv_colour_px[j].isApprox(project(cam.calib.colour, T_colour_world * at_colour.p_world_m[j])));
+    const Eigen::Vector2d at_depth_stamp = project(cam.calib.depth, T_depth_world * at_depth.p_world_m[j]);
+    const Eigen::Vector2d at_colour_stamp = project(cam.calib.depth, T_depth_world * at_colour.p_world_m[j]);
+    EXPECT_LT((pv.uv_depth_px[j] - at_depth_stamp).norm(), 1e-9) << joint_name(static_cast<Joint>(j));
+    EXPECT_GT((pv.uv_depth_px[j] - at_colour_stamp).norm(), 3.0) << joint_name(static_cast<Joint>(j));
+  }
+  // A person without a depth-stamp pose is a caller error.
+  const PersonPose other = person_at(4, {0, 3, 0});
+  EXPECT_THROW(make_frame_truth(cam, 0, 0, CapturePoses{2.0, std::span(&at_colour, 1), std::span(&other, 1)},
+                                blank_view(cam)),
+               std::invalid_argument);
 }
 
 TEST(FrameTruth, VisibilityFollowsTheLabelImages) {

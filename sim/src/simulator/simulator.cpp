@@ -112,8 +112,13 @@ bool Simulator::next(SimulatedCapture& out) {
   out.frame = measure_frame(*s.sensors[ci], *s.registrations[ci], depth_view, colour_view, cap, camera.name,
                             s.scene.seed);
 
-  const std::vector<PersonPose> poses = poses_at(cap.colour_stamp_s);
-  out.truth = make_frame_truth(camera, cap.camera_index, cap.frame_index, cap.colour_stamp_s, poses, colour_view);
+  // Truth of each image at its own stamp: joints, visibility and colour projections at the colour
+  // stamp, depth-image projections at the depth stamp.
+  const std::vector<PersonPose> colour_poses = poses_at(cap.colour_stamp_s);
+  const std::vector<PersonPose> depth_poses =
+      cap.stamp_s == cap.colour_stamp_s ? colour_poses : poses_at(cap.stamp_s);
+  out.truth = make_frame_truth(camera, cap.camera_index, cap.frame_index,
+                               CapturePoses{cap.colour_stamp_s, colour_poses, depth_poses}, colour_view);
   out.depth_instance = depth_view.instance;
   out.depth_part = depth_view.part;
   return true;

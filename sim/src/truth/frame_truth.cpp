@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <stdexcept>
+#include <string>
 
 #include <opencv2/core.hpp>
 
@@ -39,14 +41,21 @@ bool adjacent(Joint j, BodyPart p) {
   return false;
 }
 
+const PersonPose& depth_pose_of(int person_id, std::span<const PersonPose> depth_poses) {
+  for (const PersonPose& p : depth_poses)
+    if (p.person_id == person_id) return p;
+  throw std::invalid_argument("make_frame_truth: person " + std::to_string(person_id) +
+                              " has a colour-stamp pose but no depth-stamp pose");
+}
+
 }  // namespace
 
 FrameTruth make_frame_truth(const RigCamera& camera, int camera_index, std::uint64_t frame_index,
-                            double stamp_s, std::span<const PersonPose> poses, const ColourView& view) {
+                            const CapturePoses& poses, const ColourView& view) {
   FrameTruth truth;
   truth.camera_index = camera_index;
   truth.frame_index = frame_index;
-  truth.stamp_s = stamp_s;
+  truth.stamp_s = poses.colour_stamp_s;
   truth.instance_colour = view.instance;
   truth.part_colour = view.part;
 
@@ -55,14 +64,16 @@ FrameTruth make_frame_truth(const RigCamera& camera, int camera_index, std::uint
   const PinholeCamera& colour = camera.calib.colour;
   const PinholeCamera& depth = camera.calib.depth;
 
-  for (const PersonPose& pose : poses) {
+  for (const PersonPose& pose : poses.colour) {
+    // The depth image was captured at the depth stamp: its projections come from the pose then.
+    const PersonPose& depth_pose = depth_pose_of(pose.person_id, poses.depth);
     PersonView pv;
     pv.person_id = pose.person_id;
     pv.p_world_m = pose.p_world_m;
     const auto instance_id = static_cast<std::uint16_t>(pose.person_id + 1);
     for (int i = 0; i < kNumJoints; ++i) {
       const Eigen::Vector3d p_c = T_colour_world * pose.p_world_m[i];
-      const Eigen::Vector3d p_d = T_depth_world * pose.p_world_m[i];
+      const Eigen::Vector3d p_d = T_depth_world * depth_pose.p_world_m[i];
       pv.p_colour_m[i] = p_c;
       pv.uv_colour_px[i] = p_c.z() > 1e-6 ? project(colour, p_c) : Eigen::Vector2d(-1, -1);
       pv.uv_depth_px[i] = p_d.z() > 1e-6 ? project(depth, p_d) : Eigen::Vector2d(-1, -1);
@@ -84,6 +95,11 @@ FrameTruth make_frame_truth(const RigCamera& camera, int camera_index, std::uint
     truth.people.push_back(pv);
   }
   return truth;
+}
+
+FrameTruth make_frame_truth(const RigCamera& camera, int camera_index, std::uint64_t frame_index,
+                            double stamp_s, std::span<const PersonPose> poses, const ColourView& view) {
+  return make_frame_truth(camera, camera_index, frame_index, CapturePoses{stamp_s, poses, poses}, view);
 }
 
 }  // namespace mvskel::sim

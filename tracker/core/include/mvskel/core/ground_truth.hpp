@@ -25,21 +25,23 @@ struct PersonPose {
   JointArray<Eigen::Vector3d> p_world_m{};
 };
 
-// One person as one camera saw it at one capture.
+// One person as one camera saw it at one capture. Every field is at the colour stamp
+// (FrameTruth::stamp_s) except uv_depth_px, which is at the depth stamp (the capture's
+// RgbdFrame::stamp_s): a Kinect v2 captures colour and depth at different instants.
 struct PersonView {
   int person_id = 0;
-  JointArray<Eigen::Vector3d> p_world_m{};
-  JointArray<Eigen::Vector3d> p_colour_m{};   // in the colour camera frame
-  JointArray<Eigen::Vector2d> uv_colour_px{}; // projections (with distortion) in the colour image
-  JointArray<Eigen::Vector2d> uv_depth_px{};  // and in the depth image
-  JointArray<Visibility> visibility{};        // in the colour image
+  JointArray<Eigen::Vector3d> p_world_m{};    // colour stamp
+  JointArray<Eigen::Vector3d> p_colour_m{};   // in the colour camera frame, colour stamp
+  JointArray<Eigen::Vector2d> uv_colour_px{}; // projections (with distortion) in the colour image, colour stamp
+  JointArray<Eigen::Vector2d> uv_depth_px{};  // in the depth image, of the pose at the depth stamp
+  JointArray<Visibility> visibility{};        // in the colour image, colour stamp
   int mask_area_px = 0;                       // pixels of this person in the colour image
 };
 
 struct FrameTruth {
   int camera_index = -1;
   std::uint64_t frame_index = 0;
-  double stamp_s = 0.0;            // the instant the poses were sampled at (colour capture time)
+  double stamp_s = 0.0;            // colour capture time: the instant of every field but uv_depth_px
   std::vector<PersonView> people;
   // Per-pixel person id + 1 in the colour image (0 = background), CV_16UC1; body-part labels
   // (sim::BodyPart values, 0 = none), CV_8UC1. Used by the simulated detector for occluders.
