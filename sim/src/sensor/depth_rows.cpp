@@ -92,9 +92,11 @@ void lateral_row_sse2(const LateralSweep& s, const LateralRow& r) {
 // As measure_row_sse2, 8 lanes.
 // The row's pointers and flags are copied to locals: vector stores may alias anything, and the
 // loop would reload them from the structs after every store.
+// E: the effects fixed at compile time (kRuntimeEffects: read from s at run time).
+template <unsigned E>
 MVSKEL_TARGET_AVX2 void measure_row_avx2(const PixelSweep& s, const PixelRow& r) {
   const int w = s.w;
-  const bool flying = s.flying;
+  const bool flying = E == kRuntimeEffects ? s.flying : (E & kFlyingBit) != 0;
   const float *zr = r.z, *up = r.up, *down = r.down, *c = r.c, *a = r.a, *n = r.n, *ug = r.ug, *ud = r.ud;
   float* out = r.out;
   int u = 0;
@@ -104,7 +106,7 @@ MVSKEL_TARGET_AVX2 void measure_row_avx2(const PixelSweep& s, const PixelRow& r)
   const PixelConsts8 k8 = broadcast8(s.k);
   for (; u + 8 <= w - 1; u += 8) {
     const __m256 z = _mm256_loadu_ps(zr + u);
-    _mm256_storeu_ps(out + u, measure_pixel8(z, _mm256_loadu_ps(c + u), _mm256_loadu_ps(a + u), _mm256_loadu_ps(n + u),
+    _mm256_storeu_ps(out + u, measure_pixel8<E>(z, _mm256_loadu_ps(c + u), _mm256_loadu_ps(a + u), _mm256_loadu_ps(n + u),
                                              ug + u, ud + u, k8));
     if (!flying) continue;
     const __m256 z_ok = _mm256_and_ps(_mm256_cmp_ps(z, zero, _CMP_GT_OS), _mm256_cmp_ps(z, inf, _CMP_LT_OS));
@@ -154,11 +156,29 @@ MVSKEL_TARGET_AVX2 void lateral_row_avx2(const LateralSweep& s, const LateralRow
 }
 #endif
 
+#if MVSKEL_SENSOR_AVX2
+unsigned effect_bits(const PixelSweep& s) {
+  const PixelConsts& k = s.k;
+  return (k.axial ? kAxialBit : 0u) | (k.grazing ? kGrazingBit : 0u) | (k.dark ? kDarkBit : 0u) |
+         (k.bias ? kBiasBit : 0u) | (k.clip ? kClipBit : 0u) | (k.quantise ? kQuantiseBit : 0u) |
+         (s.flying ? kFlyingBit : 0u);
+}
+
+// The kinect_v2 preset's effects; kinect_v2_harsh adds the distance bias.
+constexpr unsigned kKinectV2Bits = kAxialBit | kGrazingBit | kDarkBit | kClipBit | kQuantiseBit | kFlyingBit;
+#endif
+
 }  // namespace
 
 void measure_row(SimdPath path, const PixelSweep& s, const PixelRow& r) {
 #if MVSKEL_SENSOR_AVX2
-  if (path == SimdPath::Avx2) return measure_row_avx2(s, r);
+  if (path == SimdPath::Avx2) {
+    switch (effect_bits(s)) {
+      case kKinectV2Bits: return measure_row_avx2<kKinectV2Bits>(s, r);
+      case kKinectV2Bits | kBiasBit: return measure_row_avx2<kKinectV2Bits | kBiasBit>(s, r);
+      default: return measure_row_avx2<kRuntimeEffects>(s, r);
+    }
+  }
 #endif
 #if MVSKEL_SENSOR_SSE2
   if (path == SimdPath::Sse2) return measure_row_sse2(s, r);
