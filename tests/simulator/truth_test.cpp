@@ -109,8 +109,9 @@ TEST(SimulatorTruth, IdealDepthAtVisibleJointsIsTheBodySurfaceInFrontOfThem) {
   EXPECT_GE(registered_checked, registered_visible * 8 / 10) << "registered depth missing at visible joints";
 }
 
-// The colour image is captured colour_depth_offset_s after the depth image; truth is sampled at
-// the colour stamp, and the depth image is rendered at the depth stamp (unchanged by the offset).
+// The colour image is captured colour_depth_offset_s after the depth image; truth (all but
+// uv_depth_px, see the next test) is sampled at the colour stamp, and the depth image is rendered
+// at the depth stamp (unchanged by the offset).
 TEST(SimulatorTruth, ColourDepthOffsetSeparatesTheStampsAndTruthFollowsColour) {
   test::TinyScene s;
   s.duration_s = 0.5;
