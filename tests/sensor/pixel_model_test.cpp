@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <limits>
+#include <utility>
 
 #include "../sensor/analytic_views.hpp"
 #include "mvskel/core/random.hpp"
@@ -116,8 +117,13 @@ TEST(DepthPass, FrameIsTheSameOnEveryInstructionSetPath) {
     // Some no-data pixels, inside runs and at edges, to exercise the invalid lanes.
     for (int v = 0; v < view.depth_m.rows; v += 7)
       view.depth_m.at<float>(v, (v * 13) % width) = v % 2 ? std::numeric_limits<float>::quiet_NaN() : 0.0f;
-    for (const char* preset : {"kinect_v2", "kinect_v2_harsh"}) {
-      const DepthNoiseParams d = sensor_preset(preset)->depth;
+    // The presets (compile-time effect sets on the AVX2 path) and one other set (run-time switches).
+    DepthNoiseParams other_set = sensor_preset("kinect_v2")->depth;
+    other_set.flying_pixels = other_set.range_clip = false;
+    const std::pair<const char*, DepthNoiseParams> sets[] = {{"kinect_v2", sensor_preset("kinect_v2")->depth},
+                                                             {"kinect_v2_harsh", sensor_preset("kinect_v2_harsh")->depth},
+                                                             {"kinect_v2 without flying pixels and clip", other_set}};
+    for (const auto& [preset, d] : sets) {
       const DepthPassKeys keys{11, 12, 13, 14};
       cv::Mat scalar(view.depth_m.size(), CV_32FC1), other(view.depth_m.size(), CV_32FC1);
       measure_depth_pass(d, cam.fx_px, view, keys, scalar, SimdPath::Scalar);
