@@ -86,6 +86,11 @@ TEST(DetectorSettings, CnnSectionIsKeptForItsOwnParser) {
   EXPECT_EQ(s.cnn.Mark().line, 3);  // marks survive, so its parser can point into the scene
 }
 
+TEST(DetectorSettings, EachCnnModelCanNameTheBackend) {
+  for (const char* b : {"cnn", "movenet", "posenet", "openpose"})
+    EXPECT_EQ(parse(std::string("detector:\n  backend: ") + b + "\n").backend, b);
+}
+
 TEST(DetectorSettings, UnknownKeysAreErrorsAtTheirPosition) {
   expect_error("detector:\n  backend: simulated\n  lifter: {}\n", "scene.yaml:3:3", "unknown key 'lifter'");
   expect_error("detector:\n  simulated:\n    preset: perfect\n    jiter_sigma_fraction: 0.1\n", "scene.yaml:4:5",
@@ -112,7 +117,7 @@ TEST(DetectorSettings, ValuesOutOfRangeAreErrorsAtTheValue) {
 }
 
 TEST(DetectorSettings, UnknownNamesAndDuplicateKeysAreErrors) {
-  expect_error("detector:\n  backend: openpose\n", "scene.yaml:2:12", "unknown backend 'openpose'");
+  expect_error("detector:\n  backend: darknet\n", "scene.yaml:2:12", "unknown backend 'darknet'");
   expect_error("detector:\n  simulated:\n    preset: great\n", "scene.yaml:3:13", "unknown preset 'great'");
   expect_error("detector:\n  lifting:\n    window: circle\n", "scene.yaml:3:13", "unknown window 'circle'");
   expect_error("detector:\n  lifting:\n    min_confidence: 0.3\n    min_confidence: 0.4\n", "scene.yaml:4:5",

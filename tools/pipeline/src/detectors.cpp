@@ -14,13 +14,16 @@ std::vector<std::unique_ptr<Detector>> make_detectors(const DetectorSettings& se
       // Each camera's simulated detector gets its own seed stream (camera index mixed in by the
       // backend itself per frame), so the cameras' errors are independent.
       out.push_back(std::make_unique<Detector>(make_simulated_detector(settings, colour, scene_seed)));
-    } else if (settings.backend == "cnn" || settings.backend == "movenet" || settings.backend == "posenet") {
-      CnnSettings cnn = settings.cnn ? parse_cnn_settings(settings.cnn, scene_file) : CnnSettings{};
-      if (settings.backend == "posenet") cnn.model = CnnModel::PoseNet;
-      if (settings.backend == "movenet") cnn.model = CnnModel::MoveNetMultiPose;
+    } else if (settings.backend == "cnn" || settings.backend == "movenet" || settings.backend == "posenet" ||
+               settings.backend == "openpose") {
+      std::optional<CnnModel> named;  // the model the backend's name fixes (cnn: cnn.model chooses)
+      if (settings.backend == "movenet") named = CnnModel::MoveNetMultiPose;
+      if (settings.backend == "posenet") named = CnnModel::PoseNet;
+      if (settings.backend == "openpose") named = CnnModel::OpenPose;
+      const CnnSettings cnn = parse_cnn_settings(settings.cnn, scene_file, named);
       out.push_back(std::make_unique<Detector>(make_cnn_backend(cnn), colour, settings.lifting));
     } else {
-      throw InputError("unknown detector backend '" + settings.backend + "' (simulated, movenet, posenet)");
+      throw InputError("unknown detector backend '" + settings.backend + "' (simulated, cnn, movenet, posenet, openpose)");
     }
   }
   return out;

@@ -200,8 +200,11 @@ DetectorSettings parse_detector_settings(const YAML::Node& node, const std::stri
   P.for_each(node, "detector", [&](const std::string& key, const YAML::Node& key_node, const YAML::Node& value) {
     if (key == "backend") {
       out.backend = P.text(value, "detector.backend");
-      if (out.backend != "simulated" && out.backend != "cnn")
-        P.fail(value, "detector.backend: unknown backend '" + out.backend + "' (valid: simulated, cnn)");
+      // cnn: the model is `cnn.model`; movenet / posenet / openpose name it here.
+      static const std::set<std::string> kBackends = {"simulated", "cnn", "movenet", "posenet", "openpose"};
+      if (!kBackends.count(out.backend))
+        P.fail(value, "detector.backend: unknown backend '" + out.backend +
+                          "' (valid: simulated, cnn, movenet, posenet, openpose)");
     } else if (key == "seed") {
       out.seed = P.unsigned64(value, "detector.seed");
     } else if (key == "simulated") {

@@ -3,7 +3,7 @@
 // wrong type or a value out of range is an InputError at file:line:col.
 //
 //   detector:
-//     backend: simulated          # simulated | cnn
+//     backend: simulated          # simulated | cnn | movenet | posenet | openpose
 //     seed: 7                     # optional; default: the scene's seed
 //     simulated:
 //       preset: openpose_like     # perfect | openpose_like | harsh, then field overrides
@@ -27,7 +27,7 @@
 namespace mvskel {
 
 struct DetectorSettings {
-  std::string backend = "simulated";
+  std::string backend = "simulated";  // cnn: the model named by cnn.model; movenet/posenet/openpose: that model
   std::optional<std::uint64_t> seed;  // the simulated backend's seed; unset = the scene's seed
   SimulatedBackendParams simulated = *simulated_backend_preset("openpose_like");
   YAML::Node cnn;                     // the `cnn:` subsection, unparsed (null when absent)

@@ -1,18 +1,89 @@
+#include <cmath>
+#include <filesystem>
+
+#include "mvskel/core/error.hpp"
 #include "mvskel/core/yaml_reader.hpp"
 #include "mvskel/tracker/cnn_backend.hpp"
 
 namespace mvskel {
+namespace {
 
-CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file) {
+const char* model_name(CnnModel m) {
+  return m == CnnModel::PoseNet ? "posenet" : m == CnnModel::OpenPose ? "openpose" : "movenet";
+}
+
+// A model file named in the scene: relative to the scene file's folder (as the scene's other
+// paths), and it must exist, so that the error points at the value that names it.
+std::string model_file(const yaml::Value& v, const std::string& scene_file) {
+  const std::string text = v.as_string();
+  if (text.empty()) v.fail("empty path");
+  std::filesystem::path p(text);
+  if (p.is_relative()) p = std::filesystem::absolute(scene_file).parent_path() / p;
+  p = p.lexically_normal();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(p, ec))
+    v.fail("file not found: " + p.string() +
+           (std::filesystem::path(text).is_relative() ? " (relative paths start at the scene file's folder)" : "") +
+           "; mvskel does not ship OpenPose's models (OpenPose's models/getModels.sh downloads them)");
+  return p.string();
+}
+
+OpenPoseSettings parse_openpose(const yaml::Value& value, const std::string& file) {
+  using yaml::Range;
+  OpenPoseSettings s;
+  yaml::MapReader m = value.as_map({"model", "prototxt", "caffemodel", "input_size", "upsample", "peak_threshold",
+                                    "paf_threshold", "paf_min_above", "min_parts", "min_person_score"});
+  if (auto v = m.find("model"))
+    s.model = v->as_enum<OpenPoseModel>({{"body_25", OpenPoseModel::Body25}, {"coco", OpenPoseModel::Coco18}});
+  for (const char* key : {"prototxt", "caffemodel"})
+    if (!m.has(key))
+      m.fail(std::string("missing required key '") + key + "' (detector.cnn.openpose." + key +
+             ": the path of your copy of OpenPose's " + (std::string(key) == "prototxt" ? "pose_deploy*.prototxt" : ".caffemodel") +
+             "; mvskel does not ship OpenPose's models)");
+  s.prototxt_path = model_file(m.get("prototxt"), file);
+  s.caffemodel_path = model_file(m.get("caffemodel"), file);
+  if (auto v = m.find("input_size")) {
+    const std::vector<double> wh = v->as_numbers(2, Range::closed(16, 4096));
+    for (double d : wh)
+      if (d != std::floor(d) || int(d) % 16 != 0) v->fail("expected [width, height], multiples of 16 (the network's pooling and OpenPose's rounding)");
+    s.input_width = int(wh[0]);
+    s.input_height = int(wh[1]);
+  }
+  s.upsample = static_cast<int>(m.integer_or("upsample", s.upsample, 1, 8));
+  s.peak_threshold = static_cast<float>(m.number_or("peak_threshold", s.peak_threshold, Range::probability()));
+  s.paf_threshold = static_cast<float>(m.number_or("paf_threshold", s.paf_threshold, Range::probability()));
+  s.paf_min_above = static_cast<float>(m.number_or("paf_min_above", s.paf_min_above, Range::half_open(0.0, 1.0)));
+  s.min_parts = static_cast<int>(m.integer_or("min_parts", s.min_parts, 1, 25));
+  s.min_person_score = static_cast<float>(m.number_or("min_person_score", s.min_person_score, Range::non_negative()));
+  m.finish();
+  return s;
+}
+
+}  // namespace
+
+CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file, std::optional<CnnModel> backend_model) {
   CnnSettings s;
-  if (!node.IsDefined() || node.IsNull()) return s;
+  if (backend_model) s.model = *backend_model;
+  const bool absent = !node.IsDefined() || node.IsNull();
+  if (absent) {
+    if (s.model == CnnModel::OpenPose)
+      throw InputError(SourceMark{file, 0, 0}, "detector.cnn.openpose: required for the OpenPose backend "
+                                               "(prototxt and caffemodel: your copies of OpenPose's model files)");
+    return s;
+  }
   using yaml::Range;
   yaml::MapReader m = yaml::Value(node, file, "detector.cnn")
                           .as_map({"model", "model_path", "num_threads", "keypoint_threshold", "person_threshold",
                                    "max_people", "tiling", "tile_overlap", "crop_margin", "duplicate_iou",
-                                   "posenet_local_max_radius", "posenet_nms_radius_px"});
-  if (auto v = m.find("model"))
-    s.model = v->as_enum<CnnModel>({{"movenet", CnnModel::MoveNetMultiPose}, {"posenet", CnnModel::PoseNet}});
+                                   "posenet_local_max_radius", "posenet_nms_radius_px", "openpose"});
+  if (auto v = m.find("model")) {
+    const CnnModel chosen = v->as_enum<CnnModel>(
+        {{"movenet", CnnModel::MoveNetMultiPose}, {"posenet", CnnModel::PoseNet}, {"openpose", CnnModel::OpenPose}});
+    if (backend_model && chosen != *backend_model)
+      v->fail(std::string("'") + model_name(chosen) + "' contradicts detector.backend: " + model_name(*backend_model) +
+              " (use backend: cnn to choose the model here)");
+    s.model = chosen;
+  }
   s.model_path = m.string_or("model_path", s.model_path);
   s.num_threads = static_cast<int>(m.integer_or("num_threads", s.num_threads, 1, 64));
   s.keypoint_threshold = static_cast<float>(m.number_or("keypoint_threshold", s.keypoint_threshold, Range::probability()));
@@ -27,6 +98,13 @@ CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file) 
   s.duplicate_iou = m.number_or("duplicate_iou", s.duplicate_iou, Range::probability());
   s.posenet_local_max_radius = static_cast<int>(m.integer_or("posenet_local_max_radius", s.posenet_local_max_radius, 0, 10));
   s.posenet_nms_radius_px = m.number_or("posenet_nms_radius_px", s.posenet_nms_radius_px, Range::positive());
+  if (auto v = m.find("openpose")) {
+    if (s.model != CnnModel::OpenPose) v->fail("only for the OpenPose model (model: openpose or backend: openpose)");
+    s.openpose = parse_openpose(*v, file);
+  } else if (s.model == CnnModel::OpenPose) {
+    m.fail("missing required key 'openpose' for the OpenPose backend (detector.cnn.openpose.prototxt and "
+           ".caffemodel: your copies of OpenPose's model files)");
+  }
   m.finish();
   return s;
 }

@@ -69,12 +69,13 @@ const CnnSettings& MoveNetBackend::settings() const { return impl_->settings; }
 std::vector<Skeleton2D> MoveNetBackend::detect(const RgbdFrame& frame, const FrameTruth*) {
   check_colour(frame);
   const cv::Mat& bgr = frame.colour_bgr;
-  return to_skeletons(detect_in_regions(bgr.size(), impl_->settings,
+  return to_skeletons(detect_in_regions<kCocoKeypoints>(bgr.size(), impl_->settings,
                                         [&](const cv::Rect& region) { return impl_->run(bgr, region); }));
 }
 
 std::unique_ptr<PoseBackend2D> make_cnn_backend(const CnnSettings& settings) {
   if (settings.model == CnnModel::PoseNet) return std::make_unique<PoseNetBackend>(settings);
+  if (settings.model == CnnModel::OpenPose) return std::make_unique<OpenPoseBackend>(settings);
   return std::make_unique<MoveNetBackend>(settings);
 }
 

@@ -7,10 +7,11 @@
 
 namespace mvskel::cnn {
 
-cv::Rect2d keypoint_box(const Person17& person) {
+template <int N>
+cv::Rect2d keypoint_box(const CnnPerson<N>& person) {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   int n = 0;
-  for (int k = 0; k < kCocoKeypoints; ++k) {
+  for (int k = 0; k < N; ++k) {
     if (person.confidence[k] <= 0.0f) continue;
     const Eigen::Vector2d& p = person.uv_px[k];
     if (n == 0) {
@@ -34,12 +35,13 @@ double box_iou(const cv::Rect2d& a, const cv::Rect2d& b) {
   return uni > 0.0 ? inter / uni : 0.0;
 }
 
-std::vector<Person17> merge_duplicates(std::vector<Person17> people, double iou) {
+template <int N>
+std::vector<CnnPerson<N>> merge_duplicates(std::vector<CnnPerson<N>> people, double iou) {
   std::vector<int> order(people.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return people[a].score > people[b].score; });
-  std::vector<Person17> kept;
+  std::vector<CnnPerson<N>> kept;
   std::vector<cv::Rect2d> kept_boxes;
   for (int i : order) {
     const cv::Rect2d box = keypoint_box(people[i]);
@@ -60,5 +62,18 @@ Skeleton2D to_skeleton(const Person17& person) {
   s.score = person.score;
   return s;
 }
+
+Skeleton2D to_skeleton(const Person15& person) {
+  Skeleton2D s;
+  s.uv_px = person.uv_px;
+  s.confidence = person.confidence;
+  s.score = person.score;
+  return s;
+}
+
+template cv::Rect2d keypoint_box(const Person17&);
+template cv::Rect2d keypoint_box(const Person15&);
+template std::vector<Person17> merge_duplicates(std::vector<Person17>, double);
+template std::vector<Person15> merge_duplicates(std::vector<Person15>, double);
 
 }  // namespace mvskel::cnn

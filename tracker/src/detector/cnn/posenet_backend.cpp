@@ -67,7 +67,7 @@ const CnnSettings& PoseNetBackend::settings() const { return impl_->settings; }
 std::vector<Skeleton2D> PoseNetBackend::detect(const RgbdFrame& frame, const FrameTruth*) {
   check_colour(frame);
   const cv::Mat& bgr = frame.colour_bgr;
-  return to_skeletons(detect_in_regions(bgr.size(), impl_->settings,
+  return to_skeletons(detect_in_regions<kCocoKeypoints>(bgr.size(), impl_->settings,
                                         [&](const cv::Rect& region) { return impl_->run(bgr, region); }));
 }
 

@@ -16,13 +16,16 @@ void check_colour(const RgbdFrame& frame);
 
 // Runs the network on one region of the image; returns people in image pixels, already filtered
 // by the person threshold.
-using RunRegion = std::function<std::vector<Person17>(const cv::Rect& region)>;
+template <int N>
+using RunRegion = std::function<std::vector<CnnPerson<N>>(const cv::Rect& region)>;
 
 // FullFrame: one run. Tiles2x1: both halves, duplicates across the overlap merged. PersonCrops:
 // the full frame, then each person replaced by the best match (by keypoint-box overlap) found in a
 // square crop around it, if that match has the higher score. The result is sorted by descending score.
-std::vector<Person17> detect_in_regions(cv::Size image, const CnnSettings& settings, const RunRegion& run);
+template <int N>
+std::vector<CnnPerson<N>> detect_in_regions(cv::Size image, const CnnSettings& settings, const RunRegion<N>& run);
 
-std::vector<Skeleton2D> to_skeletons(const std::vector<Person17>& people);
+template <int N>
+std::vector<Skeleton2D> to_skeletons(const std::vector<CnnPerson<N>>& people);
 
 }  // namespace mvskel::cnn
