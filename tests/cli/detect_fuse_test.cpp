@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli_run.hpp"
 #include "mvskel/sim/recorder.hpp"
 #include "mvskel/tracker/jsonl.hpp"
 
@@ -23,34 +24,11 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-const std::string kBinary = MVSKEL_BINARY_DIR "/bin/mvskel";
 const std::string kScene = MVSKEL_SOURCE_DIR "/scenes/ci_tiny.yaml";
-
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult run(const std::string& args) {
-  CommandResult r;
-  const std::string cmd = "'" + kBinary + "' " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  while (const std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) r.output.append(buf, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string shell_arg(const fs::path& p) { return "'" + p.string() + "'"; }
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::CommandResult;
+using test::read_text;
+using test::run;
+using test::shell_arg;
 
 std::string last_line(const std::string& text) {
   std::string t = text;
