@@ -59,6 +59,7 @@ TEST_F(OpenPoseSettingsTest, RelativePathsStartAtTheSceneFilesFolder) {
   EXPECT_EQ(s.openpose.input_width, 432);
   EXPECT_EQ(s.openpose.input_height, 368);
   EXPECT_EQ(s.openpose.upsample, 4);
+  EXPECT_EQ(parse("  max_people: 20\n" + kPaths).max_people, 20);  // no MoveNet limit for OpenPose
   // backend: cnn with model: openpose is the same thing.
   EXPECT_EQ(parse("  model: openpose\n" + kPaths, std::nullopt).model, CnnModel::OpenPose);
 }
@@ -91,6 +92,7 @@ TEST_F(OpenPoseSettingsTest, ContradictionsAndRangesAreErrors) {
   expect_error(kPaths + "    upsample: 9\n", {"detector.cnn.openpose.upsample"});
   expect_error(kPaths + "    paf_min_above: 1.0\n", {"detector.cnn.openpose.paf_min_above"});
   expect_error(kPaths + "    nms: 0.1\n", {"unknown key 'nms'"});
+  expect_error("  max_people: 7\n", {"detector.cnn.max_people", "at most 6 for posenet"}, CnnModel::PoseNet);
 }
 
 TEST_F(OpenPoseSettingsTest, OtherModelsStillNeedNoOpenPoseSection) {

@@ -76,7 +76,7 @@ struct CnnSettings {
   // times the mean score of its keypoints above keypoint_threshold; PoseNet's is the mean
   // keypoint score. 0.2 is our choice (the model cards give none), see docs/cnn-backend.md.
   float person_threshold = 0.2f;
-  int max_people = 6;  // MoveNet MultiPose decodes at most 6 people per inference
+  int max_people = 6;  // MoveNet MultiPose decodes at most 6 people per inference (OpenPose: up to 96)
   CnnTiling tiling = CnnTiling::FullFrame;
   double tile_overlap = 0.1;  // Tiles2x1: each half extends this fraction of the width past the middle
   double crop_margin = 0.25;  // PersonCrops: the crop is the person's box grown by this on each side

@@ -88,7 +88,13 @@ CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file, 
   s.num_threads = static_cast<int>(m.integer_or("num_threads", s.num_threads, 1, 64));
   s.keypoint_threshold = static_cast<float>(m.number_or("keypoint_threshold", s.keypoint_threshold, Range::probability()));
   s.person_threshold = static_cast<float>(m.number_or("person_threshold", s.person_threshold, Range::probability()));
-  s.max_people = static_cast<int>(m.integer_or("max_people", s.max_people, 1, 6));
+  if (auto v = m.find("max_people")) {
+    // MoveNet decodes at most 6 people per inference; OpenPose's grouping has no such limit
+    // (its own cap is POSE_MAX_PEOPLE, 96 candidates per part).
+    s.max_people = static_cast<int>(v->as_integer(1, 96));
+    if (s.model != CnnModel::OpenPose && s.max_people > 6)
+      v->fail("at most 6 for " + std::string(model_name(s.model)) + " (MoveNet MultiPose's maximum per inference)");
+  }
   if (auto v = m.find("tiling"))
     s.tiling = v->as_enum<CnnTiling>({{"full_frame", CnnTiling::FullFrame},
                                       {"tiles_2x1", CnnTiling::Tiles2x1},
