@@ -1,6 +1,9 @@
 // Cost of the CNN 2D backends on 2 threads (issue 5 target: <= 60 ms per frame on 2 cores):
 // whole detect() per frame (letterbox + OpenCV DNN + decoding + mapping) at Kinect v2 colour
-// resolution and at half of it, per tiling mode; and MoveNet's C++ decoding alone.
+// resolution and at half of it, per tiling mode (on a textured frame, and on a rendered capture
+// of scenes/default.yaml where PersonCrops has people to crop); MoveNet's C++ decoding alone; and
+// OpenPose's PAF grouping alone on synthetic BODY_25 outputs of 3 people (its network is not
+// measured: mvskel does not have OpenPose's model files).
 // Skips (with a message) when the `make models` cache is absent. "Time" is wall clock, "CPU" the
 // whole process's CPU time (both inference threads): on a shared, loaded machine the wall time
 // grows with the load while CPU / threads stays close to the wall time of an idle one.
@@ -11,8 +14,12 @@
 #include <opencv2/core.hpp>
 #include <opencv2/core/utility.hpp>
 
+#include "../cnn/openpose_synthetic.hpp"
 #include "detector/cnn/movenet_decode.hpp"
+#include "detector/cnn/openpose_decode.hpp"
 #include "mvskel/core/random.hpp"
+#include "mvskel/sim/scene_loader.hpp"
+#include "mvskel/sim/simulator.hpp"
 #include "mvskel/tracker/cnn_backend.hpp"
 
 namespace mvskel {
@@ -35,18 +42,42 @@ bool model_missing(benchmark::State& state, CnnModel model) {
   return true;
 }
 
-void BM_CnnDetect(benchmark::State& state, CnnModel model, CnnTiling tiling, cv::Size size) {
-  if (model_missing(state, model)) return;
+void run_detect(benchmark::State& state, CnnModel model, CnnTiling tiling, const cv::Mat& colour) {
   CnnSettings s;
   s.model = model;
   s.tiling = tiling;
   s.num_threads = 2;
   auto backend = make_cnn_backend(s);
   RgbdFrame frame;
-  frame.colour_bgr = textured_frame(size);
-  backend->detect(frame, nullptr);  // warm-up: first inference allocates
+  frame.colour_bgr = colour;
+  std::size_t people = backend->detect(frame, nullptr).size();  // warm-up: first inference allocates
   for (auto _ : state) benchmark::DoNotOptimize(backend->detect(frame, nullptr));
   state.counters["threads"] = cv::getNumThreads();
+  state.counters["people"] = double(people);
+}
+
+void BM_CnnDetect(benchmark::State& state, CnnModel model, CnnTiling tiling, cv::Size size) {
+  if (model_missing(state, model)) return;
+  run_detect(state, model, tiling, textured_frame(size));
+}
+
+// The first capture of scenes/default.yaml's first camera (QHD, two people in view), rendered once.
+const cv::Mat& rendered_frame() {
+  static const cv::Mat frame = [] {
+    sim::Scene scene = sim::load_scene(MVSKEL_SOURCE_DIR "/scenes/default.yaml");
+    sim::SimulatorOptions options;
+    options.max_frames_per_camera = 1;
+    sim::Simulator simulator(scene, options);
+    sim::SimulatedCapture c;
+    simulator.next(c);
+    return c.frame.colour_bgr.clone();
+  }();
+  return frame;
+}
+
+void BM_CnnDetectRendered(benchmark::State& state, CnnModel model, CnnTiling tiling) {
+  if (model_missing(state, model)) return;
+  run_detect(state, model, tiling, rendered_frame());
 }
 
 BENCHMARK_CAPTURE(BM_CnnDetect, movenet_full_1920x1080, CnnModel::MoveNetMultiPose, CnnTiling::FullFrame, cv::Size(1920, 1080))
@@ -56,6 +87,14 @@ BENCHMARK_CAPTURE(BM_CnnDetect, movenet_full_960x540, CnnModel::MoveNetMultiPose
 BENCHMARK_CAPTURE(BM_CnnDetect, movenet_tiles2x1_960x540, CnnModel::MoveNetMultiPose, CnnTiling::Tiles2x1, cv::Size(960, 540))
     ->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK_CAPTURE(BM_CnnDetect, posenet_full_960x540, CnnModel::PoseNet, CnnTiling::FullFrame, cv::Size(960, 540))
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_CnnDetectRendered, movenet_full_rendered, CnnModel::MoveNetMultiPose, CnnTiling::FullFrame)
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_CnnDetectRendered, movenet_tiles2x1_rendered, CnnModel::MoveNetMultiPose, CnnTiling::Tiles2x1)
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_CnnDetectRendered, movenet_person_crops_rendered, CnnModel::MoveNetMultiPose, CnnTiling::PersonCrops)
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_CnnDetectRendered, posenet_full_rendered, CnnModel::PoseNet, CnnTiling::FullFrame)
     ->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime()->UseRealTime();
 
 // Decoding alone on synthetic heads (every centre a candidate: the worst case for the box scan).
@@ -73,6 +112,27 @@ void BM_MoveNetDecode(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(cnn::decode_movenet(heads, cnn::MoveNetDecodeParams{}));
 }
 BENCHMARK(BM_MoveNetDecode)->Unit(benchmark::kMillisecond);
+
+// OpenPose's grouping on BODY_25 outputs at the default 656x368 input (82x46 cells, 78 channels):
+// three standing people, upsampling by 8 (OpenPose's) or not at all. The network itself would
+// come on top of this (not measurable here: no model file).
+void BM_OpenPoseDecode(benchmark::State& state) {
+  test::SyntheticOpenPose net;
+  net.make(OpenPoseModel::Body25, {test::standing_body25(150, 30, 300), test::standing_body25(330, 40, 280),
+                                   test::standing_body25(510, 35, 290)});
+  OpenPoseSettings s;
+  s.upsample = int(state.range(0));
+  std::size_t people = 0;
+  for (auto _ : state) {
+    const auto found = cnn::decode_openpose(net.view(), OpenPoseModel::Body25, s);
+    people = found.size();
+    benchmark::DoNotOptimize(found);
+  }
+  state.counters["people"] = double(people);
+  state.counters["threads"] = cv::getNumThreads();
+}
+BENCHMARK(BM_OpenPoseDecode)->ArgName("upsample")->Arg(8)->Arg(4)->Arg(1)->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace
 }  // namespace mvskel
