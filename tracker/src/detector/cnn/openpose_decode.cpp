@@ -25,12 +25,38 @@ const float* plane(const OpenPoseOutput& out, int channel) {
   return out.data + std::size_t(channel) * std::size_t(out.grid_h) * std::size_t(out.grid_w);
 }
 
-// Step 1-2: upsample one part heatmap, find its maxima above the threshold, refine them.
+// The cells of `low` whose upsampled neighbourhood can exceed `threshold`, as one box grown by a
+// margin; empty when none. Bicubic weights (OpenCV's a = -0.75) sum to at most 1.375 in absolute
+// value per axis, so an upsampled value is at most 1.375^2 < 2 times the largest |cell| of its
+// 4x4 support: cells at or below threshold / 2 cannot make a peak. The margin (5 cells) covers the
+// support (2), the peak's neighbours and refinement window (< 1) and keeps the box's own border
+// handling 2 cells away from anything scanned, so the result equals upsampling the whole plane.
+cv::Rect active_cells(const cv::Mat& low, float threshold) {
+  int x0 = low.cols, y0 = low.rows, x1 = -1, y1 = -1;
+  for (int y = 0; y < low.rows; ++y) {
+    const float* row = low.ptr<float>(y);
+    for (int x = 0; x < low.cols; ++x)
+      if (std::abs(row[x]) > 0.5f * threshold) {
+        x0 = std::min(x0, x), x1 = std::max(x1, x);
+        y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+  }
+  if (x1 < 0) return {};
+  constexpr int kMargin = 5;
+  return cv::Rect(cv::Point(x0 - kMargin, y0 - kMargin), cv::Point(x1 + kMargin + 1, y1 + kMargin + 1)) &
+         cv::Rect(0, 0, low.cols, low.rows);
+}
+
+// Step 1-2: upsample one part heatmap (the box that can hold peaks), find its maxima above the
+// threshold, refine them.
 std::vector<Peak> find_peaks(const OpenPoseOutput& out, int channel, const OpenPoseSettings& p, int stride) {
   const cv::Mat low(out.grid_h, out.grid_w, CV_32F, const_cast<float*>(plane(out, channel)));
-  cv::Mat map = low;
-  if (p.upsample > 1) cv::resize(low, map, cv::Size(out.grid_w * p.upsample, out.grid_h * p.upsample), 0, 0, cv::INTER_CUBIC);
+  const cv::Rect box = active_cells(low, p.peak_threshold);
+  if (box.empty()) return {};
+  cv::Mat map = low(box);
+  if (p.upsample > 1) cv::resize(low(box), map, box.size() * p.upsample, 0, 0, cv::INTER_CUBIC);
   const int w = map.cols, h = map.rows;
+  const int ox = box.x * p.upsample, oy = box.y * p.upsample;  // `map`'s origin in the upsampled plane
   // OpenPose's 7x7 refinement window at the input resolution, scaled with the map.
   const int r = std::max(1, int(std::lround(3.0 * p.upsample / stride)));
   const double to_input = double(stride) / p.upsample;
@@ -63,12 +89,12 @@ std::vector<Peak> find_peaks(const OpenPoseOutput& out, int channel, const OpenP
         const float* nrow = map.ptr<float>(yy);
         for (int xx = std::max(0, x - r); xx <= std::min(w - 1, x + r); ++xx) {
           if (nrow[xx] <= 0.0f) continue;
-          sx += xx * double(nrow[xx]);
-          sy += yy * double(nrow[xx]);
+          sx += (xx + ox) * double(nrow[xx]);
+          sy += (yy + oy) * double(nrow[xx]);
           sw += nrow[xx];
         }
       }
-      // Pixel index + 0.5 = continuous coordinate of the map; then input pixels.
+      // Pixel index + 0.5 = continuous coordinate of the upsampled plane; then input pixels.
       peaks.push_back({Eigen::Vector2d(sx / sw + 0.5, sy / sw + 0.5) * to_input, v});
     }
   }

@@ -3,7 +3,8 @@
 // using Part Affinity Fields", CVPR 2017, section 2.4; defaults as OpenPose's), a pure function
 // of the network's output blob:
 //  1. the part heatmaps are upsampled by `upsample` with bicubic interpolation (OpenPose resizes
-//     them to the input resolution, cv::resize's half-pixel alignment);
+//     them to the input resolution, cv::resize's half-pixel alignment), each only over the box
+//     of cells that can hold a peak above the threshold (the same result, a fraction of the cost);
 //  2. peaks: values above peak_threshold strictly greater than their 8 neighbours, each refined
 //     to the score-weighted mean position of the positive values in the 7x7 window around it
 //     (OpenPose's nmsAccuratePeakPosition), +0.5 to continuous coordinates;
