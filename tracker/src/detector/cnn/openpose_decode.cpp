@@ -53,8 +53,11 @@ std::vector<Peak> find_peaks(const OpenPoseOutput& out, int channel, const OpenP
   const cv::Mat low(out.grid_h, out.grid_w, CV_32F, const_cast<float*>(plane(out, channel)));
   const cv::Rect box = active_cells(low, p.peak_threshold);
   if (box.empty()) return {};
-  cv::Mat map = low(box);
-  if (p.upsample > 1) cv::resize(low(box), map, box.size() * p.upsample, 0, 0, cv::INTER_CUBIC);
+  cv::Mat map;
+  if (p.upsample > 1)
+    cv::resize(low(box), map, box.size() * p.upsample, 0, 0, cv::INTER_CUBIC);
+  else
+    map = low(box);
   const int w = map.cols, h = map.rows;
   const int ox = box.x * p.upsample, oy = box.y * p.upsample;  // `map`'s origin in the upsampled plane
   // OpenPose's 7x7 refinement window at the input resolution, scaled with the map.
