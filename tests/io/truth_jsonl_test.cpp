@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "mvskel/sim/truth_jsonl.hpp"
 
 namespace mvskel::sim {
@@ -31,6 +34,37 @@ TEST(TruthJsonl, RoundTripKeepsEveryField) {
     EXPECT_EQ(back.people[0].p_world_m[i], p.p_world_m[i]);
     EXPECT_EQ(back.people[0].uv_depth_px[i], p.uv_depth_px[i]);
     EXPECT_EQ(back.people[0].visibility[i], p.visibility[i]);
+  }
+}
+
+TEST(TruthJsonl, ANaNWrittenAsNullReadsBackAsNaN) {
+  FrameTruth t;
+  PersonView p;
+  for (int i = 0; i < kNumJoints; ++i) {
+    p.p_world_m[i] = {0.1 * i, 0.2, 1.0};
+    p.p_colour_m[i] = {0.3, 0.1 * i, 2.0};
+    p.uv_colour_px[i] = {10.0 * i, 5.5};
+    p.uv_depth_px[i] = {4.0, 2.0 * i};
+  }
+  p.uv_depth_px[2].x() = std::numeric_limits<double>::quiet_NaN();
+  t.people.push_back(p);
+  const std::string line = truth_to_json(t, "k0").dump();
+  ASSERT_NE(line.find("null"), std::string::npos);
+  const FrameTruth back = truth_from_json(nlohmann::json::parse(line), {"gt.jsonl", 1, 0});
+  EXPECT_TRUE(std::isnan(back.people.at(0).uv_depth_px[2].x()));
+  EXPECT_EQ(back.people.at(0).uv_depth_px[2].y(), 4.0);
+}
+
+TEST(TruthJsonl, ANonNumberCoordinateIsAnErrorNamingTheField) {
+  const auto j = nlohmann::json::parse(R"({"camera_index":0,"frame_index":0,"stamp_s":0,"people":[
+    {"person_id":0,"joints":{"head":{"p_world_m":[0,"x",0],"p_colour_m":[0,0,0],"uv_colour_px":[0,0],
+     "uv_depth_px":[0,0],"visibility":"visible"}}}]})");
+  try {
+    truth_from_json(j, {"gt.jsonl", 3, 0});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gt.jsonl:3"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("p_world_m"), std::string::npos);
   }
 }
 

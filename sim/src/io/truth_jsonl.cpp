@@ -1,5 +1,7 @@
 #include "mvskel/sim/truth_jsonl.hpp"
 
+#include <limits>
+
 namespace mvskel::sim {
 namespace {
 
@@ -10,7 +12,16 @@ template <int N>
 Eigen::Matrix<double, N, 1> to_vec(const nlohmann::json& j, const SourceMark& where, const char* field) {
   if (!j.is_array() || j.size() != N) throw InputError(where, std::string("field '") + field + "' must be an array of " + std::to_string(N) + " numbers");
   Eigen::Matrix<double, N, 1> v;
-  for (int i = 0; i < N; ++i) v[i] = j[static_cast<std::size_t>(i)].get<double>();
+  for (int i = 0; i < N; ++i) {
+    // nlohmann::json writes a NaN as null (JSON has no NaN): read it back as NaN.
+    const nlohmann::json& e = j[static_cast<std::size_t>(i)];
+    if (e.is_null()) {
+      v[i] = std::numeric_limits<double>::quiet_NaN();
+      continue;
+    }
+    if (!e.is_number()) throw InputError(where, std::string("field '") + field + "' must be an array of " + std::to_string(N) + " numbers");
+    v[i] = e.get<double>();
+  }
   return v;
 }
 
