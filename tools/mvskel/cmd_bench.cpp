@@ -50,8 +50,9 @@ const mvskel::cli::Registration reg{{"bench", "Simulate, detect, fuse and score 
     app.add_option("scene", args->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
     app.add_option("-o,--out", args->out_dir, "Write the report (JSON, CSV, Markdown, PNG) into this folder");
     app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(CLI::PositiveNumber);
-    app.add_option("--backend", args->backend, "Override the detector backend: simulated or cnn")
-        ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet"}));
+    app.add_option("--backend", args->backend, "Override the detector backend: simulated, cnn (the scene's CNN model), movenet, "
+                   "posenet or openpose (needs the scene's detector.cnn.openpose files)")
+        ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet", "openpose"}));
     app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names");
     return [args] { return run(*args); };
   }}};

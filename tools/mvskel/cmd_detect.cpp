@@ -166,7 +166,7 @@ const mvskel::cli::Registration reg{{"detect", "Run a detector backend over a re
     app.add_option("dir", args->dir, "Folder written by `mvskel render`")->required();
     app.add_option("-o,--output", args->output, "Detections file to write (default: DIR/detections.jsonl)");
     app.add_option("--backend", args->backend, "2D pose backend (default: the scene's, else simulated)")
-        ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet"}));
+        ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet", "openpose"}));
     app.add_option("--scene", args->scene,
                    "Scene file: the tracker's camera calibration and the `detector:` settings "
                    "(default: DIR/<camera>/calib, simulated openpose_like)");

@@ -103,8 +103,9 @@ const mvskel::cli::Registration reg{{"paper-table", "Reproduce the paper's Table
         ->check(CLI::ExistingDirectory);
     app.add_option("-o,--out", args->out_dir, "Also write paper_table.md and one bench report per network here");
     app.add_option("--duration", args->duration_s, "Override the scenes' duration (s)")->check(CLI::PositiveNumber);
-    app.add_option("--backend", args->backend, "Override the detector backend: simulated or cnn")
-        ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet"}));
+    app.add_option("--backend", args->backend, "Override the detector backend: simulated, cnn (the scene's CNN model), movenet, "
+                   "posenet or openpose (needs the scene's detector.cnn.openpose files)")
+        ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet", "openpose"}));
     return [args] { return run(*args); };
   }}};
 
