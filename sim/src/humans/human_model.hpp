@@ -40,7 +40,7 @@ struct HumanModel {
   MotionClip clip;
   RigMap rig;
   JointArray<int> joint_bone{};               // skeleton bone carrying each joint
-  JointArray<Eigen::Vector3d> joint_local{};  // the joint in that bone's frame, clip units
+  JointArray<Eigen::Vector3d> joint_local = zero_joints<Eigen::Vector3d>();  // in that bone's frame, clip units
   int face_bone = -1;
   std::array<Eigen::Vector3d, kNumFacePoints> face_local{};
   int root_bone = -1;                         // topmost bone with position keys (root motion)
@@ -79,7 +79,7 @@ void skin_with(const SkinnedBody& body, const SkinMatrix* bone_matrices, Triangl
 // The retargeted skeleton at one instant (world frame).
 struct RetargetPose {
   std::vector<SkinMatrix> skin;                      // per skin bone of the body
-  JointArray<Eigen::Vector3d> joint_world{};
+  JointArray<Eigen::Vector3d> joint_world = zero_joints<Eigen::Vector3d>();
   std::array<Eigen::Vector3d, kNumFacePoints> face_world{};
   std::vector<BoneSegment> segments;
 };

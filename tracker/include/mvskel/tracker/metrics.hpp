@@ -21,16 +21,9 @@ namespace mvskel::eval {
 // One estimated person at one time stamp, whatever produced it (a fused track, a moving-average
 // baseline, a raw single-view skeleton lifted to the world). Adapters from the fusion's Track
 // types come with the end-to-end bench.
-// All joints at the origin (Eigen leaves a default-constructed vector uninitialised).
-inline JointArray<Eigen::Vector3d> zero_joint_positions() {
-  JointArray<Eigen::Vector3d> a;
-  a.fill(Eigen::Vector3d::Zero());
-  return a;
-}
-
 struct EstimatedPerson {
   int id = -1;                                // track id (or detection index for raw skeletons)
-  JointArray<Eigen::Vector3d> p_world_m = zero_joint_positions();
+  JointArray<Eigen::Vector3d> p_world_m = zero_joints<Eigen::Vector3d>();
   JointArray<bool> valid{};                   // false: the method gives no position for the joint
 };
 

@@ -15,7 +15,7 @@ namespace mvskel {
 
 // One person found in the colour image, in the 15-joint model (CHEST included when derivable).
 struct Skeleton2D {
-  JointArray<Eigen::Vector2d> uv_px{};  // pixel coordinates in the (distorted) colour image
+  JointArray<Eigen::Vector2d> uv_px = zero_joints<Eigen::Vector2d>();  // (distorted) colour image
   JointArray<float> confidence{};       // 0 = not found
   float score = 0.0f;                   // the person's score
 };

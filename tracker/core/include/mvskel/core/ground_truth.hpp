@@ -22,7 +22,7 @@ std::string_view visibility_name(Visibility v);
 // One person at one instant in the world.
 struct PersonPose {
   int person_id = 0;
-  JointArray<Eigen::Vector3d> p_world_m{};
+  JointArray<Eigen::Vector3d> p_world_m = zero_joints<Eigen::Vector3d>();
 };
 
 // One person as one camera saw it at one capture. Every field is at the colour stamp
@@ -30,10 +30,10 @@ struct PersonPose {
 // RgbdFrame::stamp_s): a Kinect v2 captures colour and depth at different instants.
 struct PersonView {
   int person_id = 0;
-  JointArray<Eigen::Vector3d> p_world_m{};    // colour stamp
-  JointArray<Eigen::Vector3d> p_colour_m{};   // in the colour camera frame, colour stamp
-  JointArray<Eigen::Vector2d> uv_colour_px{}; // projections (with distortion) in the colour image, colour stamp
-  JointArray<Eigen::Vector2d> uv_depth_px{};  // in the depth image, of the pose at the depth stamp
+  JointArray<Eigen::Vector3d> p_world_m = zero_joints<Eigen::Vector3d>();     // colour stamp
+  JointArray<Eigen::Vector3d> p_colour_m = zero_joints<Eigen::Vector3d>();    // colour camera frame
+  JointArray<Eigen::Vector2d> uv_colour_px = zero_joints<Eigen::Vector2d>();  // colour image (distorted)
+  JointArray<Eigen::Vector2d> uv_depth_px = zero_joints<Eigen::Vector2d>();   // depth image, depth stamp
   JointArray<Visibility> visibility{};        // in the colour image, colour stamp
   int mask_area_px = 0;                       // pixels of this person in the colour image
 };

@@ -23,6 +23,15 @@ inline constexpr int kNumJoints = 15;
 template <class T>
 using JointArray = std::array<T, kNumJoints>;
 
+// Every joint at zero. For default member initialisers of Eigen arrays: `JointArray<Vector3d> a{}`
+// leaves the vectors uninitialised (Eigen's default constructor does not zero).
+template <class Vec>
+JointArray<Vec> zero_joints() {
+  JointArray<Vec> a;
+  a.fill(Vec::Zero());
+  return a;
+}
+
 constexpr int index(Joint j) { return static_cast<int>(j); }
 
 std::string_view joint_name(Joint j);                        // "head", "r_shoulder", ...
@@ -47,7 +56,7 @@ std::optional<Joint> body25_to_paper(int body25_index);
 // A skeleton of 2D or 3D points with a per-joint confidence (0 = missing).
 template <int Dim>
 struct KeypointSet {
-  JointArray<Eigen::Matrix<double, Dim, 1>> p{};
+  JointArray<Eigen::Matrix<double, Dim, 1>> p = zero_joints<Eigen::Matrix<double, Dim, 1>>();
   JointArray<float> confidence{};
 };
 
