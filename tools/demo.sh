@@ -9,4 +9,5 @@ cd "$(dirname "$0")/.."
 "$build/bin/mvskel" check scenes/default.yaml
 "$build/bin/mvskel" bench scenes/default.yaml --backend cnn -o "$out"
 echo
-echo "demo report: $(pwd)/$out/report.md"
+case "$out" in /*) report="$out/report.md" ;; *) report="$(pwd)/$out/report.md" ;; esac
+echo "demo report: $report"
