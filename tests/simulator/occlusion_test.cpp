@@ -116,9 +116,15 @@ TEST(SimulatorOcclusion, PersonInFrontHidesTheOneBehind) {
   int uncovered = 0, still_occluded = 0;
   for (int j = 0; j < kNumJoints; ++j) {
     EXPECT_EQ(back_alone.p_world_m[j], back.p_world_m[j]);
-    if (back_alone.visibility[j] != Visibility::OutOfView) EXPECT_NE(instance_at(u, back_alone.uv_colour_px[j]), instance_of(kFront));
+    if (back_alone.visibility[j] != Visibility::OutOfView) {
+      EXPECT_NE(instance_at(u, back_alone.uv_colour_px[j]), instance_of(kFront));
+    }
     if (back.visibility[j] != Visibility::OccludedByOther) continue;
-    if (back_alone.visibility[j] == Visibility::OccludedByOther) ++still_occluded; else ++uncovered;
+    if (back_alone.visibility[j] == Visibility::OccludedByOther) {
+      ++still_occluded;
+    } else {
+      ++uncovered;
+    }
   }
   std::printf("front person aside: %d of the back person's occluded joints uncovered, %d not (mask %d px)\n", uncovered,
               still_occluded, back_alone.mask_area_px);
