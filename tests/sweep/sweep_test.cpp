@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 
+#include "../cli/cli_run.hpp"
 #include "mvskel/pipeline/sweep.hpp"
 
 namespace mvskel {
@@ -24,31 +25,12 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const std::string kBinary = MVSKEL_BINARY_DIR "/bin/mvskel";
+using test::CommandResult;
+using test::kMvskelBinary;
+using test::read_text;
+using test::run;
+
 const std::string kTinyScene = MVSKEL_SOURCE_DIR "/scenes/ci_tiny.yaml";
-
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;
-};
-
-CommandResult run(const std::string& args) {
-  CommandResult r;
-  FILE* pipe = popen(("'" + kBinary + "' " + args + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  while (const std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) r.output.append(buf, n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
   std::vector<std::vector<std::string>> rows;
@@ -237,7 +219,7 @@ TEST_F(SweepCli, InterruptLeavesOnlyWholeFilesAndResumes) {
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    ::execl(kBinary.c_str(), kBinary.c_str(), "sweep", sweep.c_str(), "-o", out.c_str(), "-j", "1",
+    ::execl(kMvskelBinary.c_str(), kMvskelBinary.c_str(), "sweep", sweep.c_str(), "-o", out.c_str(), "-j", "1",
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
