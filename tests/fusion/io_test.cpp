@@ -84,11 +84,19 @@ TEST(DetectionJsonl, MalformedLinesNameFileLineAndField) {
   EXPECT_NE(error_of([&] { parse_detection_line("{not json", at); }).find("det.jsonl:7: not valid JSON"), std::string::npos);
 }
 
+// The folder's files other than `keep` (a temporary left behind would show up here).
+std::vector<std::string> other_files(const fs::path& dir, const std::string& keep) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename() != keep) out.push_back(e.path().filename().string());
+  return out;
+}
+
 TEST(DetectionJsonl, FileReaderCountsLinesAndWriterIsAtomic) {
   const fs::path dir = temp_dir("jsonl");
   const auto dets = sample_detections();
   write_detections(dir / "d.jsonl", dets);
-  EXPECT_FALSE(fs::exists(dir / "d.jsonl.tmp"));
+  EXPECT_TRUE(other_files(dir, "d.jsonl").empty());
   const auto back = read_detections(dir / "d.jsonl");
   ASSERT_EQ(back.size(), dets.size());
   {
@@ -101,7 +109,7 @@ TEST(DetectionJsonl, FileReaderCountsLinesAndWriterIsAtomic) {
     AtomicLineWriter w(dir / "d.jsonl");
     w.write_line("partial");
   }  // not committed: the old file stays as it was, and no temp file is left
-  EXPECT_FALSE(fs::exists(dir / "d.jsonl.tmp"));
+  EXPECT_TRUE(other_files(dir, "d.jsonl").empty());
   std::ifstream in(dir / "d.jsonl");
   std::string first;
   std::getline(in, first);

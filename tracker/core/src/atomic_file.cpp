@@ -11,7 +11,13 @@
 namespace mvskel {
 namespace {
 
-std::filesystem::path temp_name_for(const std::filesystem::path& path) {
+void ensure_parent(const std::filesystem::path& path) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+}
+
+}  // namespace
+
+std::filesystem::path atomic_temp_path(const std::filesystem::path& path) {
   // Unique per process and call, in the target's folder so rename() stays on one file system.
   // The extension is kept so writers that pick a format by extension (cv::imwrite) still work.
   static std::atomic<unsigned> counter{0};
@@ -27,12 +33,6 @@ std::filesystem::path temp_name_for(const std::filesystem::path& path) {
   return tmp;
 }
 
-void ensure_parent(const std::filesystem::path& path) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-}
-
-}  // namespace
-
 void write_file_atomic(const std::filesystem::path& path, std::string_view bytes) {
   write_via_temp(path, [&](const std::filesystem::path& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -46,7 +46,7 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view bytes
 void write_via_temp(const std::filesystem::path& path,
                     const std::function<void(const std::filesystem::path&)>& write) {
   ensure_parent(path);
-  const std::filesystem::path tmp = temp_name_for(path);
+  const std::filesystem::path tmp = atomic_temp_path(path);
   try {
     write(tmp);
     if (!std::filesystem::exists(tmp)) throw std::runtime_error("writer produced no file for " + path.string());

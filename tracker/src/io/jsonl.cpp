@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mvskel/core/atomic_file.hpp"
+
 namespace mvskel {
 namespace {
 
@@ -338,8 +340,7 @@ struct AtomicLineWriter::Impl {
 
 AtomicLineWriter::AtomicLineWriter(const std::filesystem::path& file) : impl_(new Impl) {
   impl_->file = file;
-  impl_->temp = file;
-  impl_->temp += ".tmp";
+  impl_->temp = atomic_temp_path(file);  // unique: two writers of one target cannot collide
   impl_->out.open(impl_->temp, std::ios::binary | std::ios::trunc);
   if (!impl_->out) {
     delete impl_;
