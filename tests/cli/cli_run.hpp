@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include "mvskel/core/read_file.hpp"
+
 namespace mvskel::test {
 
 inline const std::string kMvskelBinary = MVSKEL_BINARY_DIR "/bin/mvskel";
@@ -37,11 +39,6 @@ inline std::string shell_arg(const std::filesystem::path& p) {
   return quoted;
 }
 
-inline std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+inline std::string read_text(const std::filesystem::path& p) { return read_file(p).value_or(""); }
 
 }  // namespace mvskel::test

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mvskel/core/read_file.hpp"
 #include "mvskel/core/atomic_file.hpp"
 
 namespace mvskel {
@@ -11,10 +12,7 @@ namespace fs = std::filesystem;
 
 namespace {
 std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_file(p).value_or("");
 }
 fs::path fresh_dir(const std::string& name) {
   fs::path d = fs::temp_directory_path() / ("mvskel_atomic_" + name);

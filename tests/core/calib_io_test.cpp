@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include "mvskel/core/read_file.hpp"
 #include "core/test_util.hpp"
 #include "mvskel/core/calib_io.hpp"
 #include "mvskel/core/error.hpp"
@@ -16,10 +17,7 @@ namespace {
 const std::filesystem::path kUnit = test::fixture("iai_kinect2/001530565347");
 
 std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_file(p).value_or("");
 }
 
 void write_text(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }

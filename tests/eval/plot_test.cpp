@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "mvskel/core/read_file.hpp"
 #include "eval/plot_canvas.hpp"
 #include "mvskel/tracker/plot.hpp"
 #include "mvskel/tracker/report.hpp"
@@ -25,10 +26,7 @@ fs::path out_dir() {
 }
 
 std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_file(p).value_or("");
 }
 
 // Pixels of exactly this BGR colour.

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "mvskel/core/read_file.hpp"
 #include "mvskel/core/random.hpp"
 #include "mvskel/tracker/report.hpp"
 
@@ -16,10 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_file(p).value_or("");
 }
 
 CameraRig two_cameras() {

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "mvskel/core/read_file.hpp"
 #include "mvskel/core/error.hpp"
 #include "mvskel/tracker/report.hpp"
 
@@ -21,10 +22,7 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_file(p).value_or("");
 }
 
 std::vector<std::string> names_in(const fs::path& d) {

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mvskel/core/read_file.hpp"
 #include "scene/scene_test_util.hpp"
 
 namespace mvskel::sim {
@@ -24,10 +25,7 @@ struct CheckRun {
 };
 
 std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_file(p).value_or("");
 }
 
 CheckRun run_check(const std::filesystem::path& scene) {

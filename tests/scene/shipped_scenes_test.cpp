@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mvskel/core/read_file.hpp"
 #include "mvskel/sim/coverage.hpp"
 #include "scene/scene_test_util.hpp"
 
@@ -14,10 +15,7 @@ namespace {
 const std::filesystem::path kScenes = std::filesystem::path(MVSKEL_SOURCE_DIR) / "scenes";
 
 std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_file(p).value_or("");
 }
 
 // Loads a shipped scene. The rig mapping files scenes/rigs/*.yaml come from the humans module; on

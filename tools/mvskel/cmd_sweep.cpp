@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "mvskel/core/atomic_file.hpp"
+#include "mvskel/core/read_file.hpp"
 #include "mvskel/pipeline/sweep.hpp"
 #include "subcommand.hpp"
 
@@ -40,12 +41,7 @@ struct SweepArgs {
   bool check_only = false;
 };
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read_text(const fs::path& p) { return mvskel::read_file(p).value_or(""); }  // "" when unreadable
 
 std::string last_line(const std::string& text) {
   std::string t = text;

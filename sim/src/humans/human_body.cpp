@@ -18,6 +18,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "humans/tube_mesh.hpp"
+#include "mvskel/core/read_file.hpp"
 
 namespace mvskel::sim {
 namespace {
@@ -137,14 +138,12 @@ Landmarks load_landmarks(const std::filesystem::path& file) {
       "head", "neck", "r_shoulder", "r_elbow", "r_wrist", "l_shoulder", "l_elbow", "l_wrist", "r_hip", "r_knee",
       "r_ankle", "l_hip", "l_knee", "l_ankle", "chest", "", "head_top", "r_hand_tip", "l_hand_tip", "r_toe", "l_toe",
       "nose", "left_eye", "right_eye", "left_ear", "right_ear"};
-  std::ifstream in(file);
-  if (!in) throw InputError({file.string(), 0, 0}, "cannot open landmark file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::optional<std::string> text = read_file(file);
+  if (!text) throw InputError({file.string(), 0, 0}, "cannot open landmark file");
   const std::string label = file.string();
   YAML::Node root;
   try {
-    root = YAML::Load(ss.str());
+    root = YAML::Load(*text);
   } catch (const YAML::ParserException& e) {
     throw InputError({label, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
   }

@@ -8,6 +8,8 @@
 
 #include "mvskel/sim/rig_map.hpp"
 
+#include "mvskel/core/read_file.hpp"
+
 namespace mvskel::sim {
 namespace {
 
@@ -131,11 +133,9 @@ RigMap parse_rig_map(const std::string& yaml_text, const std::string& file_label
 }
 
 RigMap load_rig_map(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError({file.string(), 0, 0}, "cannot open rig map");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  RigMap map = parse_rig_map(ss.str(), file.string());
+  const std::optional<std::string> text = read_file(file);
+  if (!text) throw InputError({file.string(), 0, 0}, "cannot open rig map");
+  RigMap map = parse_rig_map(*text, file.string());
   map.file = file;
   return map;
 }

@@ -3,6 +3,7 @@
 #include <set>
 #include <sstream>
 
+#include "mvskel/core/read_file.hpp"
 #include "mvskel/core/yaml_reader.hpp"
 #include "mvskel/pipeline/sweep.hpp"
 #include "sweep_path.hpp"
@@ -10,12 +11,10 @@
 namespace mvskel::pipeline {
 namespace {
 
-std::string read_text(const std::filesystem::path& file, const SourceMark& mark) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(mark, "cannot read the base scene '" + file.string() + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+std::string read_base_scene(const std::filesystem::path& file, const SourceMark& mark) {
+  std::optional<std::string> text = read_file(file);
+  if (!text) throw InputError(mark, "cannot read the base scene '" + file.string() + "'");
+  return std::move(*text);
 }
 
 // FNV-1a, 64 bit: a stable hash for run ids (same parameters -> same id on every platform).
@@ -85,7 +84,7 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
   spec.base_scene = scene_path.is_absolute() ? scene_path : file.parent_path() / scene_path;
   if (!std::filesystem::is_regular_file(spec.base_scene))
     scene.fail("base scene '" + scene.as_string() + "' not found (looked for " + spec.base_scene.string() + ")");
-  spec.base_text = read_text(spec.base_scene, scene.mark());
+  spec.base_text = read_base_scene(spec.base_scene, scene.mark());
 
   if (auto d = r.find("duration_s")) {
     d->as_number(yaml::Range::positive());  // the scene loader checks the upper bound

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "mvskel/core/read_file.hpp"
+
 namespace mvskel::yaml {
 namespace {
 
@@ -89,11 +91,9 @@ YAML::Node parse_document(const std::string& text, const std::string& file) {
 }
 
 YAML::Node load_document(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError({file.string()}, "cannot open the file (does it exist and is it readable?)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_document(text.str(), file.string());
+  const std::optional<std::string> text = read_file(file);
+  if (!text) throw InputError({file.string()}, "cannot open the file (does it exist and is it readable?)");
+  return parse_document(*text, file.string());
 }
 
 // ---- Value ----
