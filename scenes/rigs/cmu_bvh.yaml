@@ -5,6 +5,9 @@
 units_m: 0.056444
 up: +y         # BVH convention
 forward: +z    # the rest pose's toes point along +z
+# The cgspeed conversions' first frame is a T-pose with all rotations zero (a reference for
+# MotionBuilder retargeting, not motion: 01_01.bvh and 01_03.bvh line 188); motion starts at frame 1.
+reference_frames: 1
 joints:
   # HEAD is the nose, as in the original implementation (its COCO network's nose became HEAD).
   head: {bone: Head, offset_m: [0.10, 0.0, 0.02]}

@@ -147,8 +147,9 @@ TEST(BvhByHand, WorldJointDistancesAreScaledClipDistances) {
   const Human h = make_human(testing::cmu_person());
   const HumanModel& m = *h.model;
   const double scale = m.unit_scale_m * m.height_scale;
-  const HandBvh hand = parse_bvh(testing::kBvhDir + "01_01.bvh", 601);
-  const auto clip_p = by_hand(hand, 600);
+  const HandBvh hand = parse_bvh(testing::kBvhDir + "01_01.bvh", 602);
+  // cmu_bvh.yaml drops the file's reference frame 0, so scene time 600 frames shows file frame 601.
+  const auto clip_p = by_hand(hand, 601);
   const PersonPose p = pose_at(h, 600 * hand.frame_time);
   const auto dist = [&](Joint a, Joint b) { return (p.p_world_m[index(a)] - p.p_world_m[index(b)]).norm(); };
   EXPECT_NEAR(dist(Joint::RKnee, Joint::RAnkle), scale * (clip_p.at("RightLeg") - clip_p.at("RightFoot")).norm(), 1e-6);

@@ -64,6 +64,40 @@ TEST(ClipTime, LoopsAndClamps) {
   EXPECT_DOUBLE_EQ(clip_time_s(s, 10.0, 100.0), 10.0);
 }
 
+// The cgspeed CMU clips begin with one reference T-pose frame (all rotations zero); the rig map's
+// reference_frames drops it, so clip time t shows the file's frame at t + 1 / key rate.
+TEST(ReferenceFrames, DroppedFramesShiftTheClipByWholeFrames) {
+  const MotionClip raw = load_motion_clip(testing::kBvhDir + "01_01.bvh");
+  MotionClip cut = raw;
+  drop_leading_frames(cut, 1);
+  const double frame_s = 1.0 / raw.key_rate_hz;
+  EXPECT_NEAR(cut.duration_s, raw.duration_s - frame_s, 1e-9);
+  std::vector<Eigen::Affine3d> a, b;
+  for (const double t : {0.0, 0.004, 1.7, cut.duration_s}) {
+    sample_local(cut, t, a);
+    sample_local(raw, t + frame_s, b);
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(a[i].isApprox(b[i], 1e-9)) << "bone " << i << " at " << t;
+  }
+  MotionClip all = raw;
+  try {
+    drop_leading_frames(all, 100000, {"scene.yaml", 4, 3});
+    ADD_FAILURE() << "dropping every frame must be an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scene.yaml:4:3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("01_01.bvh"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ReferenceFrames, CmuPeopleStartInMotionNotInTheTPose) {
+  // Frame 0 of 01_01 holds the arms out level and faces another way; with it dropped, scene time 0
+  // is one frame (8.3 ms) from the next sample, so no joint may jump there (it jumped 0.8 m).
+  const Human h = make_human(cmu_person());
+  EXPECT_LT(max_joint_gap(pose_at(h, 0.0), pose_at(h, 1.0 / 120.0)), 0.02);
+  const PersonPose p = pose_at(h, 0.0);
+  EXPECT_LT(p.p_world_m[index(Joint::RWrist)].z(), p.p_world_m[index(Joint::RShoulder)].z() - 0.3)
+      << "the right wrist hangs below the shoulder at the start of 01_01, not level with it";
+}
+
 TEST(PoseAt, LoopingRepeatsAndClampingHolds) {
   PersonSpec spec = cmu_person();
   spec.placement.keep_root_translation = false;

@@ -1,12 +1,12 @@
 // Rig maps: strict parsing and clear errors naming the file, line, joint or bone.
 #include <fstream>
 #include <functional>
-#include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "humans_fixtures.hpp"
 #include "humans/human_model.hpp"
+#include "mvskel/core/read_file.hpp"
 #include "mvskel/sim/rig_map.hpp"
 
 namespace mvskel::sim {
@@ -22,10 +22,7 @@ std::string error_of(const std::function<void()>& f) {
 }
 
 std::string valid_map_with(const std::string& from, const std::string& to) {
-  std::ifstream in(testing::kRigsDir + "cmu_bvh.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string s = ss.str();
+  std::string s = read_file(testing::kRigsDir + "cmu_bvh.yaml").value_or("");
   const auto at = s.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   return s.replace(at, from.size(), to);
@@ -55,6 +52,16 @@ TEST(RigMap, UnknownKeyAndBadAxisAreErrors) {
   EXPECT_NE(error_of([] { parse_rig_map(valid_map_with("units_m:", "unit_m:"), "m.yaml"); }).find("unknown key 'unit_m'"), std::string::npos);
   EXPECT_NE(error_of([] { parse_rig_map(valid_map_with("up: +y", "up: y"), "m.yaml"); }).find("up must be one of"), std::string::npos);
   EXPECT_NE(error_of([] { parse_rig_map(valid_map_with("forward: +z", "forward: +y"), "m.yaml"); }).find("perpendicular"), std::string::npos);
+}
+
+TEST(RigMap, ReferenceFramesIsAWholeNumberOfFrames) {
+  EXPECT_EQ(load_rig_map(testing::kRigsDir + "cmu_bvh.yaml").reference_frames, 1);
+  EXPECT_EQ(load_rig_map(testing::kRigsDir + "boxing_toes.yaml").reference_frames, 0);
+  for (const char* bad : {"-1", "1.5", "two"}) {
+    const std::string e = error_of([&] { parse_rig_map(valid_map_with("reference_frames: 1", std::string("reference_frames: ") + bad), "m.yaml"); });
+    EXPECT_NE(e.find("m.yaml:"), std::string::npos) << e;
+    EXPECT_NE(e.find("reference_frames"), std::string::npos) << e;
+  }
 }
 
 TEST(RigMap, BoneMissingFromTheClipNamesBoneJointFileAndLine) {

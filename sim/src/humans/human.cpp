@@ -149,6 +149,7 @@ Human make_human(const PersonSpec& spec) {
   m->spec = spec;
   m->clip = load_motion_clip(spec.motion.clip, spec.mark);
   m->rig = choose_rig_map(spec, m->clip);
+  drop_leading_frames(m->clip, m->rig.reference_frames, spec.mark);
   const Skeleton& sk = m->clip.skeleton;
   for (int j = 0; j < kNumJoints; ++j)
     m->joint_bone[j] = resolve(sk, m->rig.joints[j], "joint " + std::string(joint_name(static_cast<Joint>(j))), m->clip);

@@ -88,6 +88,38 @@ MotionClip load_motion_clip(const std::filesystem::path& file, const SourceMark&
   return clip;
 }
 
+namespace {
+
+// Keys at t >= cut moved to t - cut; when none is, the last key alone at 0 (a constant channel).
+template <class Value>
+void drop_keys_before(std::vector<double>& times, std::vector<Value>& values, double cut) {
+  if (times.empty()) return;
+  // Keys sit on multiples of the frame time; the tolerance absorbs the file's rounding of it.
+  const double eps = 1e-6;
+  std::size_t first = 0;
+  while (first < times.size() && times[first] < cut - eps) ++first;
+  if (first == times.size()) first = times.size() - 1;
+  times.erase(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(first));
+  values.erase(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(first));
+  for (double& t : times) t = std::max(0.0, t - cut);
+}
+
+}  // namespace
+
+void drop_leading_frames(MotionClip& clip, int frames, const SourceMark& where) {
+  if (frames <= 0) return;
+  const double cut = frames / clip.key_rate_hz;
+  if (!(clip.duration_s > cut))
+    throw InputError(where, "motion clip '" + clip.file.string() + "' has no frames after its " +
+                                std::to_string(frames) + " reference frame(s) (rig map reference_frames)");
+  for (BoneTrack& t : clip.tracks) {
+    drop_keys_before(t.position_t_s, t.position, cut);
+    drop_keys_before(t.rotation_t_s, t.rotation, cut);
+    drop_keys_before(t.scale_t_s, t.scale, cut);
+  }
+  clip.duration_s -= cut;
+}
+
 double clip_time_s(const MotionSpec& spec, double duration_s, double t_scene_s) {
   const double t = spec.time_offset_s + spec.speed * t_scene_s;
   if (duration_s <= 0.0) return 0.0;

@@ -1,4 +1,5 @@
 // Strict reading of rig mapping files (docs/rig-map.md).
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -88,7 +89,7 @@ RigMap parse_rig_map(const std::string& yaml_text, const std::string& file_label
     throw InputError({file_label, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
   }
   if (!root.IsMap()) throw InputError({file_label, 1, 1}, "a rig map must be a YAML mapping");
-  r.only_keys(root, {"units_m", "up", "forward", "joints", "face", "landmarks"}, "the rig map");
+  r.only_keys(root, {"units_m", "up", "forward", "reference_frames", "joints", "face", "landmarks"}, "the rig map");
 
   RigMap map;
   map.file = file_label;
@@ -99,6 +100,12 @@ RigMap parse_rig_map(const std::string& yaml_text, const std::string& file_label
   map.up_clip = r.axis(root["up"], "up");
   map.forward_clip = r.axis(root["forward"], "forward");
   if (std::abs(map.up_clip.dot(map.forward_clip)) > 0.5) r.fail(root["forward"], "forward must be perpendicular to up");
+  if (const YAML::Node n = root["reference_frames"]) {
+    const double v = r.number(n, "reference_frames");
+    if (!(v >= 0.0 && v <= 1000.0 && v == std::floor(v)))
+      r.fail(n, "reference_frames must be a whole number in [0, 1000] (got " + n.Scalar() + ")");
+    map.reference_frames = static_cast<int>(v);
+  }
 
   const YAML::Node joints = root["joints"];
   if (!joints.IsMap()) r.fail(joints, "joints must be a mapping joint name -> bone");

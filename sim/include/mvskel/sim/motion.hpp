@@ -39,6 +39,11 @@ MotionClip load_motion_clip(const std::filesystem::path& file, const SourceMark&
 
 // Clip time for scene time t: time_offset_s + speed * t, wrapped into [0, duration) when looping,
 // clamped to [0, duration] otherwise.
+// Drops the clip's first `frames` frames (keys before frames / key_rate_hz) and shifts the rest
+// so that the next frame is clip time 0; a bone with no key left keeps its last one, at time 0.
+// A clip with no more than `frames` frames is an InputError at `where` naming the file.
+void drop_leading_frames(MotionClip& clip, int frames, const SourceMark& where = {});
+
 double clip_time_s(const MotionSpec& spec, double duration_s, double t_scene_s);
 
 // Local transforms of every bone at clip time t (clamped into the key range): positions and

@@ -29,6 +29,10 @@ struct RigMap {
   double unit_scale_m = 1.0;          // metres per clip unit (`units_m`)
   Eigen::Vector3d up_clip = Eigen::Vector3d::UnitY();       // clip axis that points up
   Eigen::Vector3d forward_clip = Eigen::Vector3d::UnitZ();  // clip axis the rest pose faces
+  // Leading animation frames that hold a reference pose rather than motion (`reference_frames`):
+  // the cgspeed CMU conversions start with one T-pose frame for retargeting tools. They are
+  // dropped when a person is built, so clip time 0 is the first frame of motion.
+  int reference_frames = 0;
   JointArray<BonePoint> joints;
   std::string face_bone;
   std::array<Eigen::Vector3d, kNumFacePoints> face_offsets_m{};
