@@ -27,8 +27,11 @@ joints:
   l_knee: LeftLeg
   l_ankle: LeftFoot
   # CHEST: 1/6 m above the hip centre along the spine, where the original's chest rule puts it
-  # (shared/notes/original-implementation.md). Spine starts 11.5 cm above the hips.
-  chest: {bone: Spine, offset_m: [0.0, 0.0, 0.05]}
+  # (shared/notes/original-implementation.md). The hip centre (between the UpLeg joints) is
+  # 1.79 units (10.1 cm) below the Hips node, where LowerBack starts; a 1.75 m person is 1.144x
+  # the clip's 1.53 m, so 1/6 m is 14.6 cm at the clip's size: 4.5 cm above LowerBack's origin.
+  # (Spine's origin, 2.04 units above the Hips node, would put it 0.30 m up.)
+  chest: {bone: LowerBack, offset_m: [0.0, 0.0, 0.045]}
 face:
   # COCO-17 face points from the Head bone's origin (the skull base, about ear height).
   # Offsets forward / left / up in metres: adult head anthropometry rounded to 5 mm

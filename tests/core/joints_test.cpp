@@ -103,7 +103,9 @@ TEST(JointMappings, Coco17ToPaper15SynthesisesNeckAndChest) {
   const int ls = coco("left_shoulder"), rs = coco("right_shoulder"), lh = coco("left_hip"), rh = coco("right_hip");
   EXPECT_LT((k.p[index(Joint::Neck)] - 0.5 * (uv[ls] + uv[rs])).norm(), 1e-12);
   EXPECT_FLOAT_EQ(k.confidence[index(Joint::Neck)], std::min(conf[ls], conf[rs]));
-  EXPECT_LT((k.p[index(Joint::Chest)] - (0.4 * (uv[lh] + uv[rh]) + 0.1 * (uv[ls] + uv[rs]))).norm(), 1e-12);
+  // A third of the way from the hip centre to the shoulder centre (chest_2d).
+  const Eigen::Vector2d hip_centre = 0.5 * (uv[lh] + uv[rh]), shoulder_centre = 0.5 * (uv[ls] + uv[rs]);
+  EXPECT_LT((k.p[index(Joint::Chest)] - (hip_centre + (shoulder_centre - hip_centre) / 3.0)).norm(), 1e-12);
   EXPECT_FLOAT_EQ(k.confidence[index(Joint::Chest)], std::min({conf[ls], conf[rs], conf[lh], conf[rh]}));
   EXPECT_LT((k.p[index(Joint::Head)] - uv[coco("nose")]).norm(), 1e-12);
 

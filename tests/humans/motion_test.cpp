@@ -197,6 +197,20 @@ TEST(PoseAt, StandsOnTheFloorAtTheRightHeight) {
   }
 }
 
+// CHEST follows the original's rule: 1/6 m above the hip centre along the spine, in every shipped
+// rig and posture (cmu_bvh.yaml once took Spine's origin, which put it 0.30 m up).
+TEST(PoseAt, ChestIsASixthOfAMetreAboveTheHipCentre) {
+  for (const PersonSpec& spec : {cmu_person(), cmu_person("01_03.bvh"), testing::boxing_person()}) {
+    const Human h = make_human(spec);
+    for (const double t : {0.0, 1.0, 2.5, 6.0}) {
+      const PersonPose p = pose_at(h, t);
+      const Eigen::Vector3d hip_centre = 0.5 * (p.p_world_m[index(Joint::RHip)] + p.p_world_m[index(Joint::LHip)]);
+      EXPECT_NEAR((p.p_world_m[index(Joint::Chest)] - hip_centre).norm(), 1.0 / 6.0, 0.025)
+          << spec.motion.clip << " at " << t;
+    }
+  }
+}
+
 TEST(Coco17, FacePointsSitOnTheHead) {
   const Human h = make_human(cmu_person());
   const auto c = coco17_at(h, 2.0);

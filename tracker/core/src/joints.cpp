@@ -154,8 +154,8 @@ std::optional<Eigen::Vector3d> chest_rule(const JointArray<Eigen::Vector3d>& p, 
 std::optional<Eigen::Vector2d> chest_2d(const JointArray<Eigen::Vector2d>& uv, const JointArray<bool>& valid) {
   const auto ok = [&](Joint j) { return valid[index(j)]; };
   if (ok(Joint::RHip) && ok(Joint::LHip) && ok(Joint::RShoulder) && ok(Joint::LShoulder))
-    return 0.4 * (uv[index(Joint::RHip)] + uv[index(Joint::LHip)]) +
-           0.1 * (uv[index(Joint::LShoulder)] + uv[index(Joint::RShoulder)]);
+    return (uv[index(Joint::RHip)] + uv[index(Joint::LHip)]) / 3.0 +
+           (uv[index(Joint::LShoulder)] + uv[index(Joint::RShoulder)]) / 6.0;
   return std::nullopt;
 }
 

@@ -72,7 +72,12 @@ KeypointSet<2> coco17_to_paper15(const std::array<Eigen::Vector2d, 17>& uv_px,
 // 0.4 (rhip + lhip) + 0.1 (lshoulder + rshoulder). Returns nullopt when neither applies.
 std::optional<Eigen::Vector3d> chest_rule(const JointArray<Eigen::Vector3d>& p_camera,
                                           const JointArray<bool>& valid);
-// The 2D counterpart used to place CHEST in the image: the second rule's weights, in pixels.
+// The 2D counterpart used to place CHEST in the image, with both hips and both shoulders: the
+// first rule's point, 1/6 m from the hip centre towards the shoulders, taking the hip-centre to
+// shoulder-centre distance as 0.5 m (0.288 of the standing height by Drillis & Contini's segment
+// proportions, at 1.75 m), i.e. a third of the way: 1/3 (rhip + lhip) + 1/6 (rshoulder + lshoulder).
+// (The second rule's weights, 0.8 / 0.2 of the way, put it 10 cm up, 15-35 px below the ground
+// truth's CHEST on the default scene's QHD frames.)
 std::optional<Eigen::Vector2d> chest_2d(const JointArray<Eigen::Vector2d>& uv_px,
                                         const JointArray<bool>& valid);
 
