@@ -2,6 +2,8 @@
 // crossing, life cycle, asynchrony, output hygiene, bounded memory, the MAF baseline.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -200,7 +202,14 @@ TEST(Fusion, NoJointIsOutputBeforeItsFilterWasInitialised) {
                       for (double q : {t, t + 0.05, t + 0.5}) {  // queries ahead of the data too
                         for (const TrackEstimate& e : fusion.tracks_at(q)) {
                           EXPECT_FALSE(e.joints[index(Joint::LWrist)].present);
-                          EXPECT_EQ(e.joints[index(Joint::RWrist)].present, t >= 1.0) << "t " << t;
+                          // Half a second ahead the wrist may be too uncertain to output
+                          // (max_output_sigma_m); before 1 s it is never output.
+                          if (q < t + 0.1) {
+                            EXPECT_EQ(e.joints[index(Joint::RWrist)].present, t >= 1.0) << "t " << t;
+                          }
+                          if (t < 1.0) {
+                            EXPECT_FALSE(e.joints[index(Joint::RWrist)].present) << "t " << t;
+                          }
                           for (const JointEstimate& j : e.joints) {
                             if (!j.present) continue;
                             EXPECT_TRUE(j.p_world_m.allFinite() && j.v_world_mps.allFinite() && j.cov_p_m2.allFinite());
@@ -235,6 +244,41 @@ TEST(Fusion, ConfidenceFallsWhileAJointIsUnseen) {
   EXPECT_GT(c_now, 0.5);
   EXPECT_LT(c_later, c_now * 0.6);
   EXPECT_FALSE(fusion.tracks_at(2.5)[0].joints[0].present) << "unseen past reset_after_s: not output";
+}
+
+// joint_filter.max_output_sigma_m: an unseen joint is output while its predicted position is
+// known to that per-axis sigma, then no more; with no bound, until reset_after_s.
+TEST(Fusion, UnseenJointsStopBeingOutputOnceTheirPositionIsTooUncertain) {
+  const CameraRig rig = synthetic::ring_rig(1);
+  Walker p;
+  p.velocity_mps = {0.5, 0.0};
+  synthetic::Options o;
+  o.duration_s = 1.0;
+  const auto detections = synthetic::generate(rig, {p}, o);
+  for (const double bound_m : {0.15, std::numeric_limits<double>::infinity()}) {
+    FusionSettings s;
+    s.joint_filter.max_output_sigma_m = bound_m;
+    Fusion fusion(rig, s);
+    for (const Detection& d : detections) fusion.push(d);
+    fusion.flush();
+    double last_output_s = -1.0;
+    for (double q = 1.0; q < 2.2; q += 0.01) {
+      const auto tracks = fusion.tracks_at(q);
+      ASSERT_EQ(tracks.size(), 1u);
+      const JointEstimate& j = tracks[0].joints[index(Joint::Chest)];
+      if (!j.present) continue;
+      EXPECT_LE(std::sqrt(j.cov_p_m2.trace() / 3.0), bound_m + 1e-12) << "at " << q;
+      EXPECT_LT(last_output_s, q);
+      EXPECT_NEAR(last_output_s < 0 ? q : last_output_s + 0.01, q, 1e-9) << "output again after a gap, at " << q;
+      last_output_s = q;
+    }
+    if (std::isfinite(bound_m)) {
+      EXPECT_GT(last_output_s, 1.05) << "a joint just seen is output";
+      EXPECT_LT(last_output_s, 1.6) << "half a second unseen at 30 Hz is past the bound";
+    } else {
+      EXPECT_NEAR(last_output_s, 1.0 + s.joint_filter.reset_after_s, 0.011) << "without the bound: until reset_after_s";
+    }
+  }
 }
 
 TEST(Fusion, TrackSetStaysBoundedAndMemoryFlatOverALongRunWithFalsePositives) {

@@ -29,7 +29,9 @@ std::filesystem::path write_bench_report(const std::filesystem::path& dir, const
                            {"tracks_removed", r.fusion_stats.tracks_removed},
                            {"max_tracks_alive", r.fusion_stats.max_tracks_alive},
                            {"joints_gated_out", r.fusion_stats.joints_gated_out},
-                           {"joints_reset_by_gate", r.fusion_stats.joints_reset_by_gate}};
+                           {"joints_reset_by_gate", r.fusion_stats.joints_reset_by_gate},
+                           {"chains_mirrored", r.fusion_stats.chains_mirrored},
+                           {"track_chains_flipped", r.fusion_stats.track_chains_flipped}};
   report.info["latency"] = {{"buffering_s", stats_json(r.buffering_latency_s)},
                             {"capture_to_fused_ms", stats_json(r.latency_ms)}};
   report.info["compute_ms_per_capture"] = {{"simulate", stats_json(r.times.simulate_ms)},

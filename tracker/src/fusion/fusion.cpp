@@ -3,10 +3,14 @@
 #include "mvskel/tracker/fusion.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 #include "centroid_filter.hpp"
+#include "left_right.hpp"
 #include "measurement.hpp"
 #include "mvskel/core/error.hpp"
 #include "mvskel/tracker/baselines.hpp"
@@ -17,6 +21,9 @@
 namespace mvskel {
 
 using fusion::CentroidFilter;
+using fusion::JointPrediction;
+using fusion::kLimbChains;
+using fusion::LimbChain;
 using fusion::WorldSkeleton;
 
 namespace {
@@ -31,6 +38,7 @@ struct Track {
   JointArray<JointUkf> ukf;
   JointArray<double> joint_seen_s{};
   JointArray<int> gated_run{};  // consecutive observations refused by the outlier gate, per joint
+  std::array<int, kLimbChains.size()> mirrored_run{};  // consecutive detections with the chain mirrored
   std::vector<JointArray<MovingAverage>> maf;  // one set per MAF window, allocated with the slot
 };
 
@@ -51,6 +59,10 @@ struct Fusion::Impl {
   FusionSettings s;
   double gate = 0.0;
   double joint_gate = std::numeric_limits<double>::infinity();  // per-joint outlier gate on d^2 (3 dof)
+  // Left/right check: chi-square gate on a chain's summed d^2 over n compared joints (3n dof).
+  std::array<double, 2 * std::tuple_size_v<decltype(LimbChain::right)> + 1> left_right_gate{};
+  JointArray<JointPrediction> predictions{};  // scratch of the check
+  double max_output_var_m2 = 0.0;  // joint_filter.max_output_sigma_m squared
   FusionHooks hooks;
   FusionStats stats;
   std::uint64_t next_id = 1;
@@ -79,6 +91,10 @@ struct Fusion::Impl {
     gate = chi_square_quantile(s.association.gate_probability, 2);
     if (s.joint_filter.outlier_gate_probability > 0.0)
       joint_gate = chi_square_quantile(s.joint_filter.outlier_gate_probability, 3);
+    max_output_var_m2 = s.joint_filter.max_output_sigma_m * s.joint_filter.max_output_sigma_m;
+    if (s.joint_filter.left_right_gate_probability > 0.0)
+      for (std::size_t n = 1; n < left_right_gate.size(); ++n)
+        left_right_gate[n] = chi_square_quantile(s.joint_filter.left_right_gate_probability, 3 * static_cast<int>(n));
     const int n = s.life_cycle.max_tracks;
     slots.resize(static_cast<std::size_t>(n));
     for (Track& t : slots) {
@@ -239,10 +255,59 @@ struct Fusion::Impl {
     if (nt > 0 && ns > 0) hungarian.solve(cost, static_cast<int>(nt), ns, row_to_col);
   }
 
-  void update_track(Track& tr, const WorldSkeleton& w, double t) {
+  // The left/right check (left_right.hpp): mirrors a chain of `w` that fits the track only
+  // mirrored, or after repeated mirrors relabels the track's own chain instead.
+  void check_left_right(Track& tr, fusion::WorldSkeleton& w, double t) {
+    const auto& jf = s.joint_filter;
+    for (const LimbChain& chain : kLimbChains)
+      for (const auto& side : {chain.right, chain.left})
+        for (Joint j : side) {
+          const int i = index(j);
+          JointUkf& f = tr.ukf[i];
+          JointPrediction& pred = predictions[i];
+          pred.usable = f.initialised() && t - tr.joint_seen_s[i] <= jf.reset_after_s;
+          if (!pred.usable) continue;
+          f.predict(t, jf.accel_psd_m2ps3);  // the update below predicts to the same stamp: dt = 0
+          pred.p_world_m = f.x().head<3>();
+          pred.P_m2 = f.P().topLeftCorner<3, 3>();
+        }
+    for (std::size_t c = 0; c < kLimbChains.size(); ++c) {
+      const LimbChain& chain = kLimbChains[c];
+      const fusion::ChainFit fit = fusion::fit_chain(predictions, w, chain);
+      if (fit.joints == 0) continue;
+      const double g = left_right_gate[static_cast<std::size_t>(fit.joints)];
+      // A mirror is a chain that fails as labelled, passes mirrored, and every one of whose
+      // compared joints (two at least) fits its mirror better. One wild joint fails both tests,
+      // or is outvoted by its chain: the outlier gate's case, not a mirror.
+      const bool mirrored = fit.joints >= 2 && fit.closer_mirrored == fit.joints && fit.as_labelled_d2 > g &&
+                            fit.mirrored_d2 <= g;
+      if (!mirrored) {
+        tr.mirrored_run[c] = 0;
+        continue;
+      }
+      if (++tr.mirrored_run[c] < jf.left_right_track_flip_after) {
+        fusion::mirror_chain(w, chain);
+        ++stats.chains_mirrored;
+        continue;
+      }
+      // The detections keep disagreeing with the track: the track's labels are the wrong ones.
+      for (std::size_t k = 0; k < chain.right.size(); ++k) {
+        const int r = index(chain.right[k]), l = index(chain.left[k]);
+        std::swap(tr.ukf[r], tr.ukf[l]);
+        std::swap(tr.joint_seen_s[r], tr.joint_seen_s[l]);
+        std::swap(tr.gated_run[r], tr.gated_run[l]);
+        for (auto& set : tr.maf) std::swap(set[r], set[l]);
+      }
+      tr.mirrored_run[c] = 0;
+      ++stats.track_chains_flipped;
+    }
+  }
+
+  void update_track(Track& tr, fusion::WorldSkeleton& w, double t) {
     tr.centroid.predict(t, s.association.centroid_accel_psd_m2ps3);
     tr.centroid.update(w.centroid_xy_m, w.centroid_R_m2);
     const auto& jf = s.joint_filter;
+    if (jf.left_right_gate_probability > 0.0) check_left_right(tr, w, t);
     for (int i = 0; i < kNumJoints; ++i) {
       const fusion::WorldJoint& z = w.joints[i];
       if (!z.valid) continue;
@@ -283,7 +348,7 @@ struct Fusion::Impl {
       if (row_to_col[r] < 0) occupied_xy[r] = pred_x[r].head<2>();
     const auto& lc = s.life_cycle;
     for (int j = 0; j < ns; ++j) {
-      const WorldSkeleton& w = world[j];
+      WorldSkeleton& w = world[j];
       if (skeleton_taken[static_cast<std::size_t>(j)] || !w.has_centroid) continue;
       if (static_cast<double>(w.confidence) < lc.min_confidence || w.valid_joints < lc.min_valid_joints) {
         ++stats.skeletons_rejected;
@@ -311,6 +376,7 @@ struct Fusion::Impl {
       for (auto& f : tr.ukf) f.reset();
       tr.joint_seen_s.fill(t);
       tr.gated_run.fill(0);
+      tr.mirrored_run.fill(0);
       for (auto& set : tr.maf)
         for (auto& m : set) m.clear();
       tr.centroid.initialise(t, w.centroid_xy_m, w.centroid_R_m2, s.association.centroid_velocity_variance_m2ps2);
@@ -343,13 +409,17 @@ struct Fusion::Impl {
       JointEstimate& je = e.joints[i];
       const double unseen = t - tr.joint_seen_s[i];
       je.present = tr.ukf[i].initialised() && unseen <= s.joint_filter.reset_after_s;
+      JointUkf::State x;
+      JointUkf::Covariance P;
+      if (je.present) {
+        tr.ukf[i].predicted(t, s.joint_filter.accel_psd_m2ps3, x, P);
+        // A joint extrapolated until the filter no longer knows where it is is not an estimate.
+        je.present = P.topLeftCorner<3, 3>().trace() / 3.0 <= max_output_var_m2;
+      }
       if (!je.present) {
         je = JointEstimate{};
         continue;
       }
-      JointUkf::State x;
-      JointUkf::Covariance P;
-      tr.ukf[i].predicted(t, s.joint_filter.accel_psd_m2ps3, x, P);
       je.p_world_m = x.head<3>();
       je.v_world_mps = x.tail<3>();
       je.cov_p_m2 = P.topLeftCorner<3, 3>();

@@ -3,6 +3,7 @@
 #include "mvskel/tracker/fusion_settings.hpp"
 
 #include <functional>
+#include <limits>
 #include <initializer_list>
 #include <string_view>
 
@@ -150,14 +151,18 @@ FusionSettings parse_fusion_settings(const YAML::Node& node, const std::string& 
   }
   if (top.has("joint_filter")) {
     const Section j = top.child("joint_filter");
-    j.only({"accel_psd_m2ps3", "noise", "initial_velocity_variance_m2ps2", "reset_after_s",
-            "outlier_gate_probability", "outlier_reset_after", "ukf"});
+    j.only({"accel_psd_m2ps3", "noise", "initial_velocity_variance_m2ps2", "reset_after_s", "max_output_sigma_m",
+            "outlier_gate_probability", "outlier_reset_after", "left_right_gate_probability",
+            "left_right_track_flip_after", "ukf"});
     auto& o = s.joint_filter;
     j.number("accel_psd_m2ps3", o.accel_psd_m2ps3, 0.0, kBig, true);
     j.number("initial_velocity_variance_m2ps2", o.initial_velocity_variance_m2ps2, 0.0, kBig, true);
     j.number("reset_after_s", o.reset_after_s, 0.0, 3600.0, true);
     j.number("outlier_gate_probability", o.outlier_gate_probability, 0.0, 1.0 - 1e-12);
     j.integer("outlier_reset_after", o.outlier_reset_after, 1, 1000000);
+    j.number("max_output_sigma_m", o.max_output_sigma_m, 0.0, std::numeric_limits<double>::infinity(), true);
+    j.number("left_right_gate_probability", o.left_right_gate_probability, 0.0, 1.0 - 1e-12);
+    j.integer("left_right_track_flip_after", o.left_right_track_flip_after, 1, 1000000);
     if (j.has("noise")) {
       const Section n = j.child("noise");
       n.only({"sigma_lateral_m", "sigma_depth_m", "lateral_per_m", "depth_per_m2"});

@@ -33,6 +33,8 @@ struct FusionStats {
   std::uint64_t tracks_refused_full = 0;   // max_tracks reached
   std::uint64_t joints_gated_out = 0;      // observations refused by the per-joint outlier gate
   std::uint64_t joints_reset_by_gate = 0;  // filters re-initialised after outlier_reset_after refusals
+  std::uint64_t chains_mirrored = 0;       // limb chains of detections relabelled left <-> right
+  std::uint64_t track_chains_flipped = 0;  // limb chains of tracks relabelled after repeated mirrors
   std::size_t max_tracks_alive = 0;
 };
 

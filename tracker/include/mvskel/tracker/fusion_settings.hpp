@@ -46,6 +46,11 @@ struct JointFilterSettings {
   // A joint unseen for longer is no longer output, and its next observation restarts its filter
   // (a constant-velocity extrapolation over seconds is meaningless).
   double reset_after_s = 1.0;
+  // ... and sooner once its predicted position is this uncertain (per-axis sigma, sqrt(trace(P_p)/3)):
+  // unseen, a constant-velocity joint drifts by its velocity error; at the default accel_psd and
+  // 30 Hz updates the bound is reached some 0.2 s after the last observation. Beyond the paper,
+  // which outputs every joint of a live track; infinity leaves reset_after_s alone to decide.
+  double max_output_sigma_m = 0.15;
   // Per-joint outlier gate (beyond the paper): an observation whose innovation has a squared
   // Mahalanobis distance above chi_square_quantile(outlier_gate_probability, 3) is not applied
   // (counted in FusionStats::joints_gated_out). 0 switches the gate off (the paper applies every
@@ -54,6 +59,17 @@ struct JointFilterSettings {
   // On by default: docs/fusion.md section 4 gives the measured effect.
   double outlier_gate_probability = 0.999;
   int outlier_reset_after = 5;
+  // Left/right check of the limb chains (beyond the paper; docs/fusion.md section 5): before the
+  // update, an arm or leg chain whose labels fail the chi-square test at this probability against
+  // the track's prediction (3 dof per joint compared) while its mirror passes it is mirrored
+  // (FusionStats::chains_mirrored). After left_right_track_flip_after consecutive mirrored
+  // detections of a chain, the track's own chain is taken to be the mirrored one (it started from
+  // a mislabelled view): its filters are exchanged and the detections applied as labelled
+  // (FusionStats::track_chains_flipped). 0, the default, switches the check off as in the paper:
+  // measured, it gains little over the outlier gate, which already refuses a mirrored chain, and
+  // loses a little on the simulated OpenPose-like detector (docs/fusion.md section 5); 0.999 on.
+  double left_right_gate_probability = 0.0;
+  int left_right_track_flip_after = 5;
   UkfParams ukf;
 };
 
