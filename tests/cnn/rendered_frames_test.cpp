@@ -3,16 +3,18 @@
 // 2D centroid, and the keypoint errors against the GT projections of the visible joints.
 //
 // What is compared: the GT joint is the skeleton's joint centre (hips and shoulders inside the
-// body, the head joint at the skull's centre) while MoveNet was trained on COCO's annotated
-// surface landmarks (the head is the nose), so part of the error is a definition difference, not a
-// detector error (CHEST, synthesised from hips and shoulders, sits ~32 px from the GT chest joint).
-// Reached on 12 captures (4 cameras x 3 instants, 24 GT people), errors over visible joints:
-//   FullFrame    24/24 people, median 13.9 px, p90 49.8 px, 66 % within 20 px
-//   Tiles2x1     24/24 people, median  9.1 px, p90 42.2 px, 76 % within 20 px
-//   PersonCrops  24/24 people, median  6.8 px, p90 42.6 px, 75 % within 20 px
-// The p90 tail comes from shoulders, elbows and wrists (per-joint p90 of 20-120 px; left/right
-// confusions are a likely cause, not yet measured). The bounds below are these figures with margin. Skips without the
-// `make models` cache.
+// body, HEAD at the nose) while MoveNet was trained on COCO's annotated surface landmarks, so part
+// of the error is a definition difference, not a detector error. CHEST is synthesised by chest_2d
+// (a third of the way from the hip centre to the shoulder centre) and lands within ~7 px of GT.
+// Reached on 12 captures (4 cameras x 3 instants, 24 GT people), errors over visible joints, as
+// labelled and with the sides of left/right-mirrored people exchanged:
+//   FullFrame    24/24 people, median 12.5 px, p90 47.0 px; 6 mirrored; exchanged 10.3 / 25.5 px
+//   Tiles2x1     24/24 people, median  7.7 px, p90 38.2 px; 4 mirrored; exchanged  6.6 / 18.8 px
+//   PersonCrops  24/24 people, median  5.7 px, p90 27.9 px; 3 mirrored; exchanged  5.3 / 20.8 px
+// The mirrored people are seen from behind: MoveNet labels them as if facing the camera. No
+// single view tells which way a person faces; the fusion's left/right check against the track
+// (docs/fusion.md section 5) relabels such chains. The bounds below are these figures with
+// margin. Skips without the `make models` cache.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -36,11 +38,26 @@ constexpr int kMinVisibleJoints = 8;
 constexpr int kMinMaskArea_px = 2000;
 
 struct Figures {
-  int gt_people = 0, found = 0;
+  int gt_people = 0, found = 0, mirrored = 0;
   int visible_joints = 0, visible_found = 0;
-  std::vector<double> errors_px;  // visible joints found on matched people
+  std::vector<double> errors_px;  // visible joints found on matched people, as labelled
+  std::vector<double> exchanged_errors_px;  // the same with mirrored people's sides exchanged
   JointArray<std::vector<double>> per_joint_px{};
 };
+
+// Whether skeleton s fits person p better with left and right exchanged: summed over the visible
+// left/right joints that s has on both sides. MoveNet labels a person seen from behind as if
+// facing the camera; the fusion's left/right check (docs/fusion.md section 5) repairs it there.
+bool fits_mirrored(const Skeleton2D& s, const PersonView& p) {
+  double as_labelled = 0.0, mirrored = 0.0;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const int m = index(mirror(static_cast<Joint>(j)));
+    if (m == j || p.visibility[j] != Visibility::Visible || s.confidence[j] <= 0 || s.confidence[m] <= 0) continue;
+    as_labelled += (s.uv_px[j] - p.uv_colour_px[j]).norm();
+    mirrored += (s.uv_px[m] - p.uv_colour_px[j]).norm();
+  }
+  return mirrored < as_labelled;
+}
 
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -88,12 +105,16 @@ void score_capture(const std::vector<Skeleton2D>& found, const FrameTruth& truth
     used[static_cast<std::size_t>(best)] = true;
     ++f.found;
     const Skeleton2D& s = found[static_cast<std::size_t>(best)];
+    const bool mirrored = fits_mirrored(s, p);
+    f.mirrored += mirrored ? 1 : 0;
     for (int j = 0; j < kNumJoints; ++j) {
       if (p.visibility[j] != Visibility::Visible || s.confidence[j] <= 0) continue;
       ++f.visible_found;
       const double e = (s.uv_px[j] - p.uv_colour_px[j]).norm();
       f.errors_px.push_back(e);
       f.per_joint_px[j].push_back(e);
+      const int k = mirrored ? index(mirror(static_cast<Joint>(j))) : j;
+      if (s.confidence[k] > 0) f.exchanged_errors_px.push_back((s.uv_px[k] - p.uv_colour_px[j]).norm());
     }
   }
 }
@@ -104,6 +125,7 @@ struct Case {
   CnnTiling tiling;
   const char* name;
   double max_median_px, max_p90_px, min_share_within_20px;
+  double max_exchanged_median_px, max_exchanged_p90_px;  // mirrored people's sides exchanged
 };
 
 // The captures, rendered once for all tiling modes: one per camera at each of a few instants of
@@ -143,10 +165,13 @@ TEST_P(CnnOnRenderedFrames, FindsThePeopleWithVisibleKeypointsNearTheGroundTruth
   const double within_20px =
       double(std::count_if(f.errors_px.begin(), f.errors_px.end(), [](double e) { return e <= 20.0; })) /
       std::max<std::size_t>(1, f.errors_px.size());
+  const double exchanged_median = percentile(f.exchanged_errors_px, 0.5),
+               exchanged_p90 = percentile(f.exchanged_errors_px, 0.9);
   std::printf("[ rendered frames ] %s: %d captures, GT people found %d/%d (%.0f %%), visible keypoints found %d/%d "
-              "(%.0f %%), error median %.1f px, p90 %.1f px, %.0f %% within 20 px\n",
+              "(%.0f %%), error median %.1f px, p90 %.1f px, %.0f %% within 20 px\n"
+              "    left/right mirrored: %d of %d people; with their sides exchanged: median %.1f px, p90 %.1f px\n",
               GetParam().name, captures, f.found, f.gt_people, 100 * found_share, f.visible_found, f.visible_joints,
-              100 * keypoint_share, median, p90, 100 * within_20px);
+              100 * keypoint_share, median, p90, 100 * within_20px, f.mirrored, f.found, exchanged_median, exchanged_p90);
   for (int j = 0; j < kNumJoints; ++j)
     if (!f.per_joint_px[j].empty())
       std::printf("    %-11s n=%2zu median %5.1f px  p90 %5.1f px\n", std::string(joint_name(static_cast<Joint>(j))).c_str(),
@@ -156,12 +181,15 @@ TEST_P(CnnOnRenderedFrames, FindsThePeopleWithVisibleKeypointsNearTheGroundTruth
   EXPECT_LE(median, GetParam().max_median_px);
   EXPECT_LE(p90, GetParam().max_p90_px);
   EXPECT_GE(within_20px, GetParam().min_share_within_20px);
+  EXPECT_LE(exchanged_median, GetParam().max_exchanged_median_px);
+  EXPECT_LE(exchanged_p90, GetParam().max_exchanged_p90_px);
+  EXPECT_LE(f.mirrored, f.found / 3) << "more people mirrored than seen from behind";
 }
 
 INSTANTIATE_TEST_SUITE_P(Cnn, CnnOnRenderedFrames,
-                         ::testing::Values(Case{CnnTiling::FullFrame, "FullFrame", 20.0, 70.0, 0.5},
-                                           Case{CnnTiling::Tiles2x1, "Tiles2x1", 14.0, 60.0, 0.6},
-                                           Case{CnnTiling::PersonCrops, "PersonCrops", 10.0, 60.0, 0.65}),
+                         ::testing::Values(Case{CnnTiling::FullFrame, "FullFrame", 18.0, 65.0, 0.55, 14.0, 35.0},
+                                           Case{CnnTiling::Tiles2x1, "Tiles2x1", 12.0, 55.0, 0.65, 10.0, 28.0},
+                                           Case{CnnTiling::PersonCrops, "PersonCrops", 9.0, 45.0, 0.7, 8.0, 30.0}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
