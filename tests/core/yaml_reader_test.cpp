@@ -46,7 +46,11 @@ TEST(YamlReader, WrongTypesPointAtTheValue) {
   // A null value has no position of its own: the key's is used.
   EXPECT_EQ(error_of([] { root("x: 1\nrate:\ny: 2\n").as_map({"x", "rate", "y"}).number("rate"); }),
             "t.yaml:2:1: rate: expected a number, got nothing (null)");
-  EXPECT_NE(error_of([] { root("a: .inf\n").as_map({"a"}).number("a"); }).find("expected a number"), std::string::npos);
+  // Infinities and NaNs are numbers to YAML, but no input value may take one.
+  EXPECT_EQ(error_of([] { root("a: .inf\n").as_map({"a"}).number("a"); }), "t.yaml:1:4: a: expected a finite number, got '.inf'");
+  EXPECT_EQ(error_of([] { root("a: -.INF\n").as_map({"a"}).number("a"); }), "t.yaml:1:4: a: expected a finite number, got '-.INF'");
+  EXPECT_EQ(error_of([] { root("a: .nan\n").as_map({"a"}).number("a"); }), "t.yaml:1:4: a: expected a finite number, got '.nan'");
+  EXPECT_EQ(error_of([] { root("a: nan\n").as_map({"a"}).number("a"); }), "t.yaml:1:4: a: expected a finite number, got 'nan'");
 }
 
 TEST(YamlReader, RangesAreCheckedAndDescribed) {
@@ -61,6 +65,35 @@ TEST(YamlReader, RangesAreCheckedAndDescribed) {
   EXPECT_TRUE(Range::half_open(0, 1).contains(0));
   EXPECT_FALSE(Range::half_open(0, 1).contains(1));
   EXPECT_EQ(Range::half_open(0, 90).describe(), "in [0, 90)");
+  EXPECT_FALSE(Range::left_open(0, 1).contains(0));
+  EXPECT_TRUE(Range::left_open(0, 1).contains(1));
+  EXPECT_EQ(error_of([] { root("s: 0\n").as_map({"s"}).number("s", Range::left_open(0, 10)); }),
+            "t.yaml:1:4: s: must be in (0, 10], got 0");
+}
+
+TEST(YamlReader, IntFieldsAreRangeChecked) {
+  MapReader r = root("n: 12\nbig: 3000000000\nlow: 0\n").as_map({"n", "big", "low", "absent"});
+  EXPECT_EQ(r.int_or("n", 0, 1, 15), 12);
+  EXPECT_EQ(r.int_or("absent", 8, 1, 15), 8);
+  // Past an int: an error, not a wrapped value.
+  EXPECT_EQ(error_of([&] { r.int_or("big", 0); }), "t.yaml:2:6: big: must be in [-2147483648, 2147483647], got 3000000000");
+  EXPECT_EQ(error_of([&] { r.int_or("low", 3, 1, 15); }), "t.yaml:3:6: low: must be in [1, 15], got 0");
+}
+
+TEST(YamlReader, DistinctIntegersNameTheBadOrRepeatedElement) {
+  EXPECT_EQ(root("w: [30, 10, 40]\n").as_map({"w"}).get("w").as_distinct_integers(1, 100),
+            (std::vector<std::int64_t>{30, 10, 40}));
+  EXPECT_TRUE(root("w: []\n").as_map({"w"}).get("w").as_distinct_integers(1, 100).empty());
+  EXPECT_EQ(error_of([] { root("w: [30, 30]\n").as_map({"w"}).get("w").as_distinct_integers(1, 100); }),
+            "t.yaml:1:9: w[1]: 30 is listed twice");
+  EXPECT_EQ(error_of([] { root("w: [30, 0]\n").as_map({"w"}).get("w").as_distinct_integers(1, 100); }),
+            "t.yaml:1:9: w[1]: must be in [1, 100], got 0");
+  EXPECT_EQ(error_of([] { root("w: [30, x]\n").as_map({"w"}).get("w").as_distinct_integers(1, 100); }),
+            "t.yaml:1:9: w[1]: expected an integer, got 'x'");
+  EXPECT_EQ(error_of([] { root("w: 30\n").as_map({"w"}).get("w").as_distinct_integers(1, 100); }),
+            "t.yaml:1:4: w: expected a sequence of integers, got '30'");
+  EXPECT_EQ(error_of([] { root("w:\n").as_map({"w"}).get("w").as_distinct_integers(1, 100); }),
+            "t.yaml:1:1: w: expected a sequence of integers, got nothing (null)");
 }
 
 TEST(YamlReader, UnknownKeysListTheValidOnesWithASuggestion) {
@@ -78,6 +111,8 @@ TEST(YamlReader, DuplicateKeysAreErrors) {
 TEST(YamlReader, MissingRequiredKeyPointsAtTheMapping) {
   EXPECT_EQ(error_of([] { root("x: 1\npose:\n  up: [0, 0, 1]\n").as_map({"x", "pose"}).get("pose").as_map({"position", "up"}).get("position"); }),
             "t.yaml:3:3: pose: missing required key 'position'");
+  EXPECT_EQ(error_of([] { root("pose:\n  up: [0, 0, 1]\n").as_map({"pose"}).get("pose").as_map({"position", "up"}).get("position", "the camera centre, m"); }),
+            "t.yaml:2:3: pose: missing required key 'position' (the camera centre, m)");
 }
 
 TEST(YamlReader, VectorsMatricesColoursAndEnums) {
@@ -98,6 +133,11 @@ TEST(YamlReader, VectorsMatricesColoursAndEnums) {
             "t.yaml:1:13: c[2]: must be in [0, 255], got 256");
   EXPECT_EQ(error_of([] { root("e: ful\n").as_map({"e"}).get("e").as_choice({"qhd", "full"}); }),
             "t.yaml:1:4: e: unknown value 'ful' (did you mean 'full'? valid: qhd, full)");
+  // The kind of name, where the caller gives it.
+  EXPECT_EQ(error_of([] { root("b: darknet\n").as_map({"b"}).get("b").as_choice({"simulated", "cnn"}, "backend"); }),
+            "t.yaml:1:4: b: unknown backend 'darknet' (valid: simulated, cnn)");
+  EXPECT_EQ(error_of([] { root("e: ful\n").as_map({"e"}).get("e").as_enum<Res>({{"qhd", Res::Qhd}, {"full", Res::Full}}, "resolution"); }),
+            "t.yaml:1:4: e: unknown resolution 'ful' (did you mean 'full'? valid: qhd, full)");
   EXPECT_EQ(error_of([] { root("m: [[1, 0], [0]]\n").as_map({"m"}).get("m").as_matrix(2, 2); }),
             "t.yaml:1:13: m[1]: expected a sequence of 2 numbers, got 1 elements");
 }
@@ -114,6 +154,10 @@ TEST(YamlReader, OptionalSectionsReadAsEmptyMaps) {
   EXPECT_EQ(section.number_or("x", 4.0), 4.0);
   EXPECT_EQ(error_of([] { root("section: 3\n").as_map({"section"}).get("section").as_map_or_empty({"x"}); }),
             "t.yaml:1:10: section: expected a mapping (key: value lines), got '3'");
+  // Checked as a mapping without reading its keys (a section that another parser reads later).
+  EXPECT_NO_THROW(root("cnn: {anything: 1}\n").as_map({"cnn"}).get("cnn").expect_map());
+  EXPECT_EQ(error_of([] { root("cnn: [1]\n").as_map({"cnn"}).get("cnn").expect_map(); }),
+            "t.yaml:1:6: cnn: expected a mapping (key: value lines), got a sequence");
 }
 
 TEST(YamlReader, SyntaxErrorsEmptyAndMultipleDocuments) {

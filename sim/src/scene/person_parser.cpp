@@ -38,7 +38,7 @@ BodySpec parse_body(const Value& value, const std::filesystem::path& base_dir) {
   // 0.5 - 2.5 m covers children to the tallest adults; girth beyond 0.5 - 2 makes limbs intersect.
   b.height_m = r.number_or("height_m", b.height_m, Range::closed(0.5, 2.5));
   b.girth = r.number_or("girth", b.girth, Range::closed(0.5, 2.0));
-  b.max_triangles = static_cast<int>(r.integer_or("max_triangles", b.max_triangles, 500, 200000));
+  b.max_triangles = r.int_or("max_triangles", b.max_triangles, 500, 200000);
   return b;
 }
 

@@ -1,6 +1,7 @@
 #include "mvskel/core/yaml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -29,6 +30,16 @@ std::string type_name(const YAML::Node& n) {
 // a quoted number in a scene file is usually a mistake worth pointing out.
 bool is_explicit_string(const YAML::Node& n) {
   return n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str";
+}
+
+// YAML's .inf / .nan (any case, signed) and the inf / nan that from_chars reads: numbers, but
+// none that an input value may take, and worth saying so rather than "expected a number".
+bool is_non_finite_literal(std::string_view v) {
+  if (!v.empty() && (v.front() == '-' || v.front() == '+')) v.remove_prefix(1);
+  if (!v.empty() && v.front() == '.') v.remove_prefix(1);
+  std::string lower;
+  for (const char c : v) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower == "inf" || lower == "nan" || lower == "infinity";
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -121,6 +132,7 @@ std::string Value::scalar_for_number() const {
 
 double Value::as_number(const Range& range) const {
   std::string s = scalar_for_number();
+  if (is_non_finite_literal(s)) fail("expected a finite number, got '" + s + "'");
   std::string_view v = s;
   if (!v.empty() && v.front() == '+') v.remove_prefix(1);
   double x = 0;
@@ -176,11 +188,22 @@ std::string Value::as_string() const {
   return node_.Scalar();
 }
 
-std::size_t Value::as_choice(const std::vector<std::string>& names) const {
+std::size_t Value::as_choice(const std::vector<std::string>& names, std::string_view what) const {
   const std::string s = as_string();
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == s) return i;
-  fail(unknown_name_message("value", s, names));
+  fail(unknown_name_message(what, s, names));
+}
+
+std::vector<std::int64_t> Value::as_distinct_integers(std::int64_t lo, std::int64_t hi) const {
+  if (!node_.IsSequence()) fail("expected a sequence of integers, got " + type_name(node_));
+  std::vector<std::int64_t> out;
+  for (const Value& e : as_sequence()) {
+    const std::int64_t v = e.as_integer(lo, hi);
+    if (std::find(out.begin(), out.end(), v) != out.end()) e.fail(std::to_string(v) + " is listed twice");
+    out.push_back(v);
+  }
+  return out;
 }
 
 std::vector<double> Value::as_numbers(std::size_t n, const Range& range) const {
@@ -244,8 +267,16 @@ MapReader Value::as_map(std::initializer_list<std::string_view> valid_keys) cons
 MapReader Value::as_map(std::vector<std::string> valid_keys) const { return MapReader(*this, std::move(valid_keys)); }
 
 MapReader Value::as_map_or_empty(std::initializer_list<std::string_view> valid_keys) const {
-  if (is_null()) return MapReader(Value(YAML::Node(YAML::NodeType::Map), file_, path_, mark()), valid_keys);
-  return MapReader(*this, valid_keys);
+  return as_map_or_empty(std::vector<std::string>(valid_keys.begin(), valid_keys.end()));
+}
+
+MapReader Value::as_map_or_empty(std::vector<std::string> valid_keys) const {
+  if (is_null()) return MapReader(Value(YAML::Node(YAML::NodeType::Map), file_, path_, mark()), std::move(valid_keys));
+  return MapReader(*this, std::move(valid_keys));
+}
+
+void Value::expect_map() const {
+  if (!node_.IsMap()) fail("expected a mapping (key: value lines), got " + type_name(node_));
 }
 
 // ---- MapReader ----
@@ -254,7 +285,7 @@ MapReader::MapReader(const Value& map, std::initializer_list<std::string_view> v
     : MapReader(map, std::vector<std::string>(valid_keys.begin(), valid_keys.end())) {}
 
 MapReader::MapReader(const Value& map, std::vector<std::string> valid_keys) : map_(map), valid_(std::move(valid_keys)) {
-  if (!map_.is_map()) map_.fail("expected a mapping (key: value lines), got " + type_name(map_.node()));
+  map_.expect_map();
   for (const auto& kv : map_.node()) {
     const SourceMark key_mark = mark_of(kv.first, map_.file(), map_.mark());
     if (!kv.first.IsScalar()) throw InputError(key_mark, child_path(map_.path(), "?") + ": keys must be plain names");
@@ -301,6 +332,11 @@ Value MapReader::get(std::string_view key) {
   fail("missing required key '" + std::string(key) + "'");
 }
 
+Value MapReader::get(std::string_view key, std::string_view hint) {
+  if (auto v = find(key)) return *v;
+  fail("missing required key '" + std::string(key) + "' (" + std::string(hint) + ")");
+}
+
 double MapReader::number(std::string_view key, const Range& range) { return get(key).as_number(range); }
 
 double MapReader::number_or(std::string_view key, double fallback, const Range& range) {
@@ -311,6 +347,10 @@ double MapReader::number_or(std::string_view key, double fallback, const Range& 
 std::int64_t MapReader::integer_or(std::string_view key, std::int64_t fallback, std::int64_t lo, std::int64_t hi) {
   if (auto v = find(key)) return v->as_integer(lo, hi);
   return fallback;
+}
+
+int MapReader::int_or(std::string_view key, int fallback, int lo, int hi) {
+  return static_cast<int>(integer_or(key, fallback, lo, hi));
 }
 
 std::uint64_t MapReader::unsigned_or(std::string_view key, std::uint64_t fallback) {

@@ -52,6 +52,7 @@ struct Range {
   static Range at_least(double lo) { return {lo, Range{}.hi, true, true}; }
   static Range greater_than(double lo) { return {lo, Range{}.hi, false, true}; }
   static Range half_open(double lo, double hi) { return {lo, hi, true, false}; }  // [lo, hi)
+  static Range left_open(double lo, double hi) { return {lo, hi, false, true}; }  // (lo, hi]
 
   bool contains(double v) const;
   std::string describe() const;  // "> 0", ">= 0", "in [0, 1]", "in [0, 90)"
@@ -97,11 +98,15 @@ class Value {
   std::uint64_t as_unsigned() const;                           // 0 .. 2^64-1 (seeds)
   bool as_bool() const;                                        // true / false only (YAML 1.2)
   std::string as_string() const;                               // any scalar; null is an error
-  // Index of the scalar in `names`; otherwise an error listing them.
-  std::size_t as_choice(const std::vector<std::string>& names) const;
+  // Index of the scalar in `names`; otherwise an error listing them. `what` names the kind in
+  // that error: "unknown <what> 'x' (valid: ...)" (e.g. "backend", "preset").
+  std::size_t as_choice(const std::vector<std::string>& names, std::string_view what = "value") const;
   template <class E>
-  E as_enum(std::initializer_list<std::pair<std::string_view, E>> options) const;
+  E as_enum(std::initializer_list<std::pair<std::string_view, E>> options, std::string_view what = "value") const;
 
+  // A sequence of integers, each in [lo, hi], none listed twice (a set written as a list; kept in
+  // its order). An empty sequence is allowed, a null is not.
+  std::vector<std::int64_t> as_distinct_integers(std::int64_t lo, std::int64_t hi) const;
   // A sequence of exactly n numbers, each in `range`.
   std::vector<double> as_numbers(std::size_t n, const Range& range = Range::any()) const;
   template <int N>
@@ -118,6 +123,10 @@ class Value {
   MapReader as_map(std::vector<std::string> valid_keys) const;
   // As as_map, but a null/absent node reads as an empty mapping (optional sections).
   MapReader as_map_or_empty(std::initializer_list<std::string_view> valid_keys) const;
+  MapReader as_map_or_empty(std::vector<std::string> valid_keys) const;
+  // Throws unless the node is a mapping, without looking at its keys (a section handed on to
+  // another parser).
+  void expect_map() const;
 
  private:
   std::string scalar_for_number() const;
@@ -142,12 +151,17 @@ class MapReader {
   bool has(std::string_view key) const;                 // present (even if null)
   std::optional<Value> find(std::string_view key);      // present: the value, marked as read
   Value get(std::string_view key);                      // required: missing is an error at the map
+  // As get; the error adds `hint` (what the key is for): "missing required key 'k' (<hint>)".
+  Value get(std::string_view key, std::string_view hint);
 
   double number(std::string_view key, const Range& range = Range::any());
   double number_or(std::string_view key, double fallback, const Range& range = Range::any());
   std::int64_t integer_or(std::string_view key, std::int64_t fallback,
                           std::int64_t lo = std::numeric_limits<std::int64_t>::min(),
                           std::int64_t hi = std::numeric_limits<std::int64_t>::max());
+  // As integer_or, for the int fields of settings structs (counts, sizes): [lo, hi] must fit an int.
+  int int_or(std::string_view key, int fallback, int lo = std::numeric_limits<int>::min(),
+             int hi = std::numeric_limits<int>::max());
   std::uint64_t unsigned_or(std::string_view key, std::uint64_t fallback);
   bool boolean_or(std::string_view key, bool fallback);
   std::string string(std::string_view key);
@@ -189,14 +203,14 @@ std::string unknown_name_message(std::string_view what, std::string_view name,
 // ---- templates ----
 
 template <class E>
-E Value::as_enum(std::initializer_list<std::pair<std::string_view, E>> options) const {
+E Value::as_enum(std::initializer_list<std::pair<std::string_view, E>> options, std::string_view what) const {
   const std::string s = as_string();
   std::vector<std::string> valid;
   for (const auto& o : options) {
     if (o.first == s) return o.second;
     valid.emplace_back(o.first);
   }
-  fail(unknown_name_message("value", s, valid));
+  fail(unknown_name_message(what, s, valid));
 }
 
 template <int N>
