@@ -1,197 +1,92 @@
-// Strict reading of the `tracker:` section. A small reader of its own (the project's generic
-// strict YAML reader was written in parallel; the two can be unified).
+// Strict reading of the `tracker:` section with core's YAML reader (messages name file:line:col,
+// the dotted key and the bad value). The ranges are the fusion node's: docs/fusion.md says why.
 #include "mvskel/tracker/fusion_settings.hpp"
 
-#include <functional>
-#include <initializer_list>
-#include <string_view>
-
-#include "mvskel/core/error.hpp"
+#include "mvskel/core/joints.hpp"
+#include "mvskel/core/yaml_reader.hpp"
 
 namespace mvskel {
 namespace {
 
-SourceMark mark_of(const YAML::Node& node, const std::string& file) {
-  const YAML::Mark m = node.Mark();
-  if (m.is_null()) return {file, 0, 0};
-  return {file, m.line + 1, m.column + 1};
+using yaml::MapReader;
+using yaml::Range;
+
+// Upper bound of the densities and variances that have no natural one: finite, far past use.
+constexpr double kBig = 1e9;
+
+void parse_association(const yaml::Value& v, AssociationSettings& o) {
+  MapReader a = v.as_map({"gate_probability", "max_distance_m", "log_det_term", "confidence_weight",
+                          "centroid_sigma_m", "centroid_accel_psd_m2ps3", "centroid_velocity_variance_m2ps2"});
+  // p < 1: the gate is chi_square_quantile(p, 2), infinite at 1.
+  o.gate_probability = a.number_or("gate_probability", o.gate_probability, Range::half_open(0.5, 1.0));
+  o.max_distance_m = a.number_or("max_distance_m", o.max_distance_m, Range::left_open(0.0, 1000.0));
+  o.log_det_term = a.boolean_or("log_det_term", o.log_det_term);
+  o.confidence_weight = a.number_or("confidence_weight", o.confidence_weight, Range::closed(0.0, kBig));
+  o.centroid_sigma_m = a.number_or("centroid_sigma_m", o.centroid_sigma_m, Range::left_open(0.0, 10.0));
+  o.centroid_accel_psd_m2ps3 =
+      a.number_or("centroid_accel_psd_m2ps3", o.centroid_accel_psd_m2ps3, Range::left_open(0.0, kBig));
+  o.centroid_velocity_variance_m2ps2 =
+      a.number_or("centroid_velocity_variance_m2ps2", o.centroid_velocity_variance_m2ps2, Range::left_open(0.0, kBig));
 }
 
-class Section {
- public:
-  Section(const YAML::Node& node, const std::string& file, std::string path)
-      : node_(node), file_(file), path_(std::move(path)) {
-    if (!node_.IsMap()) throw InputError(mark_of(node_, file_), "'" + path_ + "' must be a mapping");
+void parse_joint_filter(const yaml::Value& v, JointFilterSettings& o) {
+  MapReader j = v.as_map({"accel_psd_m2ps3", "noise", "initial_velocity_variance_m2ps2", "reset_after_s",
+                          "outlier_gate_probability", "outlier_reset_after", "ukf"});
+  o.accel_psd_m2ps3 = j.number_or("accel_psd_m2ps3", o.accel_psd_m2ps3, Range::left_open(0.0, kBig));
+  o.initial_velocity_variance_m2ps2 =
+      j.number_or("initial_velocity_variance_m2ps2", o.initial_velocity_variance_m2ps2, Range::left_open(0.0, kBig));
+  o.reset_after_s = j.number_or("reset_after_s", o.reset_after_s, Range::left_open(0.0, 3600.0));
+  // 0 switches the gate off; below 1 as the association gate's p.
+  o.outlier_gate_probability =
+      j.number_or("outlier_gate_probability", o.outlier_gate_probability, Range::half_open(0.0, 1.0));
+  o.outlier_reset_after = j.int_or("outlier_reset_after", o.outlier_reset_after, 1, 1000000);
+  if (auto nv = j.find("noise")) {
+    MapReader n = nv->as_map({"sigma_lateral_m", "sigma_depth_m", "lateral_per_m", "depth_per_m2"});
+    o.noise.sigma_lateral_m = n.number_or("sigma_lateral_m", o.noise.sigma_lateral_m, Range::left_open(0.0, 10.0));
+    o.noise.sigma_depth_m = n.number_or("sigma_depth_m", o.noise.sigma_depth_m, Range::left_open(0.0, 10.0));
+    o.noise.lateral_per_m = n.number_or("lateral_per_m", o.noise.lateral_per_m, Range::closed(0.0, 10.0));
+    o.noise.depth_per_m2 = n.number_or("depth_per_m2", o.noise.depth_per_m2, Range::closed(0.0, 10.0));
   }
-
-  // Rejects keys outside `known`, naming the first unknown one at its own position.
-  void only(std::initializer_list<std::string_view> known) const {
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
-      bool ok = false;
-      for (auto k : known) ok = ok || k == key;
-      if (!ok) {
-        std::string list;
-        for (auto k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-        throw InputError(mark_of(kv.first, file_), "unknown key '" + key + "' in '" + path_ + "' (known: " + list + ")");
-      }
-    }
+  if (auto uv = j.find("ukf")) {
+    MapReader u = uv->as_map({"alpha", "beta", "kappa"});
+    o.ukf.alpha = u.number_or("alpha", o.ukf.alpha, Range::left_open(0.0, 10.0));
+    o.ukf.beta = u.number_or("beta", o.ukf.beta, Range::closed(0.0, 10.0));
+    o.ukf.kappa = u.number_or("kappa", o.ukf.kappa, Range::closed(-5.9, 100.0));  // alpha^2 (6 + kappa) > 0
   }
+}
 
-  Section child(const char* key) const { return Section(get(key), file_, path_ + "." + key); }
-  bool has(const char* key) const { return static_cast<bool>(get(key)); }
-
-  void number(const char* key, double& out, double lo, double hi, bool lo_open = false) const {
-    const YAML::Node n = get(key);
-    if (!n) return;
-    double v = 0;
-    try {
-      if (!n.IsScalar()) throw YAML::BadConversion(n.Mark());
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      throw InputError(mark_of(n, file_), "'" + path_ + "." + key + "' must be a number");
-    }
-    if (!(lo_open ? v > lo : v >= lo) || !(v <= hi))
-      throw InputError(mark_of(n, file_), "'" + path_ + "." + key + "' = " + n.Scalar() + " is out of range " +
-                                              (lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + "]");
-    out = v;
-  }
-
-  void integer(const char* key, int& out, int lo, int hi) const {
-    const YAML::Node n = get(key);
-    if (!n) return;
-    int v = 0;
-    try {
-      if (!n.IsScalar()) throw YAML::BadConversion(n.Mark());
-      v = n.as<int>();
-    } catch (const YAML::Exception&) {
-      throw InputError(mark_of(n, file_), "'" + path_ + "." + key + "' must be an integer");
-    }
-    if (v < lo || v > hi)
-      throw InputError(mark_of(n, file_), "'" + path_ + "." + key + "' = " + n.Scalar() + " is out of range [" +
-                                              std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    out = v;
-  }
-
-  void boolean(const char* key, bool& out) const {
-    const YAML::Node n = get(key);
-    if (!n) return;
-    try {
-      if (!n.IsScalar()) throw YAML::BadConversion(n.Mark());
-      out = n.as<bool>();
-    } catch (const YAML::Exception&) {
-      throw InputError(mark_of(n, file_), "'" + path_ + "." + key + "' must be true or false");
-    }
-  }
-
-  void integer_list(const char* key, std::vector<int>& out, int lo, int hi) const {
-    const YAML::Node n = get(key);
-    if (!n) return;
-    if (!n.IsSequence()) throw InputError(mark_of(n, file_), "'" + path_ + "." + key + "' must be a list of integers");
-    std::vector<int> values;
-    for (const auto& e : n) {
-      int v = 0;
-      try {
-        if (!e.IsScalar()) throw YAML::BadConversion(e.Mark());
-        v = e.as<int>();
-      } catch (const YAML::Exception&) {
-        throw InputError(mark_of(e, file_), "'" + path_ + "." + key + "' must be a list of integers");
-      }
-      if (v < lo || v > hi)
-        throw InputError(mark_of(e, file_), "'" + path_ + "." + key + "' entry " + e.Scalar() + " is out of range [" +
-                                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
-      for (int w : values)
-        if (w == v) throw InputError(mark_of(e, file_), "'" + path_ + "." + key + "' lists " + e.Scalar() + " twice");
-      values.push_back(v);
-    }
-    out = std::move(values);
-  }
-
- private:
-  // Read through a const node: operator[] on a non-const one may add the key.
-  YAML::Node get(const char* key) const { return static_cast<const YAML::Node&>(node_)[key]; }
-
-  static std::string fmt(double v) {
-    std::string s = std::to_string(v);
-    while (s.size() > 1 && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-    return s;
-  }
-
-  YAML::Node node_;
-  const std::string& file_;
-  std::string path_;
-};
-
-constexpr double kBig = 1e9;
+void parse_life_cycle(const yaml::Value& v, LifeCycleSettings& o) {
+  MapReader l = v.as_map({"min_confidence", "min_valid_joints", "validate_after", "timeout_validated_s",
+                          "timeout_unvalidated_s", "duplicate_radius_m", "max_tracks"});
+  o.min_confidence = l.number_or("min_confidence", o.min_confidence, Range::probability());
+  o.min_valid_joints = l.int_or("min_valid_joints", o.min_valid_joints, 1, kNumJoints);
+  o.validate_after = l.int_or("validate_after", o.validate_after, 1, 1000000);
+  o.timeout_validated_s = l.number_or("timeout_validated_s", o.timeout_validated_s, Range::left_open(0.0, 3600.0));
+  o.timeout_unvalidated_s =
+      l.number_or("timeout_unvalidated_s", o.timeout_unvalidated_s, Range::left_open(0.0, 3600.0));
+  o.duplicate_radius_m = l.number_or("duplicate_radius_m", o.duplicate_radius_m, Range::closed(0.0, 10.0));
+  o.max_tracks = l.int_or("max_tracks", o.max_tracks, 1, 10000);
+}
 
 }  // namespace
 
 FusionSettings parse_fusion_settings(const YAML::Node& node, const std::string& file) {
   FusionSettings s;
-  if (!node || node.IsNull()) return s;
-  const Section top(node, file, "tracker");
-  top.only({"late_window_s", "association", "joint_filter", "life_cycle", "confidence", "maf_windows"});
-  top.number("late_window_s", s.late_window_s, 0.0, 10.0);
-  top.integer_list("maf_windows", s.maf_windows, 1, 1000);
-
-  if (top.has("association")) {
-    const Section a = top.child("association");
-    a.only({"gate_probability", "max_distance_m", "log_det_term", "confidence_weight", "centroid_sigma_m",
-            "centroid_accel_psd_m2ps3", "centroid_velocity_variance_m2ps2"});
-    auto& o = s.association;
-    a.number("gate_probability", o.gate_probability, 0.5, 1.0 - 1e-12);
-    a.number("max_distance_m", o.max_distance_m, 0.0, 1000.0, true);
-    a.boolean("log_det_term", o.log_det_term);
-    a.number("confidence_weight", o.confidence_weight, 0.0, kBig);
-    a.number("centroid_sigma_m", o.centroid_sigma_m, 0.0, 10.0, true);
-    a.number("centroid_accel_psd_m2ps3", o.centroid_accel_psd_m2ps3, 0.0, kBig, true);
-    a.number("centroid_velocity_variance_m2ps2", o.centroid_velocity_variance_m2ps2, 0.0, kBig, true);
+  MapReader top = yaml::Value(node, file, "tracker")
+                      .as_map_or_empty({"late_window_s", "association", "joint_filter", "life_cycle", "confidence",
+                                        "maf_windows"});
+  s.late_window_s = top.number_or("late_window_s", s.late_window_s, Range::closed(0.0, 10.0));
+  if (auto w = top.find("maf_windows")) {
+    s.maf_windows.clear();
+    for (const std::int64_t k : w->as_distinct_integers(1, 1000)) s.maf_windows.push_back(static_cast<int>(k));
   }
-  if (top.has("joint_filter")) {
-    const Section j = top.child("joint_filter");
-    j.only({"accel_psd_m2ps3", "noise", "initial_velocity_variance_m2ps2", "reset_after_s",
-            "outlier_gate_probability", "outlier_reset_after", "ukf"});
-    auto& o = s.joint_filter;
-    j.number("accel_psd_m2ps3", o.accel_psd_m2ps3, 0.0, kBig, true);
-    j.number("initial_velocity_variance_m2ps2", o.initial_velocity_variance_m2ps2, 0.0, kBig, true);
-    j.number("reset_after_s", o.reset_after_s, 0.0, 3600.0, true);
-    j.number("outlier_gate_probability", o.outlier_gate_probability, 0.0, 1.0 - 1e-12);
-    j.integer("outlier_reset_after", o.outlier_reset_after, 1, 1000000);
-    if (j.has("noise")) {
-      const Section n = j.child("noise");
-      n.only({"sigma_lateral_m", "sigma_depth_m", "lateral_per_m", "depth_per_m2"});
-      n.number("sigma_lateral_m", o.noise.sigma_lateral_m, 0.0, 10.0, true);
-      n.number("sigma_depth_m", o.noise.sigma_depth_m, 0.0, 10.0, true);
-      n.number("lateral_per_m", o.noise.lateral_per_m, 0.0, 10.0);
-      n.number("depth_per_m2", o.noise.depth_per_m2, 0.0, 10.0);
-    }
-    if (j.has("ukf")) {
-      const Section u = j.child("ukf");
-      u.only({"alpha", "beta", "kappa"});
-      u.number("alpha", o.ukf.alpha, 0.0, 10.0, true);
-      u.number("beta", o.ukf.beta, 0.0, 10.0);
-      u.number("kappa", o.ukf.kappa, -5.9, 100.0);  // with alpha > 0: alpha^2 (6 + kappa) > 0
-    }
-  }
-  if (top.has("life_cycle")) {
-    const Section l = top.child("life_cycle");
-    l.only({"min_confidence", "min_valid_joints", "validate_after", "timeout_validated_s",
-            "timeout_unvalidated_s", "duplicate_radius_m", "max_tracks"});
-    auto& o = s.life_cycle;
-    l.number("min_confidence", o.min_confidence, 0.0, 1.0);
-    l.integer("min_valid_joints", o.min_valid_joints, 1, 15);
-    l.integer("validate_after", o.validate_after, 1, 1000000);
-    l.number("timeout_validated_s", o.timeout_validated_s, 0.0, 3600.0, true);
-    l.number("timeout_unvalidated_s", o.timeout_unvalidated_s, 0.0, 3600.0, true);
-    l.number("duplicate_radius_m", o.duplicate_radius_m, 0.0, 10.0);
-    l.integer("max_tracks", o.max_tracks, 1, 10000);
-  }
-  if (top.has("confidence")) {
-    const Section c = top.child("confidence");
-    c.only({"recency_tau_s", "sigma_ref_m"});
-    c.number("recency_tau_s", s.confidence.recency_tau_s, 0.0, 3600.0, true);
-    c.number("sigma_ref_m", s.confidence.sigma_ref_m, 0.0, 10.0, true);
+  if (auto a = top.find("association")) parse_association(*a, s.association);
+  if (auto j = top.find("joint_filter")) parse_joint_filter(*j, s.joint_filter);
+  if (auto l = top.find("life_cycle")) parse_life_cycle(*l, s.life_cycle);
+  if (auto c = top.find("confidence")) {
+    MapReader r = c->as_map({"recency_tau_s", "sigma_ref_m"});
+    s.confidence.recency_tau_s = r.number_or("recency_tau_s", s.confidence.recency_tau_s, Range::left_open(0.0, 3600.0));
+    s.confidence.sigma_ref_m = r.number_or("sigma_ref_m", s.confidence.sigma_ref_m, Range::left_open(0.0, 10.0));
   }
   return s;
 }
