@@ -1,223 +1,128 @@
-// Strict parsing of the scene's `detector:` section. Every error names file:line:col (1-based)
-// of the offending node. Range checks are the ones of validate(SimulatedBackendParams) and
-// validate(LifterSettings), run after each field is set, so that limits are written only once.
+// Strict parsing of the scene's `detector:` section with core's YAML reader: every error names
+// file:line:col (1-based) of the offending node, its dotted key and the bad value. The simulated
+// backend's limits come from detail::kSimDoubleFields & co., the lifter's from validate(), so
+// that each limit is written once.
 #include "mvskel/tracker/detector_settings.hpp"
 
-#include <cmath>
-#include <functional>
-#include <set>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "detector/simulated_fields.hpp"
 #include "mvskel/core/error.hpp"
+#include "mvskel/core/joints.hpp"
+#include "mvskel/core/yaml_reader.hpp"
 
 namespace mvskel {
 namespace {
 
-class SectionParser {
- public:
-  explicit SectionParser(std::string file) : file_(std::move(file)) {}
+using yaml::MapReader;
+using yaml::Range;
+using yaml::Value;
 
-  SourceMark mark(const YAML::Node& n) const {
-    const YAML::Mark m = n.Mark();
-    if (m.line < 0) return {file_, 0, 0};
-    return {file_, m.line + 1, m.column + 1};
-  }
-
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const { throw InputError(mark(n), msg); }
-
-  void expect_map(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsMap()) fail(n, path + ": expected a mapping");
-  }
-
-  // Calls on_key(key, value_node) for each entry, refusing duplicate keys (yaml-cpp keeps the
-  // last silently) and non-scalar keys.
-  void for_each(const YAML::Node& map, const std::string& path,
-                const std::function<void(const std::string&, const YAML::Node&, const YAML::Node&)>& on_key) const {
-    std::set<std::string> seen;
-    for (const auto& kv : map) {
-      if (!kv.first.IsScalar()) fail(kv.first, path + ": keys must be plain names");
-      const std::string key = kv.first.Scalar();
-      if (!seen.insert(key).second) fail(kv.first, path + ": duplicate key '" + key + "'");
-      on_key(key, kv.first, kv.second);
-    }
-  }
-
-  double number(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsScalar()) fail(n, path + ": expected a number");
-    double v = 0;
-    try {
-      v = n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, path + ": expected a number, got '" + n.Scalar() + "'");
-    }
-    if (!std::isfinite(v)) fail(n, path + ": expected a finite number, got '" + n.Scalar() + "'");
-    return v;
-  }
-
-  int integer(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsScalar()) fail(n, path + ": expected an integer");
-    try {
-      return n.as<int>();
-    } catch (const YAML::Exception&) {
-      fail(n, path + ": expected an integer, got '" + n.Scalar() + "'");
-    }
-  }
-
-  std::uint64_t unsigned64(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsScalar() || n.Scalar().empty() || n.Scalar()[0] == '-') fail(n, path + ": expected a non-negative integer");
-    try {
-      return n.as<std::uint64_t>();
-    } catch (const YAML::Exception&) {
-      fail(n, path + ": expected a non-negative integer, got '" + n.Scalar() + "'");
-    }
-  }
-
-  bool boolean(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsScalar()) fail(n, path + ": expected true or false");
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(n, path + ": expected true or false, got '" + n.Scalar() + "'");
-    }
-  }
-
-  std::string text(const YAML::Node& n, const std::string& path) const {
-    if (!n.IsScalar()) fail(n, path + ": expected a string");
-    return n.Scalar();
-  }
-
-  // {joint_name: number, ...} into `table`, each entry checked by `check` at its own node.
-  void joint_table(const YAML::Node& n, const std::string& path, JointArray<double>& table,
-                   const std::function<void()>& check) const {
-    expect_map(n, path);
-    for_each(n, path, [&](const std::string& key, const YAML::Node& key_node, const YAML::Node& value) {
-      const Joint j = parse_joint(key, mark(key_node));
-      table[index(j)] = number(value, path + "." + key);
-      checked(value, check);
-    });
-  }
-
-  // Runs a validate() call, moving its message to `where`.
-  void checked(const YAML::Node& where, const std::function<void()>& check) const {
-    try {
-      check();
-    } catch (const InputError& e) {
-      fail(where, e.message());
-    }
-  }
-
- private:
-  std::string file_;
-};
-
-std::string known_keys(std::initializer_list<const char*> fixed, bool with_sim_fields) {
-  std::string s;
-  for (const char* k : fixed) s += (s.empty() ? "" : ", ") + std::string(k);
-  if (with_sim_fields)
-    for (const auto& f : detail::kSimDoubleFields) s += ", " + std::string(f.name);
-  return s;
+// {joint_name: value, ...}: on_joint(joint, value) for each entry, in file order.
+template <class F>
+void for_each_joint(const Value& table, F&& on_joint) {
+  std::vector<std::string> names;
+  for (int j = 0; j < kNumJoints; ++j) names.emplace_back(joint_name(static_cast<Joint>(j)));
+  MapReader r = table.as_map(names);
+  for (const std::string& key : r.present_keys()) on_joint(*joint_from_name(key), *r.find(key));
 }
 
-void parse_simulated(const SectionParser& P, const YAML::Node& n, SimulatedBackendParams& out) {
-  const std::string path = "detector.simulated";
-  P.expect_map(n, path);
+std::vector<std::string> simulated_keys() {
+  std::vector<std::string> keys = {"preset", "joint_sigma_factor", "min_joints_in_view", "emit_chest"};
+  for (const auto& f : detail::kSimDoubleFields) keys.emplace_back(f.name);
+  return keys;
+}
+
+void parse_simulated(const Value& section, SimulatedBackendParams& out) {
+  using namespace detail;
+  MapReader r = section.as_map(simulated_keys());
   // The preset first, whatever its position: the other keys override it.
-  if (const YAML::Node preset = n["preset"]) {
-    const std::string name = P.text(preset, path + ".preset");
-    const auto p = simulated_backend_preset(name);
-    if (!p) P.fail(preset, path + ".preset: unknown preset '" + name + "' (valid: perfect, openpose_like, harsh)");
-    out = *p;
+  if (auto p = r.find("preset")) {
+    const std::vector<std::string> names = simulated_backend_preset_names();
+    out = *simulated_backend_preset(names[p->as_choice(names, "preset")]);
   }
-  const auto check = [&] { validate(out); };
-  P.for_each(n, path, [&](const std::string& key, const YAML::Node& key_node, const YAML::Node& value) {
-    const std::string field = path + "." + key;
-    if (key == "preset") return;
-    if (key == "joint_sigma_factor") return P.joint_table(value, field, out.joint_sigma_factor, check);
-    if (key == "min_joints_in_view") {
-      out.min_joints_in_view = P.integer(value, field);
-    } else if (key == "emit_chest") {
-      out.emit_chest = P.boolean(value, field);
-    } else {
-      const detail::SimDoubleField* hit = nullptr;
-      for (const auto& f : detail::kSimDoubleFields)
-        if (key == f.name) hit = &f;
-      if (!hit)
-        P.fail(key_node, path + ": unknown key '" + key + "' (valid: " +
-                             known_keys({"preset", "joint_sigma_factor", "min_joints_in_view", "emit_chest"}, true) + ")");
-      out.*(hit->member) = P.number(value, field);
-    }
-    P.checked(value, check);
-  });
+  for (const auto& f : kSimDoubleFields) out.*(f.member) = r.number_or(f.name, out.*(f.member), Range::closed(f.lo, f.hi));
+  out.min_joints_in_view = r.int_or("min_joints_in_view", out.min_joints_in_view, kMinJointsInViewLo, kMinJointsInViewHi);
+  out.emit_chest = r.boolean_or("emit_chest", out.emit_chest);
+  if (auto t = r.find("joint_sigma_factor"))
+    for_each_joint(*t, [&](Joint j, const Value& v) {
+      out.joint_sigma_factor[index(j)] = v.as_number(Range::closed(kJointSigmaFactorLo, kJointSigmaFactorHi));
+    });
+  // Checked once every key is read, so that the order of the keys does not matter. The error is
+  // at the bound that the file sets (the lower one where it sets both).
+  for (const auto& pair : kSimOrderedPairs) {
+    const double lo = out.*(pair.lo), hi = out.*(pair.hi);
+    if (lo <= hi) continue;
+    const bool lo_set = r.has(pair.lo_name);
+    if (!lo_set && !r.has(pair.hi_name)) continue;  // a preset's own pair: validate() below reports it
+    const Value v = r.get(lo_set ? pair.lo_name : pair.hi_name);
+    const Range allowed = lo_set ? Range::closed(-std::numeric_limits<double>::infinity(), hi) : Range::at_least(lo);
+    v.fail("must be " + allowed.describe() + " (" + (lo_set ? pair.hi_name : pair.lo_name) + "), got " + v.as_string());
+  }
+  try {
+    validate(out);  // what the table-driven checks above do not cover
+  } catch (const InputError& e) {
+    section.fail(e.message());
+  }
 }
 
-void parse_lifting(const SectionParser& P, const YAML::Node& n, LifterSettings& out) {
-  const std::string path = "detector.lifting";
-  P.expect_map(n, path);
-  const auto check = [&] { validate(out); };
-  P.for_each(n, path, [&](const std::string& key, const YAML::Node& key_node, const YAML::Node& value) {
-    const std::string field = path + "." + key;
-    if (key == "epsilon_px_at_1080p") {
-      out.epsilon_px_at_1080p = P.number(value, field);
-    } else if (key == "window") {
-      const std::string w = P.text(value, field);
-      if (w == "disc") out.window = DepthWindow::Disc;
-      else if (w == "square") out.window = DepthWindow::Square;
-      else P.fail(value, field + ": unknown window '" + w + "' (valid: disc, square)");
-    } else if (key == "min_confidence") {
-      out.min_confidence = P.number(value, field);
-    } else if (key == "min_depth_m") {
-      out.min_depth_m = P.number(value, field);
-    } else if (key == "max_depth_deviation_m") {
-      out.max_depth_deviation_m = P.number(value, field);
-    } else if (key == "min_valid_joints") {
-      out.min_valid_joints = P.integer(value, field);
-    } else if (key == "chest_rule") {
-      out.chest_rule = P.boolean(value, field);
-    } else if (key == "inward_offsets") {
-      out.inward_offsets = P.boolean(value, field);
-    } else if (key == "inward_offset_m") {
-      return P.joint_table(value, field, out.inward_offset_m, check);
-    } else {
-      P.fail(key_node, path + ": unknown key '" + key + "' (valid: " +
-                           known_keys({"epsilon_px_at_1080p", "window", "min_confidence", "min_depth_m",
-                                       "max_depth_deviation_m", "min_valid_joints", "chest_rule", "inward_offsets",
-                                       "inward_offset_m"},
-                                      false) +
-                           ")");
+// The lifter's limits are in validate(LifterSettings): it runs after each value is set, so that
+// its message points at that value (the other fields are defaults or already checked).
+void parse_lifting(const Value& section, LifterSettings& out) {
+  MapReader r = section.as_map({"epsilon_px_at_1080p", "window", "min_confidence", "min_depth_m",
+                                "max_depth_deviation_m", "min_valid_joints", "chest_rule", "inward_offsets",
+                                "inward_offset_m"});
+  const auto checked = [&](const Value& v) {
+    try {
+      validate(out);
+    } catch (const InputError& e) {
+      v.fail(e.message());
     }
-    P.checked(value, check);
-  });
+  };
+  const auto number = [&](const char* key, double& field) {
+    if (auto v = r.find(key)) {
+      field = v->as_number();
+      checked(*v);
+    }
+  };
+  number("epsilon_px_at_1080p", out.epsilon_px_at_1080p);
+  if (auto v = r.find("window"))
+    out.window = v->as_enum<DepthWindow>({{"disc", DepthWindow::Disc}, {"square", DepthWindow::Square}}, "window");
+  number("min_confidence", out.min_confidence);
+  number("min_depth_m", out.min_depth_m);
+  number("max_depth_deviation_m", out.max_depth_deviation_m);
+  if (auto v = r.find("min_valid_joints")) {
+    out.min_valid_joints = static_cast<int>(v->as_integer(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+    checked(*v);
+  }
+  out.chest_rule = r.boolean_or("chest_rule", out.chest_rule);
+  out.inward_offsets = r.boolean_or("inward_offsets", out.inward_offsets);
+  if (auto t = r.find("inward_offset_m"))
+    for_each_joint(*t, [&](Joint j, const Value& v) {
+      out.inward_offset_m[index(j)] = v.as_number();
+      checked(v);
+    });
 }
 
 }  // namespace
 
 DetectorSettings parse_detector_settings(const YAML::Node& node, const std::string& file) {
   DetectorSettings out;
-  if (!node || node.IsNull()) return out;
-  const SectionParser P(file);
-  P.expect_map(node, "detector");
-  P.for_each(node, "detector", [&](const std::string& key, const YAML::Node& key_node, const YAML::Node& value) {
-    if (key == "backend") {
-      out.backend = P.text(value, "detector.backend");
-      // cnn: the model is `cnn.model`; movenet / posenet / openpose name it here.
-      static const std::set<std::string> kBackends = {"simulated", "cnn", "movenet", "posenet", "openpose"};
-      if (!kBackends.count(out.backend))
-        P.fail(value, "detector.backend: unknown backend '" + out.backend +
-                          "' (valid: simulated, cnn, movenet, posenet, openpose)");
-    } else if (key == "seed") {
-      out.seed = P.unsigned64(value, "detector.seed");
-    } else if (key == "simulated") {
-      parse_simulated(P, value, out.simulated);
-    } else if (key == "cnn") {
-      P.expect_map(value, "detector.cnn");
-      out.cnn = value;  // the CNN backend's parser validates it
-    } else if (key == "lifting") {
-      parse_lifting(P, value, out.lifting);
-    } else {
-      P.fail(key_node, "detector: unknown key '" + key + "' (valid: backend, seed, simulated, cnn, lifting)");
-    }
-  });
+  MapReader r = Value(node, file, "detector").as_map_or_empty({"backend", "seed", "simulated", "cnn", "lifting"});
+  if (auto b = r.find("backend")) {
+    // cnn: the model is `cnn.model`; movenet / posenet / openpose name it here.
+    const std::vector<std::string> backends = {"simulated", "cnn", "movenet", "posenet", "openpose"};
+    out.backend = backends[b->as_choice(backends, "backend")];
+  }
+  if (auto s = r.find("seed")) out.seed = s->as_unsigned();
+  if (auto s = r.find("simulated")) parse_simulated(*s, out.simulated);
+  if (auto c = r.find("cnn")) {
+    c->expect_map();
+    out.cnn = c->node();  // the CNN backend's parser reads it (its marks point into the scene)
+  }
+  if (auto l = r.find("lifting")) parse_lifting(*l, out.lifting);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// The scalar fields of SimulatedBackendParams with their names and ranges, shared by validate()
-// and the settings parser so a field's name and limits are written once.
+// The fields of SimulatedBackendParams with their names and ranges, shared by validate() and the
+// settings parser so a field's name and limits are written once.
+#include "mvskel/core/joints.hpp"
 #include "mvskel/tracker/simulated_backend.hpp"
 
 namespace mvskel::detail {
@@ -43,6 +44,25 @@ inline constexpr SimDoubleField kSimDoubleFields[] = {
     {"fp_joint_probability", &SimulatedBackendParams::fp_joint_probability, 0, 1},
     {"fp_confidence_min", &SimulatedBackendParams::fp_confidence_min, 0, 1},
     {"fp_confidence_max", &SimulatedBackendParams::fp_confidence_max, 0, 1},
+};
+
+// joint_sigma_factor[j], each joint (inclusive), and min_joints_in_view.
+inline constexpr double kJointSigmaFactorLo = 0, kJointSigmaFactorHi = 100;
+inline constexpr int kMinJointsInViewLo = 1, kMinJointsInViewHi = kNumJoints;
+
+// Pairs of fields that bound an interval: lo <= hi (checked after the ranges above).
+struct SimOrderedPair {
+  const char* lo_name;
+  double SimulatedBackendParams::*lo;
+  const char* hi_name;
+  double SimulatedBackendParams::*hi;
+};
+
+inline constexpr SimOrderedPair kSimOrderedPairs[] = {
+    {"fp_min_height_px_at_1080p", &SimulatedBackendParams::fp_min_height_px_at_1080p, "fp_max_height_px_at_1080p",
+     &SimulatedBackendParams::fp_max_height_px_at_1080p},
+    {"fp_confidence_min", &SimulatedBackendParams::fp_confidence_min, "fp_confidence_max",
+     &SimulatedBackendParams::fp_confidence_max},
 };
 
 }  // namespace mvskel::detail

@@ -73,17 +73,18 @@ void validate(const SimulatedBackendParams& p) {
     if (!std::isfinite(v) || v < f.lo || v > f.hi)
       fail(f.name, v, "is outside [" + std::to_string(f.lo) + ", " + std::to_string(f.hi) + "]");
   }
+  using namespace detail;
   for (int j = 0; j < kNumJoints; ++j) {
     const double v = p.joint_sigma_factor[j];
-    if (!std::isfinite(v) || v < 0 || v > 100)
-      fail("joint_sigma_factor." + std::string(joint_name(static_cast<Joint>(j))), v, "is outside [0, 100]");
+    if (!std::isfinite(v) || v < kJointSigmaFactorLo || v > kJointSigmaFactorHi)
+      fail("joint_sigma_factor." + std::string(joint_name(static_cast<Joint>(j))), v,
+           "is outside [" + std::to_string(kJointSigmaFactorLo) + ", " + std::to_string(kJointSigmaFactorHi) + "]");
   }
-  if (p.min_joints_in_view < 1 || p.min_joints_in_view > kNumJoints)
-    fail("min_joints_in_view", p.min_joints_in_view, "is outside [1, 15]");
-  if (p.fp_min_height_px_at_1080p > p.fp_max_height_px_at_1080p)
-    fail("fp_min_height_px_at_1080p", p.fp_min_height_px_at_1080p, "exceeds fp_max_height_px_at_1080p");
-  if (p.fp_confidence_min > p.fp_confidence_max)
-    fail("fp_confidence_min", p.fp_confidence_min, "exceeds fp_confidence_max");
+  if (p.min_joints_in_view < kMinJointsInViewLo || p.min_joints_in_view > kMinJointsInViewHi)
+    fail("min_joints_in_view", p.min_joints_in_view,
+         "is outside [" + std::to_string(kMinJointsInViewLo) + ", " + std::to_string(kMinJointsInViewHi) + "]");
+  for (const auto& pair : kSimOrderedPairs)
+    if (p.*(pair.lo) > p.*(pair.hi)) fail(pair.lo_name, p.*(pair.lo), std::string("exceeds ") + pair.hi_name);
 }
 
 }  // namespace mvskel
