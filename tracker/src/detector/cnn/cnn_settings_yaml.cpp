@@ -35,13 +35,13 @@ OpenPoseSettings parse_openpose(const yaml::Value& value, const std::string& fil
                                     "paf_threshold", "paf_min_above", "min_parts", "min_person_score"});
   if (auto v = m.find("model"))
     s.model = v->as_enum<OpenPoseModel>({{"body_25", OpenPoseModel::Body25}, {"coco", OpenPoseModel::Coco18}});
-  for (const char* key : {"prototxt", "caffemodel"})
-    if (!m.has(key))
-      m.fail(std::string("missing required key '") + key + "' (detector.cnn.openpose." + key +
-             ": the path of your copy of OpenPose's " + (std::string(key) == "prototxt" ? "pose_deploy*.prototxt" : ".caffemodel") +
-             "; mvskel does not ship OpenPose's models)");
-  s.prototxt_path = model_file(m.get("prototxt"), file);
-  s.caffemodel_path = model_file(m.get("caffemodel"), file);
+  const auto required_file = [&](const char* key, const char* what) {
+    return model_file(m.get(key, std::string("detector.cnn.openpose.") + key + ": the path of your copy of OpenPose's " +
+                                     what + "; mvskel does not ship OpenPose's models"),
+                      file);
+  };
+  s.prototxt_path = required_file("prototxt", "pose_deploy*.prototxt");
+  s.caffemodel_path = required_file("caffemodel", ".caffemodel");
   if (auto v = m.find("input_size")) {
     const std::vector<double> wh = v->as_numbers(2, Range::closed(16, 4096));
     for (double d : wh)
@@ -49,11 +49,11 @@ OpenPoseSettings parse_openpose(const yaml::Value& value, const std::string& fil
     s.input_width = int(wh[0]);
     s.input_height = int(wh[1]);
   }
-  s.upsample = static_cast<int>(m.integer_or("upsample", s.upsample, 1, 8));
+  s.upsample = m.int_or("upsample", s.upsample, 1, 8);
   s.peak_threshold = static_cast<float>(m.number_or("peak_threshold", s.peak_threshold, Range::probability()));
   s.paf_threshold = static_cast<float>(m.number_or("paf_threshold", s.paf_threshold, Range::probability()));
   s.paf_min_above = static_cast<float>(m.number_or("paf_min_above", s.paf_min_above, Range::half_open(0.0, 1.0)));
-  s.min_parts = static_cast<int>(m.integer_or("min_parts", s.min_parts, 1, 25));
+  s.min_parts = m.int_or("min_parts", s.min_parts, 1, 25);
   s.min_person_score = static_cast<float>(m.number_or("min_person_score", s.min_person_score, Range::non_negative()));
   m.finish();
   return s;
@@ -85,7 +85,7 @@ CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file, 
     s.model = chosen;
   }
   s.model_path = m.string_or("model_path", s.model_path);
-  s.num_threads = static_cast<int>(m.integer_or("num_threads", s.num_threads, 1, 64));
+  s.num_threads = m.int_or("num_threads", s.num_threads, 1, 64);
   s.keypoint_threshold = static_cast<float>(m.number_or("keypoint_threshold", s.keypoint_threshold, Range::probability()));
   s.person_threshold = static_cast<float>(m.number_or("person_threshold", s.person_threshold, Range::probability()));
   if (auto v = m.find("max_people")) {
@@ -102,7 +102,7 @@ CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file, 
   s.tile_overlap = m.number_or("tile_overlap", s.tile_overlap, Range::half_open(0.0, 0.5));
   s.crop_margin = m.number_or("crop_margin", s.crop_margin, Range::closed(0.0, 2.0));
   s.duplicate_iou = m.number_or("duplicate_iou", s.duplicate_iou, Range::probability());
-  s.posenet_local_max_radius = static_cast<int>(m.integer_or("posenet_local_max_radius", s.posenet_local_max_radius, 0, 10));
+  s.posenet_local_max_radius = m.int_or("posenet_local_max_radius", s.posenet_local_max_radius, 0, 10);
   s.posenet_nms_radius_px = m.number_or("posenet_nms_radius_px", s.posenet_nms_radius_px, Range::positive());
   if (auto v = m.find("openpose")) {
     if (s.model != CnnModel::OpenPose) v->fail("only for the OpenPose model (model: openpose or backend: openpose)");
