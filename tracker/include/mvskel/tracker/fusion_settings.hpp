@@ -49,7 +49,7 @@ struct JointFilterSettings {
   // ... and sooner once its predicted position is this uncertain (per-axis sigma, sqrt(trace(P_p)/3)):
   // unseen, a constant-velocity joint drifts by its velocity error; at the default accel_psd and
   // 30 Hz updates the bound is reached some 0.2 s after the last observation. Beyond the paper,
-  // which outputs every joint of a live track; infinity leaves reset_after_s alone to decide.
+  // which outputs every joint of a live track; a large value (1e9) leaves reset_after_s to decide.
   double max_output_sigma_m = 0.15;
   // Per-joint outlier gate (beyond the paper): an observation whose innovation has a squared
   // Mahalanobis distance above chi_square_quantile(outlier_gate_probability, 3) is not applied
