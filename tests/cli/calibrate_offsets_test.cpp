@@ -98,7 +98,7 @@ TEST_F(CalibrateOffsets, BadArgumentsAreClearErrors) {
 
   r = run("calibrate-offsets " + shell_arg(kScene) + " --duration -1");
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.output.find("--duration: Value -1 not in range"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--duration: must be > 0, got -1"), std::string::npos) << r.output;
 
   r = run("calibrate-offsets " + shell_arg(kScene) + " --duration 0.1 --sensor perfect_kinect");
   EXPECT_EQ(r.exit_code, 2) << r.output;

@@ -3,10 +3,12 @@
 // against exact ground truth; a terminal summary, and in DIR a JSON with every figure, CSV tables
 // and a Markdown report with PNG plots.
 #include <iostream>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include "mvskel/pipeline/bench.hpp"
 #include "mvskel/sim/scene_loader.hpp"
+#include "number_checks.hpp"
 #include "progress.hpp"
 #include "subcommand.hpp"
 
@@ -17,7 +19,7 @@ struct BenchArgs {
   std::string out_dir;
   double duration_s = 0;
   std::string backend;
-  std::string cameras;
+  std::vector<std::string> cameras;
 };
 
 int run(const BenchArgs& a) {
@@ -26,9 +28,7 @@ int run(const BenchArgs& a) {
   pipeline::BenchOptions opts;
   if (a.duration_s > 0) opts.duration_s = a.duration_s;
   opts.backend = a.backend;
-  std::stringstream ss(a.cameras);
-  for (std::string name; std::getline(ss, name, ',');)
-    if (!name.empty()) opts.cameras.push_back(name);
+  opts.cameras = a.cameras;
 
   std::unique_ptr<cli::ProgressBar> progress;
   const pipeline::BenchResult r = pipeline::run_bench(scene, opts, [&](std::size_t done, std::size_t total) {
@@ -49,11 +49,11 @@ const mvskel::cli::Registration reg{{"bench", "Simulate, detect, fuse and score 
     auto args = std::make_shared<BenchArgs>();
     app.add_option("scene", args->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
     app.add_option("-o,--out", args->out_dir, "Write the report (JSON, CSV, Markdown, PNG) into this folder");
-    app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(CLI::PositiveNumber);
+    app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(mvskel::cli::positive_number());
     app.add_option("--backend", args->backend, "Override the detector backend: simulated, cnn (the scene's CNN model), movenet, "
                    "posenet or openpose (needs the scene's detector.cnn.openpose files)")
         ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet", "openpose"}));
-    app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names");
+    app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names")->delimiter(',');
     return [args] { return run(*args); };
   }}};
 

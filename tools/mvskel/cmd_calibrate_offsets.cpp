@@ -16,6 +16,7 @@
 #include "mvskel/tracker/detector.hpp"
 #include "mvskel/tracker/detector_settings.hpp"
 #include "mvskel/tracker/joint_offsets.hpp"
+#include "number_checks.hpp"
 #include "progress.hpp"
 #include "subcommand.hpp"
 
@@ -115,11 +116,11 @@ const mvskel::cli::Registration reg{{"calibrate-offsets",
   [](CLI::App& app) -> std::function<int()> {
     auto a = std::make_shared<CalibrateArgs>();
     app.add_option("scene", a->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
-    app.add_option("--duration", a->duration_s, "Seconds of the scene to simulate (default 3)")->check(CLI::PositiveNumber);
+    app.add_option("--duration", a->duration_s, "Seconds of the scene to simulate (default 3)")->check(mvskel::cli::positive_number());
     app.add_option("--sensor", a->sensor, "Replace every camera's sensor model by this preset (ideal, kinect_v2, ...)");
     app.add_option("--max-offset", a->max_abs_offset_m,
                    "Samples farther than this (m) from the surface are rejected (wrong surface), default 0.3")
-        ->check(CLI::PositiveNumber);
+        ->check(mvskel::cli::positive_number());
     app.add_option("-o,--output", a->output, "Write the YAML snippet here (default: print it)");
     return [a] { return run_calibrate(*a); };
   }}};

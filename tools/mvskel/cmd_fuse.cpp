@@ -11,6 +11,7 @@
 #include "mvskel/tracker/fusion.hpp"
 #include "mvskel/tracker/jsonl.hpp"
 #include "mvskel/tracker/rig_io.hpp"
+#include "number_checks.hpp"
 #include "subcommand.hpp"
 
 namespace {
@@ -110,7 +111,7 @@ const mvskel::cli::Registration reg{{"fuse", "Fuse detections (JSON lines) from 
     app.add_option("--settings", o->settings, "YAML file with a 'tracker:' section (a scene file will do)")->check(CLI::ExistingFile);
     app.add_option("-o,--output", o->output, "Tracks file to write (JSON lines)")->required();
     app.add_option("--rate-hz", o->rate_hz, "Write tracks on a fixed time grid instead of after every detection")
-        ->check(CLI::NonNegativeNumber);
+        ->check(mvskel::cli::non_negative_number());
     app.add_flag("--validated-only", o->validated_only, "Leave out tracks not yet validated");
     return [o] { return run(*o); };
   }}};

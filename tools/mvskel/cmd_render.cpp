@@ -4,13 +4,15 @@
 // manifest.
 #include <csignal>
 #include <iostream>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include "mvskel/core/calib_io.hpp"
 #include "mvskel/sim/recorder.hpp"
-#include "mvskel/tracker/rig_io.hpp"
 #include "mvskel/sim/scene_loader.hpp"
 #include "mvskel/sim/simulator.hpp"
+#include "mvskel/tracker/rig_io.hpp"
+#include "number_checks.hpp"
 #include "progress.hpp"
 #include "subcommand.hpp"
 
@@ -26,20 +28,11 @@ extern "C" void request_stop(int sig) { g_stop_signal = sig; }
 // Kinect v2 QHD colour stream (half of 1920x1080).
 constexpr int kQhdWidth_px = 960, kQhdHeight_px = 540;
 
-std::vector<std::string> split_names(const std::string& list) {
-  std::vector<std::string> out;
-  std::stringstream ss(list);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 struct RenderArgs {
   std::string scene;
   std::string out_dir;
   int frames = -1;
-  std::string cameras;
+  std::vector<std::string> cameras;
   double duration_s = 0;
   bool jpeg = false;
 };
@@ -50,7 +43,7 @@ int run_render(const RenderArgs& a) {
   std::signal(SIGTERM, request_stop);
   const sim::Scene scene = sim::load_scene(a.scene);
   sim::SimulatorOptions opts;
-  opts.cameras = split_names(a.cameras);
+  opts.cameras = a.cameras;
   opts.max_frames_per_camera = a.frames;
   if (a.duration_s > 0) opts.duration_s = a.duration_s;
   sim::Simulator simulator(scene, opts);
@@ -109,9 +102,9 @@ const mvskel::cli::Registration reg{{"render", "Render a scene into a folder of 
     auto args = std::make_shared<RenderArgs>();
     app.add_option("scene", args->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
     app.add_option("-o,--out", args->out_dir, "Output folder")->required();
-    app.add_option("--frames", args->frames, "Captures per camera (default: the whole duration)")->check(CLI::PositiveNumber);
-    app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names");
-    app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(CLI::PositiveNumber);
+    app.add_option("--frames", args->frames, "Captures per camera (default: the whole duration)")->check(mvskel::cli::positive_number());
+    app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names")->delimiter(',');
+    app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(mvskel::cli::positive_number());
     app.add_flag("--jpeg", args->jpeg, "Colour as JPEG (quality 95) instead of PNG");
     return [args] { return run_render(*args); };
   }}};

@@ -23,6 +23,7 @@
 #include "mvskel/core/atomic_file.hpp"
 #include "mvskel/core/read_file.hpp"
 #include "mvskel/pipeline/sweep.hpp"
+#include "number_checks.hpp"
 #include "subcommand.hpp"
 
 extern char** environ;
@@ -257,7 +258,7 @@ const mvskel::cli::Registration reg{{"sweep", "Run a grid of bench runs over sce
     auto args = std::make_shared<SweepArgs>();
     app.add_option("sweep", args->sweep, "Sweep file (YAML, docs/sweep.md)")->required()->check(CLI::ExistingFile);
     app.add_option("-o,--out", args->out_dir, "Output folder (default: <sweep file stem>_sweep)");
-    app.add_option("-j,--jobs", args->jobs, "Runs in parallel (default: the number of cores)")->check(CLI::PositiveNumber);
+    app.add_option("-j,--jobs", args->jobs, "Runs in parallel (default: the number of cores)")->check(mvskel::cli::positive_number());
     app.add_flag("--check", args->check_only, "Check the sweep file and every grid point, list the runs, run nothing");
     return [args] { return run_sweep(*args); };
   }}};
