@@ -131,6 +131,19 @@ TEST(Report, CsvTablesHaveHeaderAndOneRowPerJointAndMethod) {
   EXPECT_EQ(format_fixed(std::nan(""), 1), "-");
 }
 
+TEST(Report, MarkdownSettingsTableFlattensNestedObjectsToDottedKeys) {
+  RunReport r;
+  r.info = {{"fusion", {{"tracks_created", 2}, {"latency", {{"mean_s", 0.15556255534539606}}}}},
+            {"windows", {30, 40}},
+            {"empty", nlohmann::json::object()}};
+  const std::string md = markdown_report(r);
+  EXPECT_NE(md.find("| fusion.latency.mean_s | 0.1556 |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| fusion.tracks_created | 2 |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| windows | 30, 40 |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| empty | {} |\n"), std::string::npos) << md;
+  EXPECT_EQ(md.find("{\""), std::string::npos) << "no JSON left in a cell:\n" << md;
+}
+
 TEST(Report, MarkdownAndFolderWriter) {
   const RunReport r = sample_report();
   const std::string md = markdown_report(r);
@@ -140,6 +153,8 @@ TEST(Report, MarkdownAndFolderWriter) {
   EXPECT_NE(md.find("| UKF | n/a | 12.5 ± 0.0 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| UKF | 1.000 | 0.250 | 1.000 | 0 | 0 | 0 | 0 | 1 / 0 / 0 |"), std::string::npos) << md;
   EXPECT_NE(md.find("![Error over time](error_time.png)"), std::string::npos);
+  EXPECT_NE(md.find("| cameras | 4 |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| scene | tiny.yaml |\n"), std::string::npos) << md;
   const fs::path d = fresh_dir("run_report") / "out";
   write_run_report(d, r);
   EXPECT_EQ(names_in(d), (std::vector<std::string>{"pose_joints.csv", "report.json", "report.md", "tracking.csv"}));

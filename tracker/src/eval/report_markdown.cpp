@@ -1,4 +1,7 @@
 // Markdown report (report.hpp) and the folder writer.
+#include <algorithm>
+#include <cstdio>
+
 #include "mvskel/tracker/report.hpp"
 #include "mvskel/tracker/table.hpp"
 
@@ -10,6 +13,33 @@ std::string pm(const RunningStats& s, int decimals = 1) {
   return format_fixed(s.mean(), decimals) + " ± " + format_fixed(s.stddev(), decimals);
 }
 std::string pct(double share) { return format_fixed(100.0 * share, 1) + " %"; }
+
+// A settings value as a table cell: numbers to 4 significant digits (a latency of
+// 0.15556255534539606 s reads 0.1556), strings as they are, a list of scalars comma-separated.
+std::string cell(const nlohmann::json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number_float()) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v.get<double>());
+    return buf;
+  }
+  if (v.is_array() && std::all_of(v.begin(), v.end(), [](const nlohmann::json& e) { return e.is_primitive(); })) {
+    std::string out;
+    for (const auto& e : v) out += (out.empty() ? "" : ", ") + cell(e);
+    return out;
+  }
+  return v.dump();
+}
+
+// One row per leaf of the run's settings: nested objects flattened to dotted keys
+// (fusion.tracks_created), in the objects' (sorted) key order.
+void add_setting_rows(const std::string& key, const nlohmann::json& v, std::string& s) {
+  if (v.is_object() && !v.empty()) {
+    for (const auto& [k, child] : v.items()) add_setting_rows(key + "." + k, child, s);
+    return;
+  }
+  s += "| " + key + " | " + cell(v) + " |\n";
+}
 
 // Per-joint table over Table I's joints: one row per method.
 std::string joint_table(const std::map<std::string, PoseSummary>& pose, TableMetric metric) {
@@ -37,8 +67,7 @@ std::string markdown_report(const RunReport& r) {
   std::string s = "# " + (r.title.empty() ? std::string("Evaluation report") : r.title) + "\n\n";
   if (!r.info.empty()) {
     s += "| Setting | Value |\n|---|---|\n";
-    for (const auto& [k, v] : r.info.items())
-      s += "| " + k + " | " + (v.is_string() ? v.get<std::string>() : v.dump()) + " |\n";
+    for (const auto& [k, v] : r.info.items()) add_setting_rows(k, v, s);
     s += "\n";
   }
   if (!r.pose.empty()) {
