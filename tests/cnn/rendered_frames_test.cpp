@@ -12,9 +12,9 @@
 //   Tiles2x1     24/24 people, median  7.7 px, p90 38.2 px; 4 mirrored; exchanged  6.6 / 18.8 px
 //   PersonCrops  24/24 people, median  5.7 px, p90 27.9 px; 3 mirrored; exchanged  5.3 / 20.8 px
 // The mirrored people are seen from behind: MoveNet labels them as if facing the camera. No
-// single view tells which way a person faces; the fusion's left/right check against the track
-// (docs/fusion.md section 5) relabels such chains. The bounds below are these figures with
-// margin. Skips without the `make models` cache.
+// single view tells which way a person faces; downstream, the fusion's per-joint outlier gate
+// refuses such chains and its optional left/right check relabels them (docs/fusion.md, section 4).
+// The bounds below are these figures with margin. Skips without the `make models` cache.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -46,8 +46,7 @@ struct Figures {
 };
 
 // Whether skeleton s fits person p better with left and right exchanged: summed over the visible
-// left/right joints that s has on both sides. MoveNet labels a person seen from behind as if
-// facing the camera; the fusion's left/right check (docs/fusion.md section 5) repairs it there.
+// left/right joints that s has on both sides.
 bool fits_mirrored(const Skeleton2D& s, const PersonView& p) {
   double as_labelled = 0.0, mirrored = 0.0;
   for (int j = 0; j < kNumJoints; ++j) {

@@ -41,7 +41,7 @@ void mirror_detection(Detection& d, int c) {
 
 FusionSettings checked() {
   FusionSettings s;
-  EXPECT_EQ(s.joint_filter.left_right_gate_probability, 0.0) << "off by default (docs/fusion.md section 5)";
+  EXPECT_EQ(s.joint_filter.left_right_gate_probability, 0.0) << "off by default (docs/fusion.md section 4, left/right check)";
   s.joint_filter.left_right_gate_probability = 0.999;
   return s;
 }

@@ -3,10 +3,10 @@
 //
 // 2D pose detectors confuse a person's sides one limb chain at a time: OpenPose swaps crossing
 // legs, and MoveNet labels a person seen from behind as if facing the camera, mirroring both arm
-// and leg chains (tests/cnn/rendered_frames_test.cpp counts 5 of 24 people so). Lifted and moved
+// and leg chains (tests/cnn/rendered_frames_test.cpp counts 3-6 of 24 people so). Lifted and moved
 // to the world, such a chain lands on the other side's joint filters, which the per-joint outlier
 // gate then refuses until it resets them onto the wrong side. The track's prediction tells which
-// labelling fits: docs/fusion.md section 5 gives the rule.
+// labelling fits: docs/fusion.md (section 4, left/right check) gives the rule.
 #include <array>
 
 #include <Eigen/Core>

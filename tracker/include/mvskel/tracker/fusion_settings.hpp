@@ -59,7 +59,7 @@ struct JointFilterSettings {
   // On by default: docs/fusion.md section 4 gives the measured effect.
   double outlier_gate_probability = 0.999;
   int outlier_reset_after = 5;
-  // Left/right check of the limb chains (beyond the paper; docs/fusion.md section 5): before the
+  // Left/right check of the limb chains (beyond the paper; docs/fusion.md section 4): before the
   // update, an arm or leg chain whose labels fail the chi-square test at this probability against
   // the track's prediction (3 dof per joint compared) while its mirror passes it is mirrored
   // (FusionStats::chains_mirrored). After left_right_track_flip_after consecutive mirrored
@@ -67,7 +67,7 @@ struct JointFilterSettings {
   // a mislabelled view): its filters are exchanged and the detections applied as labelled
   // (FusionStats::track_chains_flipped). 0, the default, switches the check off as in the paper:
   // measured, it gains little over the outlier gate, which already refuses a mirrored chain, and
-  // loses a little on the simulated OpenPose-like detector (docs/fusion.md section 5); 0.999 on.
+  // loses a little on the simulated OpenPose-like detector (docs/fusion.md section 4); 0.999 on.
   double left_right_gate_probability = 0.0;
   int left_right_track_flip_after = 5;
   UkfParams ukf;
