@@ -1,5 +1,8 @@
 # The demo scene: four Kinect v2 high in the corners of a 5 x 5 m room, looking at its centre,
 # and two people performing CMU motion-capture clips. docs/scene-format.md describes every key.
+# The people are the textured assimp test human (body kind `human`), not the faceless mannequin:
+# on the mannequins MoveNet labels 3-6 of 24 people seen from behind as facing the camera, on the
+# human 0-1 of 23 (tests/cnn/rendered_frames_test.cpp, docs/cnn-backend.md).
 duration_s: 10
 seed: 1
 
@@ -31,13 +34,13 @@ cameras:
 people:
   # CMU 01_01 jumps forward about 3.7 m in its first 8 s: it starts near one wall and crosses the room.
   - name: P0
-    body: {kind: mannequin, height_m: 1.78}
+    body: {kind: human, height_m: 1.78}
     motion: {clip: "assimp:BVH/01_01.bvh", rig_map: rigs/cmu_bvh.yaml}
     placement: {xy_m: [-1.0, 1.85], heading_deg: 0}
     appearance: {shirt: [40, 90, 170], trousers: [50, 50, 60]}
   # CMU 01_03 moves within about 1.6 m x 1.6 m.
   - name: P1
-    body: {kind: mannequin, height_m: 1.65}
+    body: {kind: human, height_m: 1.65}
     motion: {clip: "assimp:BVH/01_03.bvh", rig_map: rigs/cmu_bvh.yaml}
     placement: {xy_m: [1.6, -1.0], heading_deg: 0}
     appearance: {shirt: [190, 50, 40], trousers: [30, 40, 80]}

@@ -1,18 +1,20 @@
 // MoveNet on the simulator's own frames (issue 5's check): a few captures of the default scene
-// (four Kinect v2 at QHD, two people) rendered in-process, each skeleton matched to a GT person by
-// 2D centroid, and the keypoint errors against the GT projections of the visible joints.
+// (four Kinect v2 at QHD, two people with the textured `human` body) rendered in-process, each
+// skeleton matched to a GT person by 2D centroid, and the keypoint errors against the GT
+// projections of the visible joints.
 //
 // What is compared: the GT joint is the skeleton's joint centre (hips and shoulders inside the
 // body, HEAD at the nose) while MoveNet was trained on COCO's annotated surface landmarks, so part
 // of the error is a definition difference, not a detector error. CHEST is synthesised by chest_2d
-// (a third of the way from the hip centre to the shoulder centre) and lands within ~7 px of GT.
-// Reached on 12 captures (4 cameras x 3 instants, 24 GT people), errors over visible joints, as
+// (a third of the way from the hip centre to the shoulder centre).
+// Reached on 12 captures (4 cameras x 3 instants, 23 GT people), errors over visible joints, as
 // labelled and with the sides of left/right-mirrored people exchanged:
-//   FullFrame    24/24 people, median 12.5 px, p90 47.0 px; 6 mirrored; exchanged 10.3 / 25.5 px
-//   Tiles2x1     24/24 people, median  7.7 px, p90 38.2 px; 4 mirrored; exchanged  6.6 / 18.8 px
-//   PersonCrops  24/24 people, median  5.7 px, p90 27.9 px; 3 mirrored; exchanged  5.3 / 20.8 px
-// The mirrored people are seen from behind: MoveNet labels them as if facing the camera. No
-// single view tells which way a person faces; downstream, the fusion's per-joint outlier gate
+//   FullFrame    23/23 people, median 9.2 px, p90 19.7 px, 91 % within 20 px; 1 mirrored
+//   Tiles2x1     23/23 people, median 6.2 px, p90 12.9 px, 97 % within 20 px; 0 mirrored
+//   PersonCrops  23/23 people, median 4.7 px, p90 11.3 px, 98 % within 20 px; 0 mirrored
+// A mirrored person is one seen from behind that MoveNet labels as if facing the camera; on the
+// faceless mannequin body that was 3-6 of 24 people, and the p90 was 28-47 px (docs/cnn-backend.md).
+// No single view tells which way a person faces; downstream, the fusion's per-joint outlier gate
 // refuses such chains and its optional left/right check relabels them (docs/fusion.md, section 4).
 // The bounds below are these figures with margin. Skips without the `make models` cache.
 #include <gtest/gtest.h>
@@ -182,13 +184,13 @@ TEST_P(CnnOnRenderedFrames, FindsThePeopleWithVisibleKeypointsNearTheGroundTruth
   EXPECT_GE(within_20px, GetParam().min_share_within_20px);
   EXPECT_LE(exchanged_median, GetParam().max_exchanged_median_px);
   EXPECT_LE(exchanged_p90, GetParam().max_exchanged_p90_px);
-  EXPECT_LE(f.mirrored, f.found / 3) << "more people mirrored than seen from behind";
+  EXPECT_LE(f.mirrored, f.found / 8) << "people seen from behind labelled as facing the camera";
 }
 
 INSTANTIATE_TEST_SUITE_P(Cnn, CnnOnRenderedFrames,
-                         ::testing::Values(Case{CnnTiling::FullFrame, "FullFrame", 18.0, 65.0, 0.55, 14.0, 35.0},
-                                           Case{CnnTiling::Tiles2x1, "Tiles2x1", 12.0, 55.0, 0.65, 10.0, 28.0},
-                                           Case{CnnTiling::PersonCrops, "PersonCrops", 9.0, 45.0, 0.7, 8.0, 30.0}),
+                         ::testing::Values(Case{CnnTiling::FullFrame, "FullFrame", 14.0, 35.0, 0.8, 13.0, 32.0},
+                                           Case{CnnTiling::Tiles2x1, "Tiles2x1", 10.0, 25.0, 0.85, 10.0, 25.0},
+                                           Case{CnnTiling::PersonCrops, "PersonCrops", 8.0, 22.0, 0.9, 8.0, 22.0}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
