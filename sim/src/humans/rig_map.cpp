@@ -1,148 +1,118 @@
-// Strict reading of rig mapping files (docs/rig-map.md).
+// Strict reading of rig mapping files (docs/rig-map.md) with core's YAML reader: every error is an
+// InputError at the offending node's file:line:col, prefixed with its dotted key.
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <set>
-#include <sstream>
-
-#include <yaml-cpp/yaml.h>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "mvskel/sim/rig_map.hpp"
 
-#include "mvskel/core/read_file.hpp"
+#include "mvskel/core/yaml_reader.hpp"
 
 namespace mvskel::sim {
 namespace {
 
+using yaml::MapReader;
+using yaml::Value;
+
 constexpr std::array<const char*, kNumFacePoints> kFaceNames = {"nose", "left_eye", "right_eye",
                                                                  "left_ear", "right_ear"};
 
-struct Reader {
-  std::string label;
+// Clip axes are signed unit axes; anything else (a diagonal, a typo) is refused rather than guessed.
+Eigen::Vector3d parse_axis(const Value& v) {
+  static const std::vector<std::string> kNames = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  const std::size_t i = v.as_choice(kNames, "axis");
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+  axis[static_cast<int>(i / 2)] = i % 2 == 0 ? 1.0 : -1.0;
+  return axis;
+}
 
-  SourceMark at(const YAML::Node& n) const {
-    const YAML::Mark m = n.Mark();
-    return {label, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0};
-  }
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const { throw InputError(at(n), msg); }
+std::string parse_bone_name(const Value& v) {
+  const std::string bone = v.as_string();
+  if (bone.empty()) v.fail("expected a bone name, got an empty string");
+  return bone;
+}
 
-  void only_keys(const YAML::Node& map, std::set<std::string> allowed, const std::string& what) const {
-    if (!map.IsMap()) fail(map, what + " must be a mapping");
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, "unknown key '" + key + "' in " + what + " (valid: " + list + ")");
-      }
-    }
-  }
-  double number(const YAML::Node& n, const std::string& field) const {
-    try {
-      return n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, field + " must be a number");
-    }
-  }
-  std::string text(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar() || n.Scalar().empty()) fail(n, field + " must be a non-empty string");
-    return n.Scalar();
-  }
-  Eigen::Vector3d vec3(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsSequence() || n.size() != 3) fail(n, field + " must be a list of 3 numbers");
-    return {number(n[0], field), number(n[1], field), number(n[2], field)};
-  }
-  Eigen::Vector3d axis(const YAML::Node& n, const std::string& field) const {
-    const std::string s = n.IsScalar() ? n.Scalar() : "";
-    static const std::array<std::pair<const char*, Eigen::Vector3d>, 6> kAxes = {{
-        {"+x", Eigen::Vector3d::UnitX()}, {"-x", -Eigen::Vector3d::UnitX()},
-        {"+y", Eigen::Vector3d::UnitY()}, {"-y", -Eigen::Vector3d::UnitY()},
-        {"+z", Eigen::Vector3d::UnitZ()}, {"-z", -Eigen::Vector3d::UnitZ()}}};
-    for (const auto& [name, v] : kAxes)
-      if (s == name) return v;
-    fail(n, field + " must be one of +x, -x, +y, -y, +z, -z (got '" + s + "')");
-  }
-  // `Bone` or `{bone: Bone, offset_m: [f, l, u]}`.
-  BonePoint bone_point(const YAML::Node& n, const std::string& field) const {
-    BonePoint p;
-    p.mark = at(n);
-    if (n.IsScalar()) {
-      p.bone = text(n, field);
-      return p;
-    }
-    only_keys(n, {"bone", "offset_m"}, field);
-    if (!n["bone"]) fail(n, field + " needs a 'bone'");
-    p.bone = text(n["bone"], field + ".bone");
-    if (n["offset_m"]) p.offset_m = vec3(n["offset_m"], field + ".offset_m");
+// `Bone` or `{bone: Bone, offset_m: [f, l, u]}`; the mark is the entry's own (human.cpp names it
+// when the clip lacks the bone).
+BonePoint parse_bone_point(const Value& v) {
+  BonePoint p;
+  p.mark = v.mark();
+  if (!v.is_map()) {
+    if (v.is_sequence()) v.fail("expected a bone name or {bone: <name>, offset_m: [f, l, u]}, got a sequence");
+    p.bone = parse_bone_name(v);
     return p;
   }
-};
+  MapReader r = v.as_map({"bone", "offset_m"});
+  p.bone = parse_bone_name(r.get("bone"));
+  p.offset_m = r.vector_or<3>("offset_m", p.offset_m);
+  return p;
+}
 
-}  // namespace
+std::vector<std::string> paper_joint_names() {
+  std::vector<std::string> names;
+  for (int i = 0; i < kNumJoints; ++i) names.emplace_back(joint_name(static_cast<Joint>(i)));
+  return names;
+}
 
-RigMap parse_rig_map(const std::string& yaml_text, const std::string& file_label) {
-  const Reader r{file_label};
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError({file_label, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
+// joint name -> bone point, all 15 joints, each once. The keys are read one by one (rather than
+// through MapReader's key check) so that a wrong one reads "unknown joint name".
+JointArray<BonePoint> parse_joints(const Value& joints) {
+  joints.expect_map();
+  const std::vector<std::string> names = paper_joint_names();
+  JointArray<BonePoint> out;
+  JointArray<std::optional<SourceMark>> first;  // where each joint was mapped
+  for (const auto& kv : joints.node()) {
+    const Value key(kv.first, joints.file(), joints.path(), joints.mark());
+    const std::size_t j = key.as_choice(names, "joint name");
+    if (first[j]) key.fail("joint '" + names[j] + "' is mapped twice (first at line " + std::to_string(first[j]->line) + ")");
+    first[j] = key.mark();
+    out[j] = parse_bone_point(Value(kv.second, joints.file(), joints.path() + "." + names[j], key.mark()));
   }
-  if (!root.IsMap()) throw InputError({file_label, 1, 1}, "a rig map must be a YAML mapping");
-  r.only_keys(root, {"units_m", "up", "forward", "reference_frames", "joints", "face", "landmarks"}, "the rig map");
+  for (std::size_t j = 0; j < names.size(); ++j)
+    if (!first[j]) joints.fail("joint '" + names[j] + "' is not mapped (all 15 joints need a bone)");
+  return out;
+}
 
+RigMap parse_root(const YAML::Node& root, const std::string& file) {
+  const Value doc(root, file, "", SourceMark{file, 1, 1});
+  MapReader r = doc.as_map({"units_m", "up", "forward", "reference_frames", "joints", "face", "landmarks"});
   RigMap map;
-  map.file = file_label;
-  for (const char* required : {"units_m", "up", "forward", "joints", "face"})
-    if (!root[required]) throw InputError({file_label, 1, 1}, std::string("missing key '") + required + "'");
-  map.unit_scale_m = r.number(root["units_m"], "units_m");
-  if (!(map.unit_scale_m > 0.0)) r.fail(root["units_m"], "units_m must be > 0");
-  map.up_clip = r.axis(root["up"], "up");
-  map.forward_clip = r.axis(root["forward"], "forward");
-  if (std::abs(map.up_clip.dot(map.forward_clip)) > 0.5) r.fail(root["forward"], "forward must be perpendicular to up");
-  if (const YAML::Node n = root["reference_frames"]) {
-    const double v = r.number(n, "reference_frames");
-    if (!(v >= 0.0 && v <= 1000.0 && v == std::floor(v)))
-      r.fail(n, "reference_frames must be a whole number in [0, 1000] (got " + n.Scalar() + ")");
-    map.reference_frames = static_cast<int>(v);
-  }
+  map.file = file;
+  map.unit_scale_m = r.get("units_m", "metres per clip unit").as_number(yaml::Range::positive());
+  map.up_clip = parse_axis(r.get("up", "the clip axis pointing up"));
+  const Value forward = r.get("forward", "the clip axis the rest pose faces");
+  map.forward_clip = parse_axis(forward);
+  if (std::abs(map.up_clip.dot(map.forward_clip)) > 0.5)
+    forward.fail("must be perpendicular to up, got " + forward.as_string() + " with up " + r.get("up").as_string());
+  // A frame count bound as a sanity limit: the cgspeed conversions hold one reference frame.
+  map.reference_frames = r.int_or("reference_frames", map.reference_frames, 0, 1000);
+  map.joints = parse_joints(r.get("joints", "joint name -> bone, all 15 joints"));
 
-  const YAML::Node joints = root["joints"];
-  if (!joints.IsMap()) r.fail(joints, "joints must be a mapping joint name -> bone");
-  JointArray<bool> seen{};
-  for (const auto& kv : joints) {
-    const std::string name = kv.first.as<std::string>();
-    const Joint j = parse_joint(name, r.at(kv.first));
-    if (seen[index(j)]) r.fail(kv.first, "joint '" + name + "' is mapped twice");
-    seen[index(j)] = true;
-    map.joints[index(j)] = r.bone_point(kv.second, "joints." + name);
-  }
-  for (int i = 0; i < kNumJoints; ++i)
-    if (!seen[i]) r.fail(joints, "joint '" + std::string(joint_name(static_cast<Joint>(i))) + "' is not mapped");
+  const Value face = r.get("face", "the face bone and its 5 COCO points");
+  MapReader f = face.as_map({"bone", "nose", "left_eye", "right_eye", "left_ear", "right_ear"});
+  map.face_mark = face.mark();
+  map.face_bone = parse_bone_name(f.get("bone"));
+  for (int i = 0; i < kNumFacePoints; ++i) map.face_offsets_m[i] = f.get(kFaceNames[i]).as_vector<3>();
 
-  const YAML::Node face = root["face"];
-  r.only_keys(face, {"bone", "nose", "left_eye", "right_eye", "left_ear", "right_ear"}, "face");
-  map.face_mark = r.at(face);
-  if (!face["bone"]) r.fail(face, "face needs a 'bone'");
-  map.face_bone = r.text(face["bone"], "face.bone");
-  for (int i = 0; i < kNumFacePoints; ++i) {
-    if (!face[kFaceNames[i]]) r.fail(face, std::string("face needs '") + kFaceNames[i] + "'");
-    map.face_offsets_m[i] = r.vec3(face[kFaceNames[i]], std::string("face.") + kFaceNames[i]);
-  }
-
-  if (const YAML::Node lm = root["landmarks"]) {
-    r.only_keys(lm, {"head_top", "r_toe", "l_toe"}, "landmarks");
-    if (lm["head_top"]) map.head_top = r.bone_point(lm["head_top"], "landmarks.head_top");
-    if (lm["r_toe"]) map.r_toe = r.bone_point(lm["r_toe"], "landmarks.r_toe");
-    if (lm["l_toe"]) map.l_toe = r.bone_point(lm["l_toe"], "landmarks.l_toe");
+  if (auto lm = r.find("landmarks")) {
+    MapReader l = lm->as_map({"head_top", "r_toe", "l_toe"});
+    if (auto v = l.find("head_top")) map.head_top = parse_bone_point(*v);
+    if (auto v = l.find("r_toe")) map.r_toe = parse_bone_point(*v);
+    if (auto v = l.find("l_toe")) map.l_toe = parse_bone_point(*v);
   }
   return map;
 }
 
+}  // namespace
+
+RigMap parse_rig_map(const std::string& yaml_text, const std::string& file_label) {
+  return parse_root(yaml::parse_document(yaml_text, file_label), file_label);
+}
+
 RigMap load_rig_map(const std::filesystem::path& file) {
-  const std::optional<std::string> text = read_file(file);
-  if (!text) throw InputError({file.string(), 0, 0}, "cannot open rig map");
-  RigMap map = parse_rig_map(*text, file.string());
+  RigMap map = parse_root(yaml::load_document(file), file.string());
   map.file = file;
   return map;
 }
