@@ -1,11 +1,15 @@
 // Bodies: the mannequin is closed and outward-facing, stays around its bones over whole clips,
 // scales with height, carries labels and colours; rigged assets load and skin.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <map>
 
 #include <gtest/gtest.h>
 
 #include "humans/human_model.hpp"
 #include "humans_fixtures.hpp"
+#include "mvskel/core/read_file.hpp"
 
 namespace mvskel::sim {
 namespace {
@@ -220,6 +224,33 @@ TEST(HumanZaeBody, SkinFollowsTheRetargetedBones) {
     }
     EXPECT_LT(worst, 0.25) << t;
   }
+}
+
+// The landmark file is read as strictly as a rig map: a misspelt point is an error at its line.
+TEST(HumanZaeBody, LandmarkFileErrorNamesTheFileLineAndPoint) {
+  const std::filesystem::path dir = std::filesystem::path(MVSKEL_BINARY_DIR) / "bad_landmarks";
+  std::filesystem::create_directories(dir);
+  std::string text = read_file(testing::kRigsDir + "human_zae_landmarks.yaml").value_or("");
+  ASSERT_NE(text.find("\n  r_toe:"), std::string::npos);
+  text.replace(text.find("\n  r_toe:"), 9, "\n  r_tow:");
+  std::ofstream(dir / "human_zae_landmarks.yaml") << text;
+  // default_rigs_dir() reads $MVSKEL_RIGS_DIR; the previous value comes back however this ends.
+  struct RigsDir {
+    std::optional<std::string> old;
+    explicit RigsDir(const std::string& d) {
+      if (const char* v = std::getenv("MVSKEL_RIGS_DIR")) old = v;
+      setenv("MVSKEL_RIGS_DIR", d.c_str(), 1);
+    }
+    ~RigsDir() { old ? setenv("MVSKEL_RIGS_DIR", old->c_str(), 1) : unsetenv("MVSKEL_RIGS_DIR"); }
+  } rigs_dir(dir.string());
+  std::string e = "(no error)";
+  try {
+    make_human(zae_person());
+  } catch (const InputError& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("human_zae_landmarks.yaml:28:3: unknown key 'r_tow' in points (did you mean 'r_toe'? valid keys: head,"),
+            std::string::npos) << e;
 }
 
 }  // namespace

@@ -15,10 +15,10 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <meshoptimizer.h>
-#include <yaml-cpp/yaml.h>
 
+#include "humans/clip_axes.hpp"
 #include "humans/tube_mesh.hpp"
-#include "mvskel/core/read_file.hpp"
+#include "mvskel/core/yaml_reader.hpp"
 
 namespace mvskel::sim {
 namespace {
@@ -138,42 +138,23 @@ Landmarks load_landmarks(const std::filesystem::path& file) {
       "head", "neck", "r_shoulder", "r_elbow", "r_wrist", "l_shoulder", "l_elbow", "l_wrist", "r_hip", "r_knee",
       "r_ankle", "l_hip", "l_knee", "l_ankle", "chest", "", "head_top", "r_hand_tip", "l_hand_tip", "r_toe", "l_toe",
       "nose", "left_eye", "right_eye", "left_ear", "right_ear"};
-  const std::optional<std::string> text = read_file(file);
-  if (!text) throw InputError({file.string(), 0, 0}, "cannot open landmark file");
+  // Strict like a rig map (core's YAML reader): a misspelt or missing point is an error at its line.
   const std::string label = file.string();
-  YAML::Node root;
-  try {
-    root = YAML::Load(*text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError({label, e.mark.line + 1, e.mark.column + 1}, "YAML syntax: " + e.msg);
-  }
-  const auto at = [&](const YAML::Node& n) { return SourceMark{label, n.Mark().line + 1, n.Mark().column + 1}; };
-  // The axes reuse the rig-map reader by parsing a rig-map-like header.
+  const yaml::Value doc(yaml::load_document(file), label, "", SourceMark{label, 1, 1});
+  yaml::MapReader r = doc.as_map({"units_m", "up", "forward", "points"});
+  const ClipAxes axes = read_clip_axes(r);
+  const double units = r.number_or("units_m", 1.0, yaml::Range::positive());
   Landmarks L;
-  const auto axis = [&](const char* key) {
-    const YAML::Node n = root[key];
-    if (!n || !n.IsScalar()) throw InputError({label, 1, 1}, std::string("missing '") + key + "'");
-    const std::string s = n.Scalar();
-    const int k = s.size() == 2 ? s[1] - 'x' : -1;
-    if (k < 0 || k > 2 || (s[0] != '+' && s[0] != '-')) throw InputError(at(n), std::string(key) + " must be one of +x -x +y -y +z -z");
-    Eigen::Vector3d v = Eigen::Vector3d::Zero();
-    v[k] = s[0] == '+' ? 1.0 : -1.0;
-    return v;
-  };
-  const Eigen::Vector3d up = axis("up"), fwd = axis("forward");
-  const double units = root["units_m"] ? root["units_m"].as<double>() : 1.0;
-  L.to_body.row(0) = fwd.transpose();
-  L.to_body.row(1) = up.cross(fwd).transpose();
-  L.to_body.row(2) = up.transpose();
+  L.to_body.row(0) = axes.forward.transpose();
+  L.to_body.row(1) = axes.up.cross(axes.forward).transpose();
+  L.to_body.row(2) = axes.up.transpose();
   L.to_body *= units;
-  const YAML::Node pts = root["points"];
-  if (!pts || !pts.IsMap()) throw InputError({label, 1, 1}, "missing 'points'");
-  for (int i = 0; i < kNumPoints; ++i) {
-    if (i == kHipCentre) continue;
-    const YAML::Node n = pts[kNames[i]];
-    if (!n || !n.IsSequence() || n.size() != 3) throw InputError(at(pts), std::string("point '") + kNames[i] + "' missing or not [x, y, z]");
-    L.p[i] = L.to_body * Eigen::Vector3d(n[0].as<double>(), n[1].as<double>(), n[2].as<double>());
-  }
+  std::vector<std::string> names;
+  for (const char* n : kNames)
+    if (*n != '\0') names.emplace_back(n);
+  yaml::MapReader pts = r.get("points").as_map(names);
+  for (int i = 0; i < kNumPoints; ++i)
+    if (i != kHipCentre) L.p[i] = L.to_body * pts.get(kNames[i]).as_vector<3>();
   L.p[kHipCentre] = 0.5 * (L.p[index(Joint::RHip)] + L.p[index(Joint::LHip)]);
   return L;
 }

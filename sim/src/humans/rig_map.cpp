@@ -1,6 +1,5 @@
 // Strict reading of rig mapping files (docs/rig-map.md) with core's YAML reader: every error is an
 // InputError at the offending node's file:line:col, prefixed with its dotted key.
-#include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -8,6 +7,7 @@
 
 #include "mvskel/sim/rig_map.hpp"
 
+#include "humans/clip_axes.hpp"
 #include "mvskel/core/yaml_reader.hpp"
 
 namespace mvskel::sim {
@@ -18,15 +18,6 @@ using yaml::Value;
 
 constexpr std::array<const char*, kNumFacePoints> kFaceNames = {"nose", "left_eye", "right_eye",
                                                                  "left_ear", "right_ear"};
-
-// Clip axes are signed unit axes; anything else (a diagonal, a typo) is refused rather than guessed.
-Eigen::Vector3d parse_axis(const Value& v) {
-  static const std::vector<std::string> kNames = {"+x", "-x", "+y", "-y", "+z", "-z"};
-  const std::size_t i = v.as_choice(kNames, "axis");
-  Eigen::Vector3d axis = Eigen::Vector3d::Zero();
-  axis[static_cast<int>(i / 2)] = i % 2 == 0 ? 1.0 : -1.0;
-  return axis;
-}
 
 std::string parse_bone_name(const Value& v) {
   const std::string bone = v.as_string();
@@ -81,12 +72,10 @@ RigMap parse_root(const YAML::Node& root, const std::string& file) {
   RigMap map;
   map.file = file;
   map.unit_scale_m = r.get("units_m", "metres per clip unit").as_number(yaml::Range::positive());
-  map.up_clip = parse_axis(r.get("up", "the clip axis pointing up"));
-  const Value forward = r.get("forward", "the clip axis the rest pose faces");
-  map.forward_clip = parse_axis(forward);
-  if (std::abs(map.up_clip.dot(map.forward_clip)) > 0.5)
-    forward.fail("must be perpendicular to up, got " + forward.as_string() + " with up " + r.get("up").as_string());
-  // A frame count bound as a sanity limit: the cgspeed conversions hold one reference frame.
+  const ClipAxes axes = read_clip_axes(r);
+  map.up_clip = axes.up;
+  map.forward_clip = axes.forward;
+  // The cgspeed CMU conversions hold one reference frame; 1000 only catches a misplaced number.
   map.reference_frames = r.int_or("reference_frames", map.reference_frames, 0, 1000);
   map.joints = parse_joints(r.get("joints", "joint name -> bone, all 15 joints"));
 
