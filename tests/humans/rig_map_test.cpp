@@ -155,5 +155,15 @@ TEST(RigMap, ChosenByBonesWhenTheSceneGivesNone) {
   EXPECT_NE(h.model->rig.file.string().find("boxing_toes.yaml"), std::string::npos);
 }
 
+TEST(RigMap, AClipNoShippedMapFitsAsksForOneAndSkipsTheLandmarkFile) {
+  PersonSpec spec = testing::cmu_person();
+  spec.motion.clip = testing::kModelsDir + "glTF2/simple_skin/simple_skin.gltf";
+  spec.motion.rig_map.clear();
+  const std::string e = error_of([&] { make_human(spec); });
+  EXPECT_NE(e.find("scene.yaml:12:5: no rig map in"), std::string::npos) << e;
+  EXPECT_NE(e.find("give motion.rig_map"), std::string::npos) << e;
+  EXPECT_EQ(e.find("human_zae_landmarks.yaml"), std::string::npos) << "the landmark file is not a rig map: " << e;
+}
+
 }  // namespace
 }  // namespace mvskel::sim

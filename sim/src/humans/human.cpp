@@ -50,7 +50,8 @@ RigMap choose_rig_map(const PersonSpec& spec, const MotionClip& clip) {
   std::vector<std::filesystem::path> files;
   if (std::filesystem::is_directory(dir))
     for (const auto& e : std::filesystem::directory_iterator(dir))
-      if (e.path().extension() == ".yaml") files.push_back(e.path());
+      // The folder also holds body landmark files (human_zae_landmarks.yaml), another format.
+      if (e.path().extension() == ".yaml" && !e.path().stem().string().ends_with("_landmarks")) files.push_back(e.path());
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
     RigMap rig = load_rig_map(f);
