@@ -44,3 +44,15 @@ people:
     motion: {clip: "assimp:BVH/01_03.bvh", rig_map: rigs/cmu_bvh.yaml}
     placement: {xy_m: [1.6, -1.0], heading_deg: 0}
     appearance: {shirt: [190, 50, 40], trousers: [30, 40, 80]}
+
+# Beyond the paper: each lifted joint, a point on the body's surface, is moved along its viewing
+# ray by a per-joint inward offset (docs/detector.md). The offsets are held out from this scene:
+# `mvskel calibrate-offsets` on scenes/five_people.yaml with every body `kind: human` (3 s, 1020
+# skeletons), left and right averaged. On this scene's 10 s with MoveNet they take the UKF's
+# MPJPE from 129.0 to 99.6 mm and PCK@100 from 27.8 to 37.3 % (remove this section to compare).
+detector:
+  lifting:
+    inward_offsets: true
+    inward_offset_m: {head: 0.068, neck: 0.095, chest: 0.110,
+                      r_shoulder: 0.073, r_elbow: 0.048, r_wrist: 0.038, r_hip: 0.136, r_knee: 0.067, r_ankle: 0.037,
+                      l_shoulder: 0.073, l_elbow: 0.048, l_wrist: 0.038, l_hip: 0.136, l_knee: 0.067, l_ankle: 0.037}
