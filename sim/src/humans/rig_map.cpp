@@ -1,5 +1,6 @@
 // Strict reading of rig mapping files (docs/rig-map.md) with core's YAML reader: every error is an
 // InputError at the offending node's file:line:col, prefixed with its dotted key.
+#include <array>
 #include <cstdlib>
 #include <optional>
 #include <string>
