@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include <sys/wait.h>
@@ -65,8 +66,27 @@ TEST_F(CheckCli, MissingSceneFileExitsWithTwo) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
 }
 
+// The fixture scene relative_paths.yaml, written into `dir` with its paths made absolute and its
+// person on `rig` (a real rig map: check builds the people).
+std::filesystem::path fixture_scene_in(const std::filesystem::path& dir, const std::filesystem::path& rig,
+                                       const std::string& name, const std::string& extra = "") {
+  std::string text = slurp(test::fixtures_dir() / "relative_paths.yaml");
+  text = std::regex_replace(text, std::regex("calibration: \\.\\./"), "calibration: " + (test::fixtures_dir() / "..").string() + "/");
+  text = std::regex_replace(text, std::regex("rig_map: rigs/test_rig.yaml"), "rig_map: " + rig.string());
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / name) << text << extra;
+  return dir / name;
+}
+
+const std::filesystem::path kCmuRig = std::filesystem::path(MVSKEL_SOURCE_DIR) / "scenes" / "rigs" / "cmu_bvh.yaml";
+
+std::filesystem::path scratch_dir() {
+  return std::filesystem::temp_directory_path() / ("mvskel_check_scenes_" + std::to_string(::getpid()));
+}
+
 TEST_F(CheckCli, GoodScenePrintsTheSummary) {
-  const CheckRun r = run_check(test::fixtures_dir() / "relative_paths.yaml");
+  const CheckRun r = run_check(fixture_scene_in(scratch_dir(), kCmuRig, "good.yaml"));
+  std::filesystem::remove_all(scratch_dir());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   EXPECT_NE(r.out.find("cameras (1):"), std::string::npos) << r.out;
@@ -76,6 +96,27 @@ TEST_F(CheckCli, GoodScenePrintsTheSummary) {
   EXPECT_NE(r.out.find("(22.9 s, 2752 frames at 120 Hz)"), std::string::npos) << r.out;  // 01_01.bvh's header
   EXPECT_NE(r.out.find("coverage of the floor"), std::string::npos);
   EXPECT_NE(r.out.find("\nOK\n"), std::string::npos);
+}
+
+// What a run reads first is checked too: the tracker: and detector: sections, and each person's
+// rig map (here one that maps a bone the clip lacks).
+TEST_F(CheckCli, TrackerDetectorSectionsAndRigMapsAreChecked) {
+  const std::filesystem::path dir = scratch_dir();
+  CheckRun r = run_check(fixture_scene_in(dir, kCmuRig, "tracker.yaml", "tracker:\n  joint_filter: {max_output_sigma: 0.2}\n"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("tracker.yaml:11:18: unknown key 'max_output_sigma'"), std::string::npos) << r.err;
+  r = run_check(fixture_scene_in(dir, kCmuRig, "detector.yaml", "detector:\n  backend: openpos\n"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("detector.yaml:11:12:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("openpos"), std::string::npos) << r.err;
+  std::string rig = slurp(kCmuRig);
+  const auto at = rig.find("RightForeArm");
+  ASSERT_NE(at, std::string::npos);
+  std::ofstream(dir / "broken_rig.yaml") << rig.replace(at, 12, "RightForeArmX");
+  r = run_check(fixture_scene_in(dir, dir / "broken_rig.yaml", "rig.yaml"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("RightForeArmX"), std::string::npos) << r.err;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
-// `mvskel check scene.yaml`: loads a scene with every check the loader makes and prints what it
-// holds (cameras, people, duration) and how much of the floor the cameras cover. A bad scene is
-// one error line `scene.yaml:LINE:COL: message` and exit code 2 (main.cpp prints InputError).
+// `mvskel check scene.yaml`: loads a scene with every check the loader makes, reads what a run
+// would read first (the tracker: and detector: sections; each person's clip, rig map and body),
+// and prints what it holds (cameras, people, duration) and how much of the floor the cameras
+// cover. A bad scene is one error line `file:LINE:COL: message` and exit code 2 (main.cpp prints
+// InputError).
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -10,7 +12,10 @@
 
 #include <fmt/format.h>
 
+#include "mvskel/sim/human.hpp"
 #include "mvskel/sim/scene_loader.hpp"
+#include "mvskel/tracker/detector_settings.hpp"
+#include "mvskel/tracker/fusion_settings.hpp"
 #include "subcommand.hpp"
 // The coverage computation is private to mvskel_sim (sim/src/scene/); tools/CMakeLists.txt does
 // not put sim/src on the include path, so it is reached relative to this file.
@@ -105,6 +110,11 @@ const mvskel::cli::Registration reg{{"check", "Validate a scene file and print a
     app.add_option("scene", *file, "scene file (YAML, docs/scene-format.md)")->required();
     return [file] {
       const Scene scene = mvskel::sim::load_scene(*file);
+      // The sections the loader keeps as YAML for the tracker's parsers, and the people as the
+      // simulator builds them (a bad rig map or body asset is otherwise found at render time).
+      if (scene.tracker) mvskel::parse_fusion_settings(scene.tracker, scene.path.string());
+      if (scene.detector) mvskel::parse_detector_settings(scene.detector, scene.path.string());
+      for (const auto& person : scene.people) mvskel::sim::make_human(person);
       print_summary(scene, std::cout);
       return 0;
     };
