@@ -123,6 +123,12 @@ struct Fusion::Impl {
     for (auto* v : {&created, &removed}) v->reserve(static_cast<std::size_t>(n));
   }
 
+  // A joint's filter is running at t: started, and last seen within reset_after_s. Otherwise its
+  // next observation restarts it, and it is neither output nor compared by the left/right check.
+  bool joint_running(const Track& tr, int i, double t) const {
+    return tr.ukf[i].initialised() && t - tr.joint_seen_s[i] <= s.joint_filter.reset_after_s;
+  }
+
   double timeout(const Track& t) const {
     return t.validated ? s.life_cycle.timeout_validated_s : s.life_cycle.timeout_unvalidated_s;
   }
@@ -265,7 +271,7 @@ struct Fusion::Impl {
           const int i = index(j);
           JointUkf& f = tr.ukf[i];
           JointPrediction& pred = predictions[i];
-          pred.usable = f.initialised() && t - tr.joint_seen_s[i] <= jf.reset_after_s;
+          pred.usable = joint_running(tr, i, t);
           if (!pred.usable) continue;
           f.predict(t, jf.accel_psd_m2ps3);  // the update below predicts to the same stamp: dt = 0
           pred.p_world_m = f.x().head<3>();
@@ -312,7 +318,7 @@ struct Fusion::Impl {
       const fusion::WorldJoint& z = w.joints[i];
       if (!z.valid) continue;
       JointUkf& f = tr.ukf[i];
-      bool restart = !f.initialised() || t - tr.joint_seen_s[i] > jf.reset_after_s;
+      bool restart = !joint_running(tr, i, t);
       if (!restart) {
         f.predict(t, jf.accel_psd_m2ps3);
         const double d2 = f.update(z.p_world_m, z.R_world_m2, joint_gate);
@@ -408,7 +414,7 @@ struct Fusion::Impl {
     for (int i = 0; i < kNumJoints; ++i) {
       JointEstimate& je = e.joints[i];
       const double unseen = t - tr.joint_seen_s[i];
-      je.present = tr.ukf[i].initialised() && unseen <= s.joint_filter.reset_after_s;
+      je.present = joint_running(tr, i, t);
       JointUkf::State x;
       JointUkf::Covariance P;
       if (je.present) {
