@@ -2,12 +2,17 @@ cmake_minimum_required(VERSION 3.25)
 project(mvskel VERSION 0.1.0 LANGUAGES CXX C)
 
 # mvskel: multi-view, multi-person 3D body-pose tracking for RGB-D camera networks, and the
-# Kinect v2 network simulator that tests it. Libraries:
-#   mvskel_core     tracker/core  geometry, joint sets, calibration I/O, plain data shared by all
-#   mvskel_sim      sim/          scenes, humans, renderer, sensor model, ground truth
-#   mvskel_tracker  tracker/      detector, fusion, baselines, evaluation
-# mvskel_core is its own library (not part of mvskel_tracker) so that the simulator does not link
-# the fusion code it is meant to test.
+# Kinect v2 network simulator that tests it. One library per layer (docs/design.md draws them):
+#   mvskel_core      core/       the shared vocabulary: camera, transform, rig, joints, frame, ground
+#                                truth, detections, tracks, errors, random numbers, YAML / calibration /
+#                                JSON-lines I/O, atomic files
+#   mvskel_sim       sim/        scenes, humans, renderer, sensor model, clocks, ground truth   (core)
+#   mvskel_tracker   tracker/    the paper's system: detector and fusion                        (core)
+#   mvskel_eval      eval/       metrics against ground truth, MOT, reports, plots               (core)
+#   mvskel_pipeline  pipeline/   wiring: the in-memory bench and sweeps          (sim, tracker, eval)
+#   mvskel program   tools/      one file per subcommand                                    (pipeline)
+# Each library links only the ones named after it, so the build itself enforces the layering:
+# nothing in sim can include a tracker header, the tracker never sees eval or sim.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -67,9 +72,11 @@ endfunction()
 set(MVSKEL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 set(MVSKEL_ASSIMP_MODELS_DIR "/usr/share/assimp/models" CACHE PATH "assimp-testmodels data")
 
-add_subdirectory(tracker/core)
+add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(tracker)
+add_subdirectory(eval)
+add_subdirectory(pipeline)
 add_subdirectory(tools)
 if(MVSKEL_BUILD_TESTS)
   enable_testing()

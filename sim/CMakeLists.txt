@@ -1,5 +1,7 @@
-# mvskel_sim: scene files, animated humans, the OSMesa renderer, the Kinect v2 sensor model,
-# clocks and ground truth. Sources are picked up from src/ (one file per thing).
+# mvskel_sim: the simulated Kinect v2 network. Scene files (scene/), animated humans (humans/), the
+# OSMesa renderer (render/), the Kinect v2 sensor model and clocks (sensor/), exact ground truth
+# (truth/), rendered folders on disk (io/), and the Simulator that streams captures from a scene
+# (simulator.hpp). It links core only: it produces frames and truth, it never sees the tracker.
 file(GLOB_RECURSE MVSKEL_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(mvskel_sim STATIC ${MVSKEL_SIM_SOURCES})
 add_library(mvskel::sim ALIAS mvskel_sim)
@@ -10,4 +12,7 @@ target_link_libraries(mvskel_sim
   PUBLIC mvskel_core
   PRIVATE mvskel_warnings assimp::assimp PkgConfig::OSMESA ${MESHOPTIMIZER_LIBRARY}
           opencv_imgproc opencv_imgcodecs OpenEXR::OpenEXR Threads::Threads)
+# Shipped rig maps (scenes/rigs/) and the assimp-testmodels folder that `assimp:` paths name.
+target_compile_definitions(mvskel_sim PRIVATE MVSKEL_SOURCE_DIR="${MVSKEL_SOURCE_DIR}"
+                                              MVSKEL_ASSIMP_MODELS_DIR="${MVSKEL_ASSIMP_MODELS_DIR}")
 mvskel_use_pch(mvskel_sim)

@@ -1,6 +1,7 @@
-# mvskel_tracker: the paper's system. Single-view detector (2D backends + lifting, section III-B),
-# multi-view fusion (association, Hungarian, per-joint UKF, track life cycle, section III-C),
-# baselines (moving-average filters) and evaluation (metrics against ground truth).
+# mvskel_tracker: the paper's system and nothing else. The single-view detector (2D backends and
+# lifting, section III-B: include/mvskel/tracker/detector/) and the multi-view fusion (association,
+# Hungarian, per-joint UKF, track life cycle, the MAF baselines, section III-C and IV:
+# include/mvskel/tracker/fusion/). It links core only: no simulator, no evaluation.
 file(GLOB_RECURSE MVSKEL_TRACKER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(mvskel_tracker STATIC ${MVSKEL_TRACKER_SOURCES})
 add_library(mvskel::tracker ALIAS mvskel_tracker)

@@ -4,15 +4,15 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "mvskel/core/read_file.hpp"
-#include "mvskel/core/atomic_file.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/core/io/read_file.hpp"
 
-namespace mvskel {
+namespace mvskel::core {
 namespace fs = std::filesystem;
 
 namespace {
 std::string read_all(const fs::path& p) {
-  return read_file(p).value_or("");
+  return io::read_file(p).value_or("");
 }
 fs::path fresh_dir(const std::string& name) {
   fs::path d = fs::temp_directory_path() / ("mvskel_atomic_" + name);
@@ -23,14 +23,14 @@ fs::path fresh_dir(const std::string& name) {
 
 TEST(AtomicFile, WritesContentAndCreatesFolders) {
   const fs::path dir = fresh_dir("write");
-  write_file_atomic(dir / "a" / "b.txt", "hello");
+  io::write_file_atomic(dir / "a" / "b.txt", "hello");
   EXPECT_EQ(read_all(dir / "a" / "b.txt"), "hello");
 }
 
 TEST(AtomicFile, FailedWriterKeepsOldContentAndLeavesNoTemporary) {
   const fs::path dir = fresh_dir("fail");
-  write_file_atomic(dir / "out.txt", "old");
-  EXPECT_THROW(write_via_temp(dir / "out.txt",
+  io::write_file_atomic(dir / "out.txt", "old");
+  EXPECT_THROW(io::write_via_temp(dir / "out.txt",
                               [](const fs::path& tmp) {
                                 std::ofstream(tmp) << "half";
                                 throw std::runtime_error("interrupted");
@@ -45,7 +45,7 @@ TEST(AtomicFile, FailedWriterKeepsOldContentAndLeavesNoTemporary) {
 TEST(AtomicFile, TemporaryKeepsTheExtension) {
   const fs::path dir = fresh_dir("ext");
   fs::path seen;
-  write_via_temp(dir / "img.png", [&](const fs::path& tmp) {
+  io::write_via_temp(dir / "img.png", [&](const fs::path& tmp) {
     seen = tmp;
     std::ofstream(tmp) << "x";
   });
@@ -53,4 +53,4 @@ TEST(AtomicFile, TemporaryKeepsTheExtension) {
   EXPECT_TRUE(fs::exists(dir / "img.png"));
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::core

@@ -6,18 +6,18 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
-#include "mvskel/core/read_file.hpp"
-#include "core/test_util.hpp"
-#include "mvskel/core/calib_io.hpp"
 #include "mvskel/core/error.hpp"
+#include "mvskel/core/io/iai_kinect2.hpp"
+#include "mvskel/core/io/read_file.hpp"
+#include "test_util.hpp"
 
-namespace mvskel {
+namespace mvskel::core {
 namespace {
 
 const std::filesystem::path kUnit = test::fixture("iai_kinect2/001530565347");
 
 std::string read_text(const std::filesystem::path& p) {
-  return read_file(p).value_or("");
+  return io::read_file(p).value_or("");
 }
 
 void write_text(const std::filesystem::path& p, const std::string& text) { std::ofstream(p) << text; }
@@ -37,7 +37,7 @@ void copy_unit(const std::filesystem::path& to) {
 
 std::string error_of(const std::filesystem::path& dir) {
   try {
-    read_iai_kinect2(dir);
+    io::read_iai_kinect2(dir);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -45,7 +45,7 @@ std::string error_of(const std::filesystem::path& dir) {
 }
 
 TEST(IaiKinect2Import, ValuesAreTheFilesNumbers) {
-  const KinectCalibration c = read_iai_kinect2(kUnit);
+  const KinectCalibration c = io::read_iai_kinect2(kUnit);
   // calib_color.yaml
   EXPECT_EQ(c.colour.width_px, 1920);
   EXPECT_EQ(c.colour.height_px, 1080);
@@ -84,10 +84,10 @@ TEST(IaiKinect2Import, ValuesAreTheFilesNumbers) {
 }
 
 TEST(IaiKinect2Import, QhdHalvesTheColourCameraOnly) {
-  IaiKinect2ReadOptions options;
+  io::IaiKinect2ReadOptions options;
   options.colour_resolution = ColourResolution::QHD540p;
-  const KinectCalibration full = read_iai_kinect2(kUnit);
-  const KinectCalibration qhd = read_iai_kinect2(kUnit, options);
+  const KinectCalibration full = io::read_iai_kinect2(kUnit);
+  const KinectCalibration qhd = io::read_iai_kinect2(kUnit, options);
   EXPECT_EQ(qhd.colour.width_px, 960);
   EXPECT_EQ(qhd.colour.height_px, 540);
   EXPECT_DOUBLE_EQ(qhd.colour.fx_px, full.colour.fx_px / 2);
@@ -99,17 +99,17 @@ TEST(IaiKinect2Import, QhdHalvesTheColourCameraOnly) {
 }
 
 TEST(IaiKinect2Import, ImageSizesAreParameters) {
-  IaiKinect2ReadOptions options;
+  io::IaiKinect2ReadOptions options;
   options.depth_width_px = 640;
   options.depth_height_px = 480;
-  EXPECT_EQ(read_iai_kinect2(kUnit, options).depth.width_px, 640);
+  EXPECT_EQ(io::read_iai_kinect2(kUnit, options).depth.width_px, 640);
 }
 
 TEST(IaiKinect2Export, WriteThenReadGivesTheSameCalibration) {
   test::ScratchDir dir;
-  const KinectCalibration a = read_iai_kinect2(kUnit);
-  write_iai_kinect2(dir.path() / "unit", a);
-  const KinectCalibration b = read_iai_kinect2(dir.path() / "unit");
+  const KinectCalibration a = io::read_iai_kinect2(kUnit);
+  io::write_iai_kinect2(dir.path() / "unit", a);
+  const KinectCalibration b = io::read_iai_kinect2(dir.path() / "unit");
   // OpenCV writes doubles with 16 significant digits: the round trip is exact.
   for (const auto& [x, y] : {std::pair{a.colour, b.colour}, std::pair{a.depth, b.depth}}) {
     EXPECT_EQ(x.fx_px, y.fx_px);
@@ -134,7 +134,7 @@ TEST(IaiKinect2Export, EssentialAndFundamentalAgreeWithTheCalibrationTool) {
   // The unit's files were written by kinect2_calibration (cv::stereoCalibrate); recomputing E and F
   // from its R, t and K shows that the pose convention (p_colour = R p_ir + t) is the file's.
   test::ScratchDir dir;
-  write_iai_kinect2(dir.path(), read_iai_kinect2(kUnit));
+  io::write_iai_kinect2(dir.path(), io::read_iai_kinect2(kUnit));
   const cv::Mat E0 = read_matrix(kUnit / "calib_pose.yaml", "essential");
   const cv::Mat E1 = read_matrix(dir.path() / "calib_pose.yaml", "essential");
   EXPECT_LT(cv::norm(E0 - E1, cv::NORM_INF), 1e-9 * cv::norm(E0, cv::NORM_INF));
@@ -187,4 +187,4 @@ TEST(IaiKinect2Import, NotADirectory) {
 }
 
 }  // namespace
-}  // namespace mvskel
+}  // namespace mvskel::core

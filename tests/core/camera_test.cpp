@@ -4,13 +4,13 @@
 
 #include <gtest/gtest.h>
 
-#include "core/test_util.hpp"
-#include "mvskel/core/calib_io.hpp"
 #include "mvskel/core/camera.hpp"
+#include "mvskel/core/io/iai_kinect2.hpp"
 #include "mvskel/core/random.hpp"
 #include "mvskel/core/rig.hpp"
+#include "test_util.hpp"
 
-namespace mvskel {
+namespace mvskel::core {
 namespace {
 
 struct NamedCamera {
@@ -21,7 +21,7 @@ struct NamedCamera {
 std::vector<NamedCamera> cameras_under_test() {
   const KinectCalibration full = kinect_v2_preset(ColourResolution::Full1080p);
   const KinectCalibration qhd = kinect_v2_preset(ColourResolution::QHD540p);
-  const KinectCalibration unit = read_iai_kinect2(test::fixture("iai_kinect2/001530565347"));
+  const KinectCalibration unit = io::read_iai_kinect2(test::fixture("iai_kinect2/001530565347"));
   return {{"preset depth", full.depth},   {"preset colour 1080p", full.colour}, {"preset colour qhd", qhd.colour},
           {"unit depth", unit.depth},     {"unit colour 1080p", unit.colour}};
 }
@@ -100,7 +100,7 @@ TEST(PinholeCamera, ContainsIsHalfOpen) {
 TEST(PinholeCamera, QhdPresetIsTheFullLensAtHalfScale) {
   const PinholeCamera full = kinect_v2_preset(ColourResolution::Full1080p).colour;
   const PinholeCamera qhd = kinect_v2_preset(ColourResolution::QHD540p).colour;
-  const PinholeCamera scaled = scale_to_resolution(full, 960, 540);
+  const PinholeCamera scaled = io::scale_to_resolution(full, 960, 540);
   EXPECT_EQ(qhd.width_px, 960);
   EXPECT_EQ(qhd.height_px, 540);
   EXPECT_DOUBLE_EQ(scaled.fx_px, qhd.fx_px);
@@ -114,4 +114,4 @@ TEST(PinholeCamera, QhdPresetIsTheFullLensAtHalfScale) {
 }
 
 }  // namespace
-}  // namespace mvskel
+}  // namespace mvskel::core

@@ -6,7 +6,7 @@
 
 #include "mvskel/core/joints.hpp"
 
-namespace mvskel {
+namespace mvskel::core {
 namespace {
 
 TEST(JointNames, PaperOrderIsTheOriginalImplementations) {
@@ -164,4 +164,4 @@ TEST(Mirror, IsAnInvolutionThatSwapsSides) {
 }
 
 }  // namespace
-}  // namespace mvskel
+}  // namespace mvskel::core

@@ -2,7 +2,7 @@
 
 #include "mvskel/core/random.hpp"
 
-namespace mvskel {
+namespace mvskel::core {
 
 TEST(Rng, SameSeedSameSequence) {
   Rng a(42), b(42);
@@ -40,4 +40,4 @@ TEST(Rng, PoissonMean) {
   EXPECT_NEAR(sum / 100000, 2.5, 0.03);
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::core

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-namespace mvskel::test {
+namespace mvskel::core::test {
 
 class ScratchDir {
  public:
@@ -34,4 +34,4 @@ inline std::filesystem::path fixture(const std::string& relative) {
   return std::filesystem::path(MVSKEL_FIXTURES_DIR) / relative;
 }
 
-}  // namespace mvskel::test
+}  // namespace mvskel::core::test

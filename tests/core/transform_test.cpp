@@ -7,7 +7,7 @@
 #include "mvskel/core/random.hpp"
 #include "mvskel/core/transform.hpp"
 
-namespace mvskel {
+namespace mvskel::core {
 namespace {
 
 TEST(LookAt, CameraZPointsAtTheTargetAndImageUpIsWorldUp) {
@@ -100,4 +100,4 @@ TEST(PoseDistances, AngleAndTranslationBetweenPoses) {
 }
 
 }  // namespace
-}  // namespace mvskel
+}  // namespace mvskel::core

@@ -1,9 +1,9 @@
 // The strict YAML reader: each kind of bad value is an InputError at the value's line and column.
 #include <gtest/gtest.h>
 
-#include "mvskel/core/yaml_reader.hpp"
+#include "mvskel/core/yaml/reader.hpp"
 
-namespace mvskel::yaml {
+namespace mvskel::core::yaml {
 namespace {
 
 // The error thrown by `f`, or "" if none.
@@ -190,4 +190,4 @@ TEST(YamlReader, DidYouMeanOnlyForNearMisses) {
 }
 
 }  // namespace
-}  // namespace mvskel::yaml
+}  // namespace mvskel::core::yaml

@@ -7,11 +7,12 @@
 #include <vector>
 
 #include "mvskel/pipeline/bench.hpp"
-#include "mvskel/sim/scene_loader.hpp"
+#include "mvskel/sim/scene/scene_loader.hpp"
 #include "number_checks.hpp"
 #include "progress.hpp"
 #include "subcommand.hpp"
 
+namespace mvskel::cli {
 namespace {
 
 struct BenchArgs {
@@ -23,8 +24,7 @@ struct BenchArgs {
 };
 
 int run(const BenchArgs& a) {
-  using namespace mvskel;
-  const sim::Scene scene = sim::load_scene(a.scene);
+  const sim::scene::Scene scene = sim::scene::load_scene(a.scene);
   pipeline::BenchOptions opts;
   if (a.duration_s > 0) opts.duration_s = a.duration_s;
   opts.backend = a.backend;
@@ -44,12 +44,12 @@ int run(const BenchArgs& a) {
   return 0;
 }
 
-const mvskel::cli::Registration reg{{"bench", "Simulate, detect, fuse and score a scene end to end (the main job)",
+const cli::Registration reg{{"bench", "Simulate, detect, fuse and score a scene end to end (the main job)",
   [](CLI::App& app) -> std::function<int()> {
     auto args = std::make_shared<BenchArgs>();
     app.add_option("scene", args->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
     app.add_option("-o,--out", args->out_dir, "Write the report (JSON, CSV, Markdown, PNG) into this folder");
-    app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(mvskel::cli::positive_number());
+    app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(cli::positive_number());
     app.add_option("--backend", args->backend, "Override the detector backend: simulated, cnn (the scene's CNN model), movenet, "
                    "posenet or openpose (needs the scene's detector.cnn.openpose files)")
         ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet", "openpose"}));
@@ -58,3 +58,4 @@ const mvskel::cli::Registration reg{{"bench", "Simulate, detect, fuse and score 
   }}};
 
 }  // namespace
+}  // namespace mvskel::cli

@@ -8,18 +8,19 @@
 #include <iostream>
 #include <sstream>
 
-#include "mvskel/core/atomic_file.hpp"
 #include "mvskel/core/error.hpp"
-#include "mvskel/sim/scene_loader.hpp"
-#include "mvskel/sim/sensor_presets.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/sim/scene/scene_loader.hpp"
+#include "mvskel/sim/sensor/sensor_presets.hpp"
 #include "mvskel/sim/simulator.hpp"
-#include "mvskel/tracker/detector.hpp"
-#include "mvskel/tracker/detector_settings.hpp"
-#include "mvskel/tracker/joint_offsets.hpp"
+#include "mvskel/tracker/detector/detector.hpp"
+#include "mvskel/tracker/detector/detector_settings.hpp"
+#include "mvskel/tracker/detector/joint_offsets.hpp"
 #include "number_checks.hpp"
 #include "progress.hpp"
 #include "subcommand.hpp"
 
+namespace mvskel::cli {
 namespace {
 
 struct CalibrateArgs {
@@ -34,38 +35,36 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
-std::string snippet(const mvskel::JointOffsetEstimate& e, const CalibrateArgs& a, std::size_t captures) {
-  using namespace mvskel;
+std::string snippet(const tracker::detector::JointOffsetEstimate& e, const CalibrateArgs& a, std::size_t captures) {
   std::ostringstream out;
   out << "# mvskel calibrate-offsets " << a.scene << " --duration " << a.duration_s
       << (a.sensor.empty() ? "" : " --sensor " + a.sensor) << ": " << captures << " captures.\n"
       << "# Per joint: mean along-ray distance (m) from the lifted surface point to the true joint\n"
       << "# (positive = behind the surface). Joints without samples are left out (offset 0).\n"
       << "detector:\n  lifting:\n    inward_offsets: true\n    inward_offset_m:\n";
-  for (int j = 0; j < kNumJoints; ++j) {
+  for (int j = 0; j < core::kNumJoints; ++j) {
     if (e.samples[j] == 0) continue;
-    out << "      " << joint_name(static_cast<Joint>(j)) << ": " << fixed(e.offset_m[j], 4) << "  # std "
+    out << "      " << core::joint_name(static_cast<core::Joint>(j)) << ": " << fixed(e.offset_m[j], 4) << "  # std "
         << fixed(e.std_m[j], 4) << ", " << e.samples[j] << " samples\n";
   }
   return out.str();
 }
 
 int run_calibrate(const CalibrateArgs& a) {
-  using namespace mvskel;
-  sim::Scene scene = sim::load_scene(a.scene);
+  sim::scene::Scene scene = sim::scene::load_scene(a.scene);
   if (!a.sensor.empty()) {
-    const auto preset = sim::sensor_preset(a.sensor);
+    const auto preset = sim::sensor::sensor_preset(a.sensor);
     if (!preset)
-      throw InputError("--sensor: unknown sensor preset '" + a.sensor + "' (valid: " +
-                       std::string(sim::sensor_preset_names()) + ")");
+      throw core::InputError("--sensor: unknown sensor preset '" + a.sensor + "' (valid: " +
+                       std::string(sim::sensor::sensor_preset_names()) + ")");
     for (auto& cam : scene.cameras) cam.sensor = *preset;
   }
   // The scene's lifting settings (window, epsilon...) so the offsets fit the lifter that will use
   // them, but the perfect 2D backend and no offsets: the samples measure the body, not the 2D
   // detector's errors nor the current offsets.
-  DetectorSettings settings = scene.detector ? parse_detector_settings(scene.detector, a.scene) : DetectorSettings{};
+  tracker::detector::DetectorSettings settings = scene.detector ? tracker::detector::parse_detector_settings(scene.detector, a.scene) : tracker::detector::DetectorSettings{};
   settings.backend = "simulated";
-  settings.simulated = *simulated_backend_preset("perfect");
+  settings.simulated = *tracker::detector::simulated_backend_preset("perfect");
   settings.lifting.inward_offsets = false;
 
   sim::SimulatorOptions options;
@@ -73,16 +72,16 @@ int run_calibrate(const CalibrateArgs& a) {
   sim::Simulator simulator(scene, options);
   // The true rig: the truth is in the true colour camera frame, and a calibration error would
   // bias the offsets by the tracker's intrinsics error.
-  std::vector<Detector> detectors;
-  for (const RigCamera& cam : simulator.true_rig().cameras)
-    detectors.push_back(make_simulated_detector(settings, cam.calib.colour, scene.seed));
+  std::vector<tracker::detector::Detector> detectors;
+  for (const core::RigCamera& cam : simulator.true_rig().cameras)
+    detectors.push_back(tracker::detector::make_simulated_detector(settings, cam.calib.colour, scene.seed));
 
-  JointOffsetAccumulator accumulator(a.max_abs_offset_m);
+  tracker::detector::JointOffsetAccumulator accumulator(a.max_abs_offset_m);
   cli::ProgressBar bar("calibrate-offsets", simulator.capture_count());
   sim::SimulatedCapture capture;
   std::size_t captures = 0, skeletons = 0, matched = 0;
   while (simulator.next(capture)) {
-    const Detection d = detectors[static_cast<std::size_t>(capture.frame.camera_index)].detect(capture.frame, &capture.truth);
+    const core::Detection d = detectors[static_cast<std::size_t>(capture.frame.camera_index)].detect(capture.frame, &capture.truth);
     skeletons += d.skeletons.size();
     matched += static_cast<std::size_t>(accumulator.add(d, capture.truth));
     ++captures;
@@ -90,14 +89,14 @@ int run_calibrate(const CalibrateArgs& a) {
   }
   bar.finish();
 
-  const JointOffsetEstimate e = accumulator.estimate();
+  const tracker::detector::JointOffsetEstimate e = accumulator.estimate();
   std::cout << "inward offsets from " << captures << " captures (" << matched << "/" << skeletons
             << " skeletons matched to ground truth), " << scene.cameras.size() << " cameras, "
             << simulator.duration_s() << " s of " << a.scene << "\n";
   std::cout << "joint          offset_mm   std_mm   samples  rejected\n";
-  for (int j = 0; j < kNumJoints; ++j) {
+  for (int j = 0; j < core::kNumJoints; ++j) {
     char line[128];
-    std::snprintf(line, sizeof line, "%-12s %11.1f %8.1f %9d %9d\n", std::string(joint_name(static_cast<Joint>(j))).c_str(),
+    std::snprintf(line, sizeof line, "%-12s %11.1f %8.1f %9d %9d\n", std::string(core::joint_name(static_cast<core::Joint>(j))).c_str(),
                   1000.0 * e.offset_m[j], 1000.0 * e.std_m[j], e.samples[j], e.rejected[j]);
     std::cout << line;
   }
@@ -105,24 +104,25 @@ int run_calibrate(const CalibrateArgs& a) {
   if (a.output.empty()) {
     std::cout << "\n" << yaml;
   } else {
-    write_file_atomic(a.output, yaml);
+    core::io::write_file_atomic(a.output, yaml);
     std::cout << "wrote " << a.output << " (a `detector: lifting:` section for a scene file)\n";
   }
   return 0;
 }
 
-const mvskel::cli::Registration reg{{"calibrate-offsets",
+const cli::Registration reg{{"calibrate-offsets",
   "Estimate the lifter's per-joint inward offsets from the simulator's ground truth",
   [](CLI::App& app) -> std::function<int()> {
     auto a = std::make_shared<CalibrateArgs>();
     app.add_option("scene", a->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
-    app.add_option("--duration", a->duration_s, "Seconds of the scene to simulate (default 3)")->check(mvskel::cli::positive_number());
+    app.add_option("--duration", a->duration_s, "Seconds of the scene to simulate (default 3)")->check(cli::positive_number());
     app.add_option("--sensor", a->sensor, "Replace every camera's sensor model by this preset (ideal, kinect_v2, ...)");
     app.add_option("--max-offset", a->max_abs_offset_m,
                    "Samples farther than this (m) from the surface are rejected (wrong surface), default 0.3")
-        ->check(mvskel::cli::positive_number());
+        ->check(cli::positive_number());
     app.add_option("-o,--output", a->output, "Write the YAML snippet here (default: print it)");
     return [a] { return run_calibrate(*a); };
   }}};
 
 }  // namespace
+}  // namespace mvskel::cli

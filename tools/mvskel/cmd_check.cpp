@@ -12,19 +12,20 @@
 
 #include <fmt/format.h>
 
-#include "mvskel/sim/human.hpp"
-#include "mvskel/sim/scene_loader.hpp"
-#include "mvskel/tracker/detector_settings.hpp"
-#include "mvskel/tracker/fusion_settings.hpp"
+#include "mvskel/sim/humans/human.hpp"
+#include "mvskel/sim/scene/scene_loader.hpp"
+#include "mvskel/tracker/detector/detector_settings.hpp"
+#include "mvskel/tracker/fusion/fusion_settings.hpp"
 #include "subcommand.hpp"
 // The coverage computation is private to mvskel_sim (sim/src/scene/); tools/CMakeLists.txt does
 // not put sim/src on the include path, so it is reached relative to this file.
-#include "mvskel/sim/coverage.hpp"
+#include "mvskel/sim/scene/coverage.hpp"
 
+namespace mvskel::cli {
 namespace {
 
-using mvskel::sim::BodyKind;
-using mvskel::sim::Scene;
+using sim::humans::BodyKind;
+using sim::scene::Scene;
 
 struct ClipLength {
   int frames = 0;
@@ -92,7 +93,7 @@ void print_summary(const Scene& s, std::ostream& out) {
   }
 
   const double cell_m = 0.1;
-  const auto rows = mvskel::sim::scene::floor_coverage(s, {0.0, 1.3}, cell_m);
+  const auto rows = sim::scene::floor_coverage(s, {0.0, 1.3}, cell_m);
   out << fmt::format("coverage of the floor ({:g} cm grid; point in a depth image and its depth range, occlusion "
                      "ignored):\n",
                      cell_m * 100);
@@ -104,20 +105,21 @@ void print_summary(const Scene& s, std::ostream& out) {
   out << "OK\n";
 }
 
-const mvskel::cli::Registration reg{{"check", "Validate a scene file and print a summary (cameras, people, coverage)",
+const cli::Registration reg{{"check", "Validate a scene file and print a summary (cameras, people, coverage)",
   [](CLI::App& app) -> std::function<int()> {
     auto file = std::make_shared<std::string>();
     app.add_option("scene", *file, "scene file (YAML, docs/scene-format.md)")->required();
     return [file] {
-      const Scene scene = mvskel::sim::load_scene(*file);
+      const Scene scene = sim::scene::load_scene(*file);
       // The sections the loader keeps as YAML for the tracker's parsers, and the people as the
       // simulator builds them (a bad rig map or body asset is otherwise found at render time).
-      if (scene.tracker) mvskel::parse_fusion_settings(scene.tracker, scene.path.string());
-      if (scene.detector) mvskel::parse_detector_settings(scene.detector, scene.path.string());
-      for (const auto& person : scene.people) mvskel::sim::make_human(person);
+      if (scene.tracker) tracker::fusion::parse_fusion_settings(scene.tracker, scene.path.string());
+      if (scene.detector) tracker::detector::parse_detector_settings(scene.detector, scene.path.string());
+      for (const auto& person : scene.people) sim::humans::make_human(person);
       print_summary(scene, std::cout);
       return 0;
     };
   }}};
 
 }  // namespace
+}  // namespace mvskel::cli

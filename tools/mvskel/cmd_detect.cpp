@@ -15,16 +15,17 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "mvskel/core/calib_io.hpp"
 #include "mvskel/core/error.hpp"
+#include "mvskel/core/io/iai_kinect2.hpp"
+#include "mvskel/core/io/jsonl.hpp"
 #include "mvskel/pipeline/detectors.hpp"
-#include "mvskel/sim/recorder.hpp"
-#include "mvskel/sim/scene_loader.hpp"
-#include "mvskel/tracker/detector_settings.hpp"
-#include "mvskel/tracker/jsonl.hpp"
+#include "mvskel/sim/io/recorder.hpp"
+#include "mvskel/sim/scene/scene_loader.hpp"
+#include "mvskel/tracker/detector/detector_settings.hpp"
 #include "progress.hpp"
 #include "subcommand.hpp"
 
+namespace mvskel::cli {
 namespace {
 namespace fs = std::filesystem;
 
@@ -54,26 +55,26 @@ ManifestInfo read_manifest(const fs::path& dir) {
       if (s.contains("file")) info.scene_file = s["file"].get<std::string>();
     }
   } catch (const nlohmann::json::exception& e) {
-    throw mvskel::InputError({file.string(), 0, 0}, std::string("bad manifest: ") + e.what());
+    throw core::InputError({file.string(), 0, 0}, std::string("bad manifest: ") + e.what());
   }
   return info;
 }
 
 // Camera names by index: the manifest's, or those of frames.jsonl; every entry must agree.
-std::vector<std::string> camera_names(const std::vector<mvskel::sim::RecordedCaptureEntry>& entries,
+std::vector<std::string> camera_names(const std::vector<sim::io::RecordedCaptureEntry>& entries,
                                       const ManifestInfo& manifest, const fs::path& dir) {
   std::vector<std::string> names = manifest.cameras;
   const std::string index = (dir / "frames.jsonl").string();
   for (const auto& e : entries) {
-    if (e.camera_index < 0) throw mvskel::InputError({index, 0, 0}, "negative camera_index");
+    if (e.camera_index < 0) throw core::InputError({index, 0, 0}, "negative camera_index");
     const auto i = static_cast<std::size_t>(e.camera_index);
     if (manifest.cameras.empty() && i >= names.size()) names.resize(i + 1);
     if (i >= names.size())
-      throw mvskel::InputError({index, 0, 0}, "camera_index " + std::to_string(i) + " but manifest.json lists " +
+      throw core::InputError({index, 0, 0}, "camera_index " + std::to_string(i) + " but manifest.json lists " +
                                                   std::to_string(names.size()) + " cameras");
     if (names[i].empty()) names[i] = e.camera_name;
     if (names[i] != e.camera_name)
-      throw mvskel::InputError({index, 0, 0}, "camera_index " + std::to_string(i) + " is named both '" + names[i] +
+      throw core::InputError({index, 0, 0}, "camera_index " + std::to_string(i) + " is named both '" + names[i] +
                                                   "' and '" + e.camera_name + "'");
   }
   return names;
@@ -81,76 +82,75 @@ std::vector<std::string> camera_names(const std::vector<mvskel::sim::RecordedCap
 
 // iai_kinect2 files hold full-resolution intrinsics; a 960x540 colour stream is kinect2_bridge's
 // QHD (intrinsics scaled), 1920x1080 its full resolution; other sizes have no iai_kinect2 reading.
-mvskel::KinectCalibration read_folder_calibration(const fs::path& calib_dir, const fs::path& sample_colour) {
+core::KinectCalibration read_folder_calibration(const fs::path& calib_dir, const fs::path& sample_colour) {
   const cv::Mat img = cv::imread(sample_colour.string(), cv::IMREAD_UNCHANGED);
-  if (img.empty()) throw mvskel::InputError({sample_colour.string(), 0, 0}, "cannot decode image");
-  mvskel::IaiKinect2ReadOptions options;
-  if (img.cols == 1920 && img.rows == 1080) options.colour_resolution = mvskel::ColourResolution::Full1080p;
-  else if (img.cols == 960 && img.rows == 540) options.colour_resolution = mvskel::ColourResolution::QHD540p;
+  if (img.empty()) throw core::InputError({sample_colour.string(), 0, 0}, "cannot decode image");
+  core::io::IaiKinect2ReadOptions options;
+  if (img.cols == 1920 && img.rows == 1080) options.colour_resolution = core::ColourResolution::Full1080p;
+  else if (img.cols == 960 && img.rows == 540) options.colour_resolution = core::ColourResolution::QHD540p;
   else
-    throw mvskel::InputError({sample_colour.string(), 0, 0},
+    throw core::InputError({sample_colour.string(), 0, 0},
                              "colour image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
                                  ", which is neither Kinect v2 1920x1080 nor QHD 960x540: give the intrinsics "
                                  "with --scene");
-  return mvskel::read_iai_kinect2(calib_dir, options);
+  return core::io::read_iai_kinect2(calib_dir, options);
 }
 
 int run_detect(const DetectArgs& a) {
-  using namespace mvskel;
   const fs::path dir = a.dir;
-  if (!fs::is_directory(dir)) throw InputError({dir.string(), 0, 0}, "no such folder (a folder written by mvskel render)");
-  const std::vector<sim::RecordedCaptureEntry> entries = sim::read_frame_index(dir);
-  if (entries.empty()) throw InputError({(dir / "frames.jsonl").string(), 0, 0}, "lists no captures");
+  if (!fs::is_directory(dir)) throw core::InputError({dir.string(), 0, 0}, "no such folder (a folder written by mvskel render)");
+  const std::vector<sim::io::RecordedCaptureEntry> entries = sim::io::read_frame_index(dir);
+  if (entries.empty()) throw core::InputError({(dir / "frames.jsonl").string(), 0, 0}, "lists no captures");
   const ManifestInfo manifest = read_manifest(dir);
   const std::vector<std::string> names = camera_names(entries, manifest, dir);
 
   // Rig and settings.
-  CameraRig rig;
-  DetectorSettings settings;
+  core::CameraRig rig;
+  tracker::detector::DetectorSettings settings;
   std::uint64_t seed = manifest.seed.value_or(1);
   std::string settings_file = a.scene;
   if (!a.scene.empty()) {
-    const sim::Scene scene = sim::load_scene(a.scene);
+    const sim::scene::Scene scene = sim::scene::load_scene(a.scene);
     rig = scene.tracker_rig();
-    if (scene.detector) settings = parse_detector_settings(scene.detector, a.scene);
+    if (scene.detector) settings = tracker::detector::parse_detector_settings(scene.detector, a.scene);
     seed = scene.seed;
     if (rig.cameras.size() != names.size())
-      throw InputError({a.scene, 0, 0}, "has " + std::to_string(rig.cameras.size()) + " cameras but the folder " +
+      throw core::InputError({a.scene, 0, 0}, "has " + std::to_string(rig.cameras.size()) + " cameras but the folder " +
                                             dir.string() + " was rendered with " + std::to_string(names.size()));
     for (std::size_t i = 0; i < names.size(); ++i)
       if (rig.cameras[i].name != names[i])
-        throw InputError({a.scene, 0, 0}, "camera " + std::to_string(i) + " is '" + rig.cameras[i].name +
+        throw core::InputError({a.scene, 0, 0}, "camera " + std::to_string(i) + " is '" + rig.cameras[i].name +
                                               "' but the folder's is '" + names[i] + "'");
   } else {
     std::map<int, fs::path> sample;  // one colour image per camera gives its resolution
     for (const auto& e : entries) sample.emplace(e.camera_index, e.colour);
     for (std::size_t i = 0; i < names.size(); ++i) {
-      RigCamera cam;
+      core::RigCamera cam;
       cam.name = names[i];
       const auto it = sample.find(static_cast<int>(i));
       // A camera without captures needs no detector, but make_detectors builds one per rig camera.
-      cam.calib = it == sample.end() ? kinect_v2_preset() : read_folder_calibration(dir / names[i] / "calib", it->second);
+      cam.calib = it == sample.end() ? core::kinect_v2_preset() : read_folder_calibration(dir / names[i] / "calib", it->second);
       rig.cameras.push_back(cam);
     }
   }
   if (!a.backend.empty()) settings.backend = a.backend;
   const bool simulated = settings.backend == "simulated";
-  std::vector<std::unique_ptr<Detector>> detectors = pipeline::make_detectors(settings, rig, seed, settings_file);
-  std::optional<sim::RecordedTruthReader> truth_reader;
+  std::vector<std::unique_ptr<tracker::detector::Detector>> detectors = pipeline::make_detectors(settings, rig, seed, settings_file);
+  std::optional<sim::io::RecordedTruthReader> truth_reader;
   if (simulated) truth_reader.emplace(dir);
 
   const fs::path output = a.output.empty() ? dir / "detections.jsonl" : fs::path(a.output);
-  AtomicLineWriter out(output);
+  core::io::AtomicLineWriter out(output);
   cli::ProgressBar bar("detect", entries.size());
   std::size_t skeletons = 0, done = 0;
   for (const auto& e : entries) {
-    const RgbdFrame frame = sim::load_recorded_frame(e);
-    std::optional<FrameTruth> truth;
+    const core::RgbdFrame frame = sim::io::load_recorded_frame(e);
+    std::optional<core::FrameTruth> truth;
     if (truth_reader) truth = truth_reader->next(e);
-    const Detection d =
+    const core::Detection d =
         detectors[static_cast<std::size_t>(e.camera_index)]->detect(frame, truth ? &*truth : nullptr);
     skeletons += d.skeletons.size();
-    out.write_line(format_detection_line(d));
+    out.write_line(core::io::format_detection_line(d));
     bar.update(++done);
   }
   bar.finish();
@@ -160,7 +160,7 @@ int run_detect(const DetectArgs& a) {
   return 0;
 }
 
-const mvskel::cli::Registration reg{{"detect", "Run a detector backend over a rendered folder -> detections (JSON lines)",
+const cli::Registration reg{{"detect", "Run a detector backend over a rendered folder -> detections (JSON lines)",
   [](CLI::App& app) -> std::function<int()> {
     auto args = std::make_shared<DetectArgs>();
     app.add_option("dir", args->dir, "Folder written by `mvskel render`")->required();
@@ -174,3 +174,4 @@ const mvskel::cli::Registration reg{{"detect", "Run a detector backend over a re
   }}};
 
 }  // namespace
+}  // namespace mvskel::cli

@@ -7,13 +7,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include "mvskel/core/error.hpp"
-#include "mvskel/sim/scene_loader.hpp"
-#include "mvskel/tracker/fusion.hpp"
-#include "mvskel/tracker/jsonl.hpp"
-#include "mvskel/tracker/rig_io.hpp"
+#include "mvskel/core/io/jsonl.hpp"
+#include "mvskel/core/io/rig_file.hpp"
+#include "mvskel/sim/scene/scene_loader.hpp"
+#include "mvskel/tracker/fusion/fusion.hpp"
 #include "number_checks.hpp"
 #include "subcommand.hpp"
 
+namespace mvskel::cli {
 namespace {
 
 struct Options {
@@ -22,41 +23,40 @@ struct Options {
   bool validated_only = false;
 };
 
-mvskel::FusionSettings load_settings(const std::string& file) {
+tracker::fusion::FusionSettings load_settings(const std::string& file) {
   if (file.empty()) return {};
   YAML::Node root;
   try {
     root = YAML::LoadFile(file);
   } catch (const YAML::ParserException& e) {
-    throw mvskel::InputError({file, e.mark.line + 1, e.mark.column + 1}, e.msg);
+    throw core::InputError({file, e.mark.line + 1, e.mark.column + 1}, e.msg);
   } catch (const YAML::Exception& e) {
-    throw mvskel::InputError({file, 0, 0}, e.what());
+    throw core::InputError({file, 0, 0}, e.what());
   }
   if (!root.IsMap() || !root["tracker"])
-    throw mvskel::InputError({file, 0, 0}, "no 'tracker:' section (give a scene file or a file with one)");
-  return mvskel::parse_fusion_settings(root["tracker"], file);
+    throw core::InputError({file, 0, 0}, "no 'tracker:' section (give a scene file or a file with one)");
+  return tracker::fusion::parse_fusion_settings(root["tracker"], file);
 }
 
 int run(const Options& o) {
-  using namespace mvskel;
   // --scene: the rig the tracker is handed (with any injected calibration error) and the scene's
   // `tracker:` section; --rig and --settings, when also given, take precedence over it.
-  std::optional<sim::Scene> scene;
-  if (!o.scene.empty()) scene = sim::load_scene(o.scene);
-  if (o.rig.empty() && !scene) throw InputError("mvskel fuse: give the cameras with --rig or --scene");
-  const CameraRig rig = o.rig.empty() ? scene->tracker_rig() : read_rig_file(o.rig);
+  std::optional<sim::scene::Scene> scene;
+  if (!o.scene.empty()) scene = sim::scene::load_scene(o.scene);
+  if (o.rig.empty() && !scene) throw core::InputError("mvskel fuse: give the cameras with --rig or --scene");
+  const core::CameraRig rig = o.rig.empty() ? scene->tracker_rig() : core::io::read_rig_file(o.rig);
   const std::string rig_source = o.rig.empty() ? o.scene : o.rig;
-  FusionSettings settings;
+  tracker::fusion::FusionSettings settings;
   if (!o.settings.empty()) settings = load_settings(o.settings);
-  else if (scene && scene->tracker) settings = parse_fusion_settings(scene->tracker, o.scene);
-  Fusion fusion(rig, settings);
-  AtomicLineWriter out(o.output);
-  std::vector<TrackEstimate> tracks;
+  else if (scene && scene->tracker) settings = tracker::fusion::parse_fusion_settings(scene->tracker, o.scene);
+  tracker::fusion::Fusion fusion(rig, settings);
+  core::io::AtomicLineWriter out(o.output);
+  std::vector<core::TrackEstimate> tracks;
   std::uint64_t lines = 0;
   const auto write = [&](double t, int camera, std::uint64_t frame) {
     fusion.tracks_at(t, tracks);
-    if (o.validated_only) std::erase_if(tracks, [](const TrackEstimate& e) { return !e.validated; });
-    out.write_line(format_track_line({t, camera, frame, tracks}));
+    if (o.validated_only) std::erase_if(tracks, [](const core::TrackEstimate& e) { return !e.validated; });
+    out.write_line(core::io::format_track_line({t, camera, frame, tracks}));
     ++lines;
   };
 
@@ -67,24 +67,24 @@ int run(const Options& o) {
     if (std::isnan(next_grid)) next_grid = std::ceil(stamp * o.rate_hz) / o.rate_hz;
     for (; next_grid < stamp; next_grid = (std::round(next_grid * o.rate_hz) + 1.0) / o.rate_hz) write(next_grid, -1, 0);
   };
-  FusionHooks hooks;
+  tracker::fusion::FusionHooks hooks;
   if (o.rate_hz > 0.0) {
     hooks.before_apply = emit_grid_before;
-    hooks.after_apply = [&](const FusionUpdate& u) { last_applied = u.detection->stamp_s; };
+    hooks.after_apply = [&](const tracker::fusion::FusionUpdate& u) { last_applied = u.detection->stamp_s; };
   } else {
-    hooks.after_apply = [&](const FusionUpdate& u) {
+    hooks.after_apply = [&](const tracker::fusion::FusionUpdate& u) {
       write(u.detection->stamp_s, u.detection->camera_index, u.detection->frame_index);
     };
   }
   fusion.set_hooks(hooks);
 
-  for_each_detection(o.detections, [&](Detection&& d, const SourceMark& where) {
+  core::io::for_each_detection(o.detections, [&](core::Detection&& d, const core::SourceMark& where) {
     if (d.camera_index >= static_cast<int>(rig.cameras.size()))
-      throw InputError(where, "camera_index " + std::to_string(d.camera_index) + " is not in the rig " + rig_source + " (" +
+      throw core::InputError(where, "camera_index " + std::to_string(d.camera_index) + " is not in the rig " + rig_source + " (" +
                                   std::to_string(rig.cameras.size()) + " cameras)");
     const std::string& expected = rig.cameras[static_cast<std::size_t>(d.camera_index)].name;
     if (!d.camera_name.empty() && d.camera_name != expected)
-      throw InputError(where, "camera_name '" + d.camera_name + "' but the rig's camera " +
+      throw core::InputError(where, "camera_name '" + d.camera_name + "' but the rig's camera " +
                                   std::to_string(d.camera_index) + " is '" + expected + "'");
     fusion.push(d);
   });
@@ -93,7 +93,7 @@ int run(const Options& o) {
     emit_grid_before(std::nextafter(last_applied, std::numeric_limits<double>::infinity()));
   out.commit();
 
-  const FusionStats& s = fusion.stats();
+  const tracker::fusion::FusionStats& s = fusion.stats();
   std::cerr << "mvskel fuse: " << s.detections_applied << " detections applied, " << s.detections_dropped_late
             << " dropped as late; " << s.tracks_created << " tracks created, " << s.tracks_removed << " removed, "
             << s.tracks_refused_full << " refused (track set full); " << s.skeletons_associated << "/"
@@ -101,7 +101,7 @@ int run(const Options& o) {
   return 0;
 }
 
-const mvskel::cli::Registration reg{{"fuse", "Fuse detections (JSON lines) from N cameras into tracks (JSON lines)",
+const cli::Registration reg{{"fuse", "Fuse detections (JSON lines) from N cameras into tracks (JSON lines)",
   [](CLI::App& app) -> std::function<int()> {
     auto o = std::make_shared<Options>();
     app.add_option("detections", o->detections, "Detections file (JSON lines, docs/formats.md)")->required()->check(CLI::ExistingFile);
@@ -111,9 +111,10 @@ const mvskel::cli::Registration reg{{"fuse", "Fuse detections (JSON lines) from 
     app.add_option("--settings", o->settings, "YAML file with a 'tracker:' section (a scene file will do)")->check(CLI::ExistingFile);
     app.add_option("-o,--output", o->output, "Tracks file to write (JSON lines)")->required();
     app.add_option("--rate-hz", o->rate_hz, "Write tracks on a fixed time grid instead of after every detection")
-        ->check(mvskel::cli::non_negative_number());
+        ->check(cli::non_negative_number());
     app.add_flag("--validated-only", o->validated_only, "Leave out tracks not yet validated");
     return [o] { return run(*o); };
   }}};
 
 }  // namespace
+}  // namespace mvskel::cli

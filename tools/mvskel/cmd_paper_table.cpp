@@ -6,14 +6,15 @@
 #include <iostream>
 #include <sstream>
 
-#include "mvskel/core/atomic_file.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/eval/report/table_i.hpp"
 #include "mvskel/pipeline/bench.hpp"
-#include "mvskel/sim/scene_loader.hpp"
-#include "mvskel/tracker/table.hpp"
+#include "mvskel/sim/scene/scene_loader.hpp"
 #include "number_checks.hpp"
 #include "progress.hpp"
 #include "subcommand.hpp"
 
+namespace mvskel::cli {
 namespace {
 namespace fs = std::filesystem;
 
@@ -30,7 +31,7 @@ std::string claim_for(const std::string& network) {
   return network == "4-camera network" ? "18-32 %" : "50-60 %";
 }
 
-std::string verdict(const mvskel::eval::Improvement& imp) {
+std::string verdict(const eval::report::Improvement& imp) {
   const double lo = imp.network == "4-camera network" ? 18.0 : 50.0;
   const double hi = imp.network == "4-camera network" ? 32.0 : 60.0;
   if (imp.mean_percent >= lo && imp.mean_percent <= hi) return "agrees";
@@ -40,13 +41,12 @@ std::string verdict(const mvskel::eval::Improvement& imp) {
 }
 
 int run(const PaperArgs& a) {
-  using namespace mvskel;
   const std::vector<std::pair<std::string, std::string>> networks = {
       {"single-camera network", "paper_1cam.yaml"}, {"2-camera network", "paper_2cam.yaml"},
       {"4-camera network", "paper_4cam.yaml"}};
   std::vector<pipeline::BenchResult> results;
   for (const auto& [network, file] : networks) {
-    const sim::Scene scene = sim::load_scene(fs::path(a.scenes_dir) / file);
+    const sim::scene::Scene scene = sim::scene::load_scene(fs::path(a.scenes_dir) / file);
     pipeline::BenchOptions opts;
     if (a.duration_s > 0) opts.duration_s = a.duration_s;
     opts.backend = a.backend;
@@ -57,22 +57,22 @@ int run(const PaperArgs& a) {
     }));
     if (bar) bar->finish();
   }
-  std::vector<eval::NetworkEvaluation> evals;
+  std::vector<eval::report::NetworkEvaluation> evals;
   for (std::size_t i = 0; i < networks.size(); ++i) evals.push_back({networks[i].first, &results[i].pose});
 
-  const auto reproj = eval::table_i_rows(evals, {eval::kMethodMaf30, eval::kMethodMaf40, eval::kMethodUkf},
-                                         eval::TableMetric::ReprojectionPx);
-  const auto mpjpe = eval::table_i_rows(evals, {eval::kMethodMaf30, eval::kMethodMaf40, eval::kMethodUkf},
-                                        eval::TableMetric::ErrorMm);
+  const auto reproj = eval::report::table_i_rows(evals, {eval::metrics::kMethodMaf30, eval::metrics::kMethodMaf40, eval::metrics::kMethodUkf},
+                                         eval::report::TableMetric::ReprojectionPx);
+  const auto mpjpe = eval::report::table_i_rows(evals, {eval::metrics::kMethodMaf30, eval::metrics::kMethodMaf40, eval::metrics::kMethodUkf},
+                                        eval::report::TableMetric::ErrorMm);
   std::ostringstream md;
   md << "# Table I on simulated data\n\nScenes: " << a.scenes_dir << "/paper_{1,2,4}cam.yaml, backend "
      << results.front().backend << ", " << results.front().info["duration_s"].get<double>()
      << " s each.\n\n## Reprojection error on C0 (px, eq. 7), mean ± std\n\n"
-     << eval::table_i_markdown(reproj) << "\n## Position error (MPJPE, mm), mean ± std\n\n"
-     << eval::table_i_markdown(mpjpe) << "\n## Improvement of the UKF over the baselines (reprojection error)\n\n"
-     << eval::improvements_markdown(eval::improvements(reproj)) << "\n"
+     << eval::report::table_i_markdown(reproj) << "\n## Position error (MPJPE, mm), mean ± std\n\n"
+     << eval::report::table_i_markdown(mpjpe) << "\n## Improvement of the UKF over the baselines (reprojection error)\n\n"
+     << eval::report::improvements_markdown(eval::report::improvements(reproj)) << "\n"
      << "| Network | Baseline | Ours (mean over joints) | Paper's claim | Verdict |\n|---|---|---|---|---|\n";
-  for (const auto& imp : eval::improvements(reproj)) {
+  for (const auto& imp : eval::report::improvements(reproj)) {
     char pct[32];
     std::snprintf(pct, sizeof pct, "%.1f %%", imp.mean_percent);
     md << "| " << imp.network << " | " << imp.baseline << " | " << pct << " | " << claim_for(imp.network) << " | "
@@ -89,7 +89,7 @@ int run(const PaperArgs& a) {
   }
   std::cout << md.str();
   if (!a.out_dir.empty()) {
-    write_file_atomic(fs::path(a.out_dir) / "paper_table.md", md.str());
+    core::io::write_file_atomic(fs::path(a.out_dir) / "paper_table.md", md.str());
     for (std::size_t i = 0; i < networks.size(); ++i)
       pipeline::write_bench_report(fs::path(a.out_dir) / fs::path(networks[i].second).stem(), results[i]);
     std::cout << "\nwritten: " << (fs::path(a.out_dir) / "paper_table.md").string() << "\n";
@@ -97,13 +97,13 @@ int run(const PaperArgs& a) {
   return 0;
 }
 
-const mvskel::cli::Registration reg{{"paper-table", "Reproduce the paper's Table I (1-, 2-, 4-camera networks x MAF_30, MAF_40, UKF)",
+const cli::Registration reg{{"paper-table", "Reproduce the paper's Table I (1-, 2-, 4-camera networks x MAF_30, MAF_40, UKF)",
   [](CLI::App& app) -> std::function<int()> {
     auto args = std::make_shared<PaperArgs>();
     app.add_option("--scenes", args->scenes_dir, "Folder with paper_1cam.yaml, paper_2cam.yaml, paper_4cam.yaml")
         ->check(CLI::ExistingDirectory);
     app.add_option("-o,--out", args->out_dir, "Also write paper_table.md and one bench report per network here");
-    app.add_option("--duration", args->duration_s, "Override the scenes' duration (s)")->check(mvskel::cli::positive_number());
+    app.add_option("--duration", args->duration_s, "Override the scenes' duration (s)")->check(cli::positive_number());
     app.add_option("--backend", args->backend, "Override the detector backend: simulated, cnn (the scene's CNN model), movenet, "
                    "posenet or openpose (needs the scene's detector.cnn.openpose files)")
         ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet", "openpose"}));
@@ -111,3 +111,4 @@ const mvskel::cli::Registration reg{{"paper-table", "Reproduce the paper's Table
   }}};
 
 }  // namespace
+}  // namespace mvskel::cli

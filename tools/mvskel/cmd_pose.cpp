@@ -9,10 +9,11 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "mvskel/core/error.hpp"
-#include "mvskel/sim/human.hpp"
-#include "mvskel/sim/scene_loader.hpp"
+#include "mvskel/sim/humans/human.hpp"
+#include "mvskel/sim/scene/scene_loader.hpp"
 #include "subcommand.hpp"
 
+namespace mvskel::cli {
 namespace {
 
 Eigen::Vector3d parse_xyz(const std::string& text, const std::string& option) {
@@ -20,14 +21,14 @@ Eigen::Vector3d parse_xyz(const std::string& text, const std::string& option) {
   char c1 = 0, c2 = 0;
   std::istringstream in(text);
   if (!(in >> v.x() >> c1 >> v.y() >> c2 >> v.z()) || c1 != ',' || c2 != ',' || !in.eof())
-    throw mvskel::InputError(option + " must be x,y,z in metres (got '" + text + "')");
+    throw core::InputError(option + " must be x,y,z in metres (got '" + text + "')");
   return v;
 }
 
 // Atomic write: a temporary file in the same folder, then rename.
 void write_png(const std::filesystem::path& out, const cv::Mat& image) {
   const std::filesystem::path tmp = out.parent_path() / (out.filename().string() + ".tmp.png");
-  if (!cv::imwrite(tmp.string(), image)) throw mvskel::InputError("cannot write image '" + out.string() + "'");
+  if (!cv::imwrite(tmp.string(), image)) throw core::InputError("cannot write image '" + out.string() + "'");
   std::filesystem::rename(tmp, out);
 }
 
@@ -40,7 +41,7 @@ struct Options {
   bool coco = false;
 };
 
-const mvskel::cli::Registration reg{{"pose", "Print the ground-truth joints of every person at a scene time",
+const cli::Registration reg{{"pose", "Print the ground-truth joints of every person at a scene time",
   [](CLI::App& app) -> std::function<int()> {
     auto o = std::make_shared<Options>();
     app.add_option("scene", o->scene, "scene file (YAML)")->required();
@@ -50,27 +51,27 @@ const mvskel::cli::Registration reg{{"pose", "Print the ground-truth joints of e
     app.add_option("--camera-at", o->camera_at, "preview camera position x,y,z (m)");
     app.add_option("--look-at", o->look_at, "preview camera target x,y,z (m)");
     return [o] {
-      const mvskel::sim::Scene scene = mvskel::sim::load_scene(o->scene);
-      std::vector<mvskel::sim::Human> people;
-      for (const auto& spec : scene.people) people.push_back(mvskel::sim::make_human(spec));
+      const sim::scene::Scene scene = sim::scene::load_scene(o->scene);
+      std::vector<sim::humans::Human> people;
+      for (const auto& spec : scene.people) people.push_back(sim::humans::make_human(spec));
       std::printf("# scene %s at t = %.4f s; world frame, metres\n", o->scene.c_str(), o->at_s);
       for (const auto& h : people) {
-        const auto info = mvskel::sim::describe(h);
+        const auto info = sim::humans::describe(h);
         std::printf("person %d %s (clip %.2f s at %.0f Hz, height scale %.3f)\n", h.person_id, h.name.c_str(),
                     info.clip_duration_s, info.clip_key_rate_hz, info.height_scale);
-        const mvskel::PersonPose p = mvskel::sim::pose_at(h, o->at_s);
-        for (int j = 0; j < mvskel::kNumJoints; ++j)
-          std::printf("  %-11s %9.4f %9.4f %9.4f\n", std::string(mvskel::joint_name(static_cast<mvskel::Joint>(j))).c_str(),
+        const core::PersonPose p = sim::humans::pose_at(h, o->at_s);
+        for (int j = 0; j < core::kNumJoints; ++j)
+          std::printf("  %-11s %9.4f %9.4f %9.4f\n", std::string(core::joint_name(static_cast<core::Joint>(j))).c_str(),
                       p.p_world_m[j].x(), p.p_world_m[j].y(), p.p_world_m[j].z());
         if (o->coco) {
-          const auto c = mvskel::sim::coco17_at(h, o->at_s);
+          const auto c = sim::humans::coco17_at(h, o->at_s);
           for (int i = 0; i < 17; ++i)
-            std::printf("  coco %-14s %9.4f %9.4f %9.4f\n", std::string(mvskel::joint_name(mvskel::JointSet::Coco17, i)).c_str(),
+            std::printf("  coco %-14s %9.4f %9.4f %9.4f\n", std::string(core::joint_name(core::JointSet::Coco17, i)).c_str(),
                         c[i].x(), c[i].y(), c[i].z());
         }
       }
       if (!o->image.empty()) {
-        write_png(o->image, mvskel::sim::preview_image(people, o->at_s, parse_xyz(o->camera_at, "--camera-at"),
+        write_png(o->image, sim::humans::preview_image(people, o->at_s, parse_xyz(o->camera_at, "--camera-at"),
                                                        parse_xyz(o->look_at, "--look-at"), 960, 720));
         std::printf("# preview written to %s\n", o->image.c_str());
       }
@@ -79,3 +80,4 @@ const mvskel::cli::Registration reg{{"pose", "Print the ground-truth joints of e
   }}};
 
 }  // namespace
+}  // namespace mvskel::cli

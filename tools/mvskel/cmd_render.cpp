@@ -7,15 +7,16 @@
 #include <string>
 #include <vector>
 
-#include "mvskel/core/calib_io.hpp"
-#include "mvskel/sim/recorder.hpp"
-#include "mvskel/sim/scene_loader.hpp"
+#include "mvskel/core/io/iai_kinect2.hpp"
+#include "mvskel/core/io/rig_file.hpp"
+#include "mvskel/sim/io/recorder.hpp"
+#include "mvskel/sim/scene/scene_loader.hpp"
 #include "mvskel/sim/simulator.hpp"
-#include "mvskel/tracker/rig_io.hpp"
 #include "number_checks.hpp"
 #include "progress.hpp"
 #include "subcommand.hpp"
 
+namespace mvskel::cli {
 namespace {
 
 // SIGINT / SIGTERM (Ctrl-C, `timeout`, a batch scheduler) end the run between captures, not in
@@ -38,10 +39,9 @@ struct RenderArgs {
 };
 
 int run_render(const RenderArgs& a) {
-  using namespace mvskel;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  const sim::Scene scene = sim::load_scene(a.scene);
+  const sim::scene::Scene scene = sim::scene::load_scene(a.scene);
   sim::SimulatorOptions opts;
   opts.cameras = a.cameras;
   opts.max_frames_per_camera = a.frames;
@@ -56,14 +56,14 @@ int run_render(const RenderArgs& a) {
   // QHD colour camera is written at twice its size; `mvskel detect` picks the scale from the
   // colour images. rig.yaml (tracker/rig_io.hpp) has names, poses and the colour intrinsics as
   // rendered, for `mvskel fuse --rig DIR/rig.yaml`.
-  const CameraRig handed = scene.tracker_rig();
+  const core::CameraRig handed = scene.tracker_rig();
   for (const auto& cam : handed.cameras) {
-    KinectCalibration files = cam.calib;
+    core::KinectCalibration files = cam.calib;
     if (files.colour.width_px == kQhdWidth_px && files.colour.height_px == kQhdHeight_px)
-      files.colour = scale_to_resolution(files.colour, 2 * kQhdWidth_px, 2 * kQhdHeight_px);
-    write_iai_kinect2(std::filesystem::path(a.out_dir) / cam.name / "calib", files);
+      files.colour = core::io::scale_to_resolution(files.colour, 2 * kQhdWidth_px, 2 * kQhdHeight_px);
+    core::io::write_iai_kinect2(std::filesystem::path(a.out_dir) / cam.name / "calib", files);
   }
-  write_rig_file(std::filesystem::path(a.out_dir) / "rig.yaml", handed);
+  core::io::write_rig_file(std::filesystem::path(a.out_dir) / "rig.yaml", handed);
 
   nlohmann::json info = {{"file", scene.path.string()}, {"seed", scene.seed}, {"duration_s", simulator.duration_s()},
                          {"people", scene.people.size()}, {"renderer", simulator.renderer_description()}};
@@ -76,9 +76,9 @@ int run_render(const RenderArgs& a) {
   }
   info["T_world_colour"] = poses;
 
-  sim::RecorderOptions ropts;
+  sim::io::RecorderOptions ropts;
   ropts.jpeg_colour = a.jpeg;
-  sim::Recorder recorder(a.out_dir, names, info, ropts);
+  sim::io::Recorder recorder(a.out_dir, names, info, ropts);
   cli::ProgressBar bar("render", simulator.capture_count());
   sim::SimulatedCapture capture;
   while (g_stop_signal == 0 && simulator.next(capture)) {
@@ -97,16 +97,17 @@ int run_render(const RenderArgs& a) {
   return 0;
 }
 
-const mvskel::cli::Registration reg{{"render", "Render a scene into a folder of Kinect frames and ground truth",
+const cli::Registration reg{{"render", "Render a scene into a folder of Kinect frames and ground truth",
   [](CLI::App& app) -> std::function<int()> {
     auto args = std::make_shared<RenderArgs>();
     app.add_option("scene", args->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
     app.add_option("-o,--out", args->out_dir, "Output folder")->required();
-    app.add_option("--frames", args->frames, "Captures per camera (default: the whole duration)")->check(mvskel::cli::positive_number());
+    app.add_option("--frames", args->frames, "Captures per camera (default: the whole duration)")->check(cli::positive_number());
     app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names")->delimiter(',');
-    app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(mvskel::cli::positive_number());
+    app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(cli::positive_number());
     app.add_flag("--jpeg", args->jpeg, "Colour as JPEG (quality 95) instead of PNG");
     return [args] { return run_render(*args); };
   }}};
 
 }  // namespace
+}  // namespace mvskel::cli

@@ -6,39 +6,40 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "mvskel/core/atomic_file.hpp"
-#include "mvskel/sim/scene_loader.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/sim/scene/scene_loader.hpp"
 #include "mvskel/sim/simulator.hpp"
 #include "subcommand.hpp"
 
+namespace mvskel::cli {
 namespace {
 
-using mvskel::Joint;
+using core::Joint;
 
 // Bones of the 15-joint model for drawing.
-constexpr std::pair<Joint, Joint> kBones[] = {
-    {Joint::Head, Joint::Neck},       {Joint::Neck, Joint::Chest},      {Joint::Neck, Joint::RShoulder},
-    {Joint::RShoulder, Joint::RElbow}, {Joint::RElbow, Joint::RWrist},  {Joint::Neck, Joint::LShoulder},
-    {Joint::LShoulder, Joint::LElbow}, {Joint::LElbow, Joint::LWrist},  {Joint::Chest, Joint::RHip},
-    {Joint::RHip, Joint::RKnee},       {Joint::RKnee, Joint::RAnkle},   {Joint::Chest, Joint::LHip},
-    {Joint::LHip, Joint::LKnee},       {Joint::LKnee, Joint::LAnkle}};
+constexpr std::pair<core::Joint, core::Joint> kBones[] = {
+    {core::Joint::Head, core::Joint::Neck},       {core::Joint::Neck, core::Joint::Chest},      {core::Joint::Neck, core::Joint::RShoulder},
+    {core::Joint::RShoulder, core::Joint::RElbow}, {core::Joint::RElbow, core::Joint::RWrist},  {core::Joint::Neck, core::Joint::LShoulder},
+    {core::Joint::LShoulder, core::Joint::LElbow}, {core::Joint::LElbow, core::Joint::LWrist},  {core::Joint::Chest, core::Joint::RHip},
+    {core::Joint::RHip, core::Joint::RKnee},       {core::Joint::RKnee, core::Joint::RAnkle},   {core::Joint::Chest, core::Joint::LHip},
+    {core::Joint::LHip, core::Joint::LKnee},       {core::Joint::LKnee, core::Joint::LAnkle}};
 
-void draw_truth(cv::Mat& img, const mvskel::FrameTruth& truth) {
+void draw_truth(cv::Mat& img, const core::FrameTruth& truth) {
   for (const auto& p : truth.people) {
-    const auto pt = [&](Joint j) {
-      const auto& uv = p.uv_colour_px[mvskel::index(j)];
+    const auto pt = [&](core::Joint j) {
+      const auto& uv = p.uv_colour_px[core::index(j)];
       return cv::Point(static_cast<int>(std::lround(uv.x())), static_cast<int>(std::lround(uv.y())));
     };
-    const auto shown = [&](Joint j) { return p.visibility[mvskel::index(j)] != mvskel::Visibility::OutOfView; };
+    const auto shown = [&](core::Joint j) { return p.visibility[core::index(j)] != core::Visibility::OutOfView; };
     for (const auto& [a, b] : kBones)
       if (shown(a) && shown(b)) cv::line(img, pt(a), pt(b), cv::Scalar(0, 255, 255), 2, cv::LINE_AA);
-    for (int j = 0; j < mvskel::kNumJoints; ++j) {
-      const Joint joint = static_cast<Joint>(j);
+    for (int j = 0; j < core::kNumJoints; ++j) {
+      const core::Joint joint = static_cast<core::Joint>(j);
       if (!shown(joint)) continue;
       // Green: visible; red: occluded by someone or something else; orange: self-occluded.
       const auto v = p.visibility[j];
-      const cv::Scalar c = v == mvskel::Visibility::Visible        ? cv::Scalar(0, 200, 0)
-                           : v == mvskel::Visibility::SelfOccluded ? cv::Scalar(0, 140, 255)
+      const cv::Scalar c = v == core::Visibility::Visible        ? cv::Scalar(0, 200, 0)
+                           : v == core::Visibility::SelfOccluded ? cv::Scalar(0, 140, 255)
                                                                    : cv::Scalar(0, 0, 230);
       cv::circle(img, pt(joint), 4, c, cv::FILLED, cv::LINE_AA);
     }
@@ -46,8 +47,7 @@ void draw_truth(cv::Mat& img, const mvskel::FrameTruth& truth) {
 }
 
 int run(const std::string& scene_file, const std::string& out, int width_px) {
-  using namespace mvskel;
-  const sim::Scene scene = sim::load_scene(scene_file);
+  const sim::scene::Scene scene = sim::scene::load_scene(scene_file);
   sim::SimulatorOptions opts;
   opts.max_frames_per_camera = 1;
   sim::Simulator simulator(scene, opts);
@@ -69,14 +69,14 @@ int run(const std::string& scene_file, const std::string& out, int width_px) {
                                      tile.width, tile.height)));
   cv::Mat scaled;
   cv::resize(sheet, scaled, cv::Size(width_px, width_px * sheet.rows / sheet.cols), 0, 0, cv::INTER_AREA);
-  write_via_temp(out, [&](const std::filesystem::path& tmp) {
+  core::io::write_via_temp(out, [&](const std::filesystem::path& tmp) {
     if (!cv::imwrite(tmp.string(), scaled, {cv::IMWRITE_JPEG_QUALITY, 90})) throw std::runtime_error("cannot write " + out);
   });
   std::cout << "wrote " << out << " (" << tiles.size() << " cameras)\n";
   return 0;
 }
 
-const mvskel::cli::Registration reg{{"snapshot", "Render each camera's first capture with the ground-truth skeletons, tiled into one image",
+const cli::Registration reg{{"snapshot", "Render each camera's first capture with the ground-truth skeletons, tiled into one image",
   [](CLI::App& app) -> std::function<int()> {
     auto scene = std::make_shared<std::string>();
     auto out = std::make_shared<std::string>();
@@ -88,3 +88,4 @@ const mvskel::cli::Registration reg{{"snapshot", "Render each camera's first cap
   }}};
 
 }  // namespace
+}  // namespace mvskel::cli

@@ -20,14 +20,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "mvskel/core/atomic_file.hpp"
-#include "mvskel/core/read_file.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/core/io/read_file.hpp"
 #include "mvskel/pipeline/sweep.hpp"
 #include "number_checks.hpp"
 #include "subcommand.hpp"
 
 extern char** environ;
 
+namespace mvskel::cli {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -42,7 +43,7 @@ struct SweepArgs {
   bool check_only = false;
 };
 
-std::string read_text(const fs::path& p) { return mvskel::read_file(p).value_or(""); }  // "" when unreadable
+std::string read_text(const fs::path& p) { return core::io::read_file(p).value_or(""); }  // "" when unreadable
 
 std::string last_line(const std::string& text) {
   std::string t = text;
@@ -84,7 +85,7 @@ json finished_result(const fs::path& file, const json& parameters, const std::st
   return nullptr;
 }
 
-std::string describe(const mvskel::pipeline::SweepSpec& spec, const json& parameters) {
+std::string describe(const pipeline::SweepSpec& spec, const json& parameters) {
   std::string s;
   for (const auto& axis : spec.axes)
     s += (s.empty() ? "" : ", ") + axis.name + " = " +
@@ -119,26 +120,26 @@ pid_t spawn_run(const fs::path& exe, const fs::path& sweep, const fs::path& out,
   return pid;
 }
 
-void write_tables(const fs::path& out, const mvskel::pipeline::SweepSpec& spec,
-                  const std::vector<mvskel::pipeline::SweepPoint>& points, const std::vector<json>& results) {
-  mvskel::write_file_atomic(out / "results.csv", mvskel::pipeline::sweep_results_csv(spec, points, results));
-  mvskel::write_file_atomic(out / "wall_times.csv", mvskel::pipeline::sweep_wall_times_csv(points, results));
+void write_tables(const fs::path& out, const pipeline::SweepSpec& spec,
+                  const std::vector<pipeline::SweepPoint>& points, const std::vector<json>& results) {
+  core::io::write_file_atomic(out / "results.csv", pipeline::sweep_results_csv(spec, points, results));
+  core::io::write_file_atomic(out / "wall_times.csv", pipeline::sweep_wall_times_csv(points, results));
 }
 
 int run_sweep(const SweepArgs& a) {
   using namespace mvskel::pipeline;
   const fs::path sweep_file = fs::absolute(a.sweep);
-  const SweepSpec spec = load_sweep(sweep_file);
-  const std::vector<SweepPoint> points = expand_grid(spec);
+  const pipeline::SweepSpec spec = pipeline::load_sweep(sweep_file);
+  const std::vector<pipeline::SweepPoint> points = pipeline::expand_grid(spec);
   std::string shape;
-  for (const SweepAxis& axis : spec.axes) shape += (shape.empty() ? "" : " x ") + axis.name + " (" + std::to_string(axis.values.size()) + ")";
+  for (const pipeline::SweepAxis& axis : spec.axes) shape += (shape.empty() ? "" : " x ") + axis.name + " (" + std::to_string(axis.values.size()) + ")";
   if (!spec.seeds.empty()) shape += " x seeds (" + std::to_string(spec.seeds.size()) + ")";
   std::cout << "sweep " << a.sweep << ": " << points.size() << " runs: " << shape << ", base scene "
             << spec.base_scene.lexically_normal().string() << "\n";
-  validate_sweep(spec, points);  // every value and every point through the loader, before any run
+  pipeline::validate_sweep(spec, points);  // every value and every point through the loader, before any run
   if (a.check_only) {
-    for (const SweepPoint& p : points)
-      std::cout << "run " << p.index << " " << p.run_id << ": " << describe(spec, point_parameters(spec, p)) << "\n";
+    for (const pipeline::SweepPoint& p : points)
+      std::cout << "run " << p.index << " " << p.run_id << ": " << describe(spec, pipeline::point_parameters(spec, p)) << "\n";
     std::cout << "OK\n";
     return 0;
   }
@@ -151,8 +152,8 @@ int run_sweep(const SweepArgs& a) {
 
   std::vector<json> results(points.size());
   std::vector<std::size_t> queue;
-  for (const SweepPoint& p : points) {
-    results[p.index] = finished_result(runs / (p.run_id + ".json"), point_parameters(spec, p), point_fingerprint(spec, p));
+  for (const pipeline::SweepPoint& p : points) {
+    results[p.index] = finished_result(runs / (p.run_id + ".json"), pipeline::point_parameters(spec, p), pipeline::point_fingerprint(spec, p));
     if (results[p.index].is_null()) queue.push_back(p.index);
   }
   const std::size_t skipped = points.size() - queue.size();
@@ -174,7 +175,7 @@ int run_sweep(const SweepArgs& a) {
   bool forwarded = false;
   while ((next < queue.size() && !g_interrupted) || !running.empty()) {
     while (!g_interrupted && next < queue.size() && running.size() < static_cast<std::size_t>(jobs)) {
-      const SweepPoint& p = points[queue[next++]];
+      const pipeline::SweepPoint& p = points[queue[next++]];
       running[spawn_run(exe, sweep_file, out, p.index, p.run_id, runs / ("." + p.run_id + ".log.tmp"))] = p.index;
     }
     if (g_interrupted && !forwarded) {  // a SIGTERM reaches only us; Ctrl-C reaches the children too
@@ -189,11 +190,11 @@ int run_sweep(const SweepArgs& a) {
     }
     const auto it = running.find(pid);
     if (it == running.end()) continue;
-    const SweepPoint& p = points[it->second];
+    const pipeline::SweepPoint& p = points[it->second];
     running.erase(it);
     const fs::path log = runs / ("." + p.run_id + ".log.tmp");
     const json result = WIFEXITED(status) && WEXITSTATUS(status) == 0
-                            ? finished_result(runs / (p.run_id + ".json"), point_parameters(spec, p), point_fingerprint(spec, p))
+                            ? finished_result(runs / (p.run_id + ".json"), pipeline::point_parameters(spec, p), pipeline::point_fingerprint(spec, p))
                             : json();
     std::error_code ec;
     if (!result.is_null()) {
@@ -224,7 +225,7 @@ int run_sweep(const SweepArgs& a) {
               << " runs finished; the same command resumes the sweep\n";
     return 130;
   }
-  for (const fs::path& plot : write_sweep_plots(out, spec, points, results)) std::cout << "plot: " << plot.string() << "\n";
+  for (const fs::path& plot : pipeline::write_sweep_plots(out, spec, points, results)) std::cout << "plot: " << plot.string() << "\n";
   std::cout << "results: " << (out / "results.csv").string() << " (" << finished << " rows)\n";
   if (failed > 0) {
     std::cerr << "mvskel: " << failed << " runs failed (logs in " << runs.string() << ")\n";
@@ -243,27 +244,27 @@ struct RunArgs {
 // The child: one grid point, its result record written atomically.
 int run_one(const RunArgs& a) {
   using namespace mvskel::pipeline;
-  const SweepSpec spec = load_sweep(a.sweep);
-  const std::vector<SweepPoint> points = expand_grid(spec);
+  const pipeline::SweepSpec spec = pipeline::load_sweep(a.sweep);
+  const std::vector<pipeline::SweepPoint> points = pipeline::expand_grid(spec);
   if (a.index >= points.size() || points[a.index].run_id != a.run_id)
-    throw mvskel::InputError(a.sweep + ": the sweep file changed while the sweep ran (run " + std::to_string(a.index) +
+    throw core::InputError(a.sweep + ": the sweep file changed while the sweep ran (run " + std::to_string(a.index) +
                              " is no longer " + a.run_id + ")");
-  const json record = run_sweep_point(spec, points[a.index]);
-  mvskel::write_file_atomic(fs::path(a.out_dir) / "runs" / (a.run_id + ".json"), record.dump(2) + "\n");
+  const json record = pipeline::run_sweep_point(spec, points[a.index]);
+  core::io::write_file_atomic(fs::path(a.out_dir) / "runs" / (a.run_id + ".json"), record.dump(2) + "\n");
   return 0;
 }
 
-const mvskel::cli::Registration reg{{"sweep", "Run a grid of bench runs over scene / sensor / detector / tracker parameters",
+const cli::Registration reg{{"sweep", "Run a grid of bench runs over scene / sensor / detector / tracker parameters",
   [](CLI::App& app) -> std::function<int()> {
     auto args = std::make_shared<SweepArgs>();
     app.add_option("sweep", args->sweep, "Sweep file (YAML, docs/sweep.md)")->required()->check(CLI::ExistingFile);
     app.add_option("-o,--out", args->out_dir, "Output folder (default: <sweep file stem>_sweep)");
-    app.add_option("-j,--jobs", args->jobs, "Runs in parallel (default: the number of cores)")->check(mvskel::cli::positive_number());
+    app.add_option("-j,--jobs", args->jobs, "Runs in parallel (default: the number of cores)")->check(cli::positive_number());
     app.add_flag("--check", args->check_only, "Check the sweep file and every grid point, list the runs, run nothing");
     return [args] { return run_sweep(*args); };
   }}};
 
-const mvskel::cli::Registration reg_run{{"sweep-run", "(internal) one run of a sweep, started by mvskel sweep",
+const cli::Registration reg_run{{"sweep-run", "(internal) one run of a sweep, started by mvskel sweep",
   [](CLI::App& app) -> std::function<int()> {
     app.group("");  // hidden from --help
     auto args = std::make_shared<RunArgs>();
@@ -275,3 +276,4 @@ const mvskel::cli::Registration reg_run{{"sweep-run", "(internal) one run of a s
   }}};
 
 }  // namespace
+}  // namespace mvskel::cli

@@ -6,13 +6,15 @@
 
 #include "subcommand.hpp"
 
+namespace mvskel::cli {
 namespace {
-const mvskel::cli::Registration reg{{"version", "Print the version and the libraries it was built with",
+const cli::Registration reg{{"version", "Print the version and the libraries it was built with",
   [](CLI::App&) -> std::function<int()> {
     return [] {
-      std::cout << "mvskel 0.1.0\nEigen " << EIGEN_WORLD_VERSION << "." << EIGEN_MAJOR_VERSION << "."
+      std::cout << "mvskel " MVSKEL_VERSION "\nEigen " << EIGEN_WORLD_VERSION << "." << EIGEN_MAJOR_VERSION << "."
                 << EIGEN_MINOR_VERSION << "\nOpenCV " << CV_VERSION << "\n";
       return 0;
     };
   }}};
 }  // namespace
+}  // namespace mvskel::cli

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   CLI::App app{"mvskel: multi-view 3D body-pose tracking for RGB-D camera networks, and the "
                "Kinect v2 network simulator that tests it"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "mvskel 0.1.0");
+  app.set_version_flag("--version", "mvskel " MVSKEL_VERSION);
 
   auto& commands = registry();
   std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   try {
     for (auto& [sub, action] : actions)
       if (sub->parsed()) return action();
-  } catch (const mvskel::InputError& e) {
+  } catch (const mvskel::core::InputError& e) {
     std::cerr << "mvskel: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

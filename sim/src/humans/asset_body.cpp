@@ -10,28 +10,28 @@
 #include "humans/assimp_convert.hpp"
 #include "humans/tube_mesh.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::humans {
 namespace {
 
 // The body part of a vertex: that of the paper joint whose bone carries most of its weight
 // (nearest joint in the rest pose when no bone is mapped).
-BodyPart part_near(const RestLandmarks& L, const Eigen::Vector3d& p) {
-  static constexpr std::array<BodyPart, kNumJoints> kPart = {
-      BodyPart::Head, BodyPart::Neck, BodyPart::RUpperArm, BodyPart::RForearm, BodyPart::RHand,
-      BodyPart::LUpperArm, BodyPart::LForearm, BodyPart::LHand, BodyPart::RThigh, BodyPart::RShin,
-      BodyPart::RFoot, BodyPart::LThigh, BodyPart::LShin, BodyPart::LFoot, BodyPart::Torso};
+core::BodyPart part_near(const RestLandmarks& L, const Eigen::Vector3d& p) {
+  static constexpr std::array<core::BodyPart, core::kNumJoints> kPart = {
+      core::BodyPart::Head, core::BodyPart::Neck, core::BodyPart::RUpperArm, core::BodyPart::RForearm, core::BodyPart::RHand,
+      core::BodyPart::LUpperArm, core::BodyPart::LForearm, core::BodyPart::LHand, core::BodyPart::RThigh, core::BodyPart::RShin,
+      core::BodyPart::RFoot, core::BodyPart::LThigh, core::BodyPart::LShin, core::BodyPart::LFoot, core::BodyPart::Torso};
   int best = 0;
-  for (int j = 1; j < kNumJoints; ++j)
+  for (int j = 1; j < core::kNumJoints; ++j)
     if ((L.joint[j] - p).squaredNorm() < (L.joint[best] - p).squaredNorm()) best = j;
   return kPart[best];
 }
 
-Rgb8 colour_of(BodyPart part, const Appearance& a) {
+Rgb8 colour_of(core::BodyPart part, const Appearance& a) {
   switch (part) {
-    case BodyPart::Head: case BodyPart::Neck: case BodyPart::RHand: case BodyPart::LHand:
-    case BodyPart::RForearm: case BodyPart::LForearm: return a.skin;
-    case BodyPart::Torso: case BodyPart::RUpperArm: case BodyPart::LUpperArm: return a.shirt;
-    case BodyPart::RFoot: case BodyPart::LFoot: return a.shoes;
+    case core::BodyPart::Head: case core::BodyPart::Neck: case core::BodyPart::RHand: case core::BodyPart::LHand:
+    case core::BodyPart::RForearm: case core::BodyPart::LForearm: return a.skin;
+    case core::BodyPart::Torso: case core::BodyPart::RUpperArm: case core::BodyPart::LUpperArm: return a.shirt;
+    case core::BodyPart::RFoot: case core::BodyPart::LFoot: return a.shoes;
     default: return a.trousers;
   }
 }
@@ -41,12 +41,12 @@ Rgb8 colour_of(BodyPart part, const Appearance& a) {
 SkinnedBody build_asset_body(const HumanModel& m) {
   const std::filesystem::path file = m.spec.body.asset.empty() ? m.spec.motion.clip : m.spec.body.asset;
   if (!std::filesystem::is_regular_file(file))
-    throw InputError(m.spec.mark, "body asset '" + file.string() + "' does not exist");
+    throw core::InputError(m.spec.mark, "body asset '" + file.string() + "' does not exist");
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                               aiProcess_LimitBoneWeights | aiProcess_GenSmoothNormals);
   if (scene == nullptr || scene->mRootNode == nullptr)
-    throw InputError(m.spec.mark, "cannot read body asset '" + file.string() + "': " + importer.GetErrorString());
+    throw core::InputError(m.spec.mark, "cannot read body asset '" + file.string() + "': " + importer.GetErrorString());
   const Skeleton asset_nodes = skeleton_from_nodes(scene->mRootNode);
   std::vector<Eigen::Affine3d> asset_global;
   compose_global(asset_nodes, asset_nodes.rest_local, asset_global);
@@ -64,7 +64,7 @@ SkinnedBody build_asset_body(const HumanModel& m) {
       const aiBone* b = mesh->mBones[bi];
       const int bone = m.clip.skeleton.find(b->mName.C_Str());
       if (bone < 0)
-        throw InputError(m.spec.mark, "bone '" + std::string(b->mName.C_Str()) + "' of body asset '" + file.string() +
+        throw core::InputError(m.spec.mark, "bone '" + std::string(b->mName.C_Str()) + "' of body asset '" + file.string() +
                                           "' is not in motion clip '" + m.clip.file.string() + "'");
       if (!skin_of_bone.count(bone)) {
         skin_of_bone[bone] = static_cast<int>(body.skin_bones.size());
@@ -99,7 +99,7 @@ SkinnedBody build_asset_body(const HumanModel& m) {
         p_clip += inf.weight[k] * (bone_bind[ws[k].first] * p_mesh);
       }
       const Eigen::Vector3d p_body = m.T_body_clip * p_clip;
-      const BodyPart part = part_near(L, p_body);
+      const core::BodyPart part = part_near(L, p_body);
       body.rest.positions_m.push_back(p_body.cast<float>());
       body.rest.normals.push_back(Eigen::Vector3f::UnitZ());
       body.rest.parts.push_back(part);
@@ -111,9 +111,9 @@ SkinnedBody build_asset_body(const HumanModel& m) {
         for (int k = 0; k < 3; ++k) body.rest.indices.push_back(base + mesh->mFaces[f].mIndices[k]);
   }
   if (body.rest.positions_m.empty())
-    throw InputError(m.spec.mark, "body asset '" + file.string() + "' has no skinned mesh");
+    throw core::InputError(m.spec.mark, "body asset '" + file.string() + "' has no skinned mesh");
   finish_normals(body.rest);
   return body;
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::humans

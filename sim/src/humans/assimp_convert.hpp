@@ -3,9 +3,9 @@
 #include <assimp/scene.h>
 #include <Eigen/Geometry>
 
-#include "mvskel/sim/skeleton.hpp"
+#include "mvskel/sim/humans/skeleton.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::humans {
 
 inline Eigen::Affine3d to_eigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d e;
@@ -16,4 +16,4 @@ inline Eigen::Affine3d to_eigen(const aiMatrix4x4& m) {
 // Every node of the file as a bone, parents before children.
 Skeleton skeleton_from_nodes(const aiNode* root);
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::humans

@@ -1,6 +1,6 @@
 // make_human and the ground-truth queries: load clip + rig, set up the clip -> body frame
 // (units, axes, height, floor), build the body, and pose bones at scene times.
-#include "mvskel/sim/human.hpp"
+#include "mvskel/sim/humans/human.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "humans/human_model.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::humans {
 namespace {
 
 // Anthropometric ratios (Drillis & Contini 1966 via Winter, "Biomechanics and Motor Control of
@@ -29,7 +29,7 @@ std::string bone_list(const Skeleton& s) {
 int resolve(const Skeleton& s, const BonePoint& p, const std::string& what, const MotionClip& clip) {
   const int b = s.find(p.bone);
   if (b < 0)
-    throw InputError(p.mark, "bone '" + p.bone + "' (" + what + ") is not in motion clip '" +
+    throw core::InputError(p.mark, "bone '" + p.bone + "' (" + what + ") is not in motion clip '" +
                                  clip.file.string() + "' (its bones: " + bone_list(s) + ")");
   return b;
 }
@@ -43,7 +43,7 @@ bool rig_fits(const RigMap& rig, const Skeleton& s) {
 RigMap choose_rig_map(const PersonSpec& spec, const MotionClip& clip) {
   if (!spec.motion.rig_map.empty()) {
     if (!std::filesystem::is_regular_file(spec.motion.rig_map))
-      throw InputError(spec.mark, "rig map '" + spec.motion.rig_map.string() + "' does not exist");
+      throw core::InputError(spec.mark, "rig map '" + spec.motion.rig_map.string() + "' does not exist");
     return load_rig_map(spec.motion.rig_map);
   }
   const auto dir = default_rigs_dir();
@@ -57,7 +57,7 @@ RigMap choose_rig_map(const PersonSpec& spec, const MotionClip& clip) {
     RigMap rig = load_rig_map(f);
     if (rig_fits(rig, clip.skeleton)) return rig;
   }
-  throw InputError(spec.mark, "no rig map in '" + dir.string() + "' fits the bones of motion clip '" +
+  throw core::InputError(spec.mark, "no rig map in '" + dir.string() + "' fits the bones of motion clip '" +
                                   clip.file.string() + "': give motion.rig_map");
 }
 
@@ -91,7 +91,7 @@ RestLandmarks rest_landmarks(const HumanModel& m) {
   RestLandmarks r;
   r.size = m.spec.body.height_m / 1.75;
   const auto& g = m.rest_global_body;
-  for (int j = 0; j < kNumJoints; ++j) r.joint[j] = g[m.joint_bone[j]] * m.joint_local[j];
+  for (int j = 0; j < core::kNumJoints; ++j) r.joint[j] = g[m.joint_bone[j]] * m.joint_local[j];
   r.head_base = g[m.face_bone].translation();
   const double H = m.spec.body.height_m;
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ(), fwd = Eigen::Vector3d::UnitX();
@@ -102,9 +102,9 @@ RestLandmarks rest_landmarks(const HumanModel& m) {
     const int b = m.clip.skeleton.find(p->bone);
     return Eigen::Vector3d(g[b] * to_bone_local(m, rest_clip, b, p->offset_m));
   };
-  r.head_top = landmark(m.rig.head_top, r.joint[index(Joint::Head)] + up * 0.12 * r.size);
+  r.head_top = landmark(m.rig.head_top, r.joint[core::index(core::Joint::Head)] + up * 0.12 * r.size);
   for (const bool right : {true, false}) {
-    const Eigen::Vector3d ankle = r.joint[index(right ? Joint::RAnkle : Joint::LAnkle)];
+    const Eigen::Vector3d ankle = r.joint[core::index(right ? core::Joint::RAnkle : core::Joint::LAnkle)];
     const double sole_z = ankle.z() - kAnkleHeightPerH * H;
     Eigen::Vector3d toe = landmark(right ? m.rig.r_toe : m.rig.l_toe, ankle + fwd * kToeAheadPerH * H);
     toe.z() = sole_z;
@@ -139,12 +139,12 @@ void pose_bones(const HumanModel& m, double t_s, BonePose& out) {
 
 Human make_human(const PersonSpec& spec) {
   if (!(spec.body.height_m > 0.3 && spec.body.height_m < 3.0))
-    throw InputError(spec.mark, "body height_m must be in (0.3, 3) m");
-  if (!(spec.body.girth > 0.2 && spec.body.girth < 5.0)) throw InputError(spec.mark, "body girth must be in (0.2, 5)");
-  if (!(spec.motion.speed >= 0.0)) throw InputError(spec.mark, "motion speed must be >= 0");
+    throw core::InputError(spec.mark, "body height_m must be in (0.3, 3) m");
+  if (!(spec.body.girth > 0.2 && spec.body.girth < 5.0)) throw core::InputError(spec.mark, "body girth must be in (0.2, 5)");
+  if (!(spec.motion.speed >= 0.0)) throw core::InputError(spec.mark, "motion speed must be >= 0");
   for (std::size_t i = 1; i < spec.placement.path.size(); ++i)
     if (!(spec.placement.path[i].t_s > spec.placement.path[i - 1].t_s))
-      throw InputError(spec.mark, "path waypoint times must increase");
+      throw core::InputError(spec.mark, "path waypoint times must increase");
 
   auto m = std::make_shared<HumanModel>();
   m->spec = spec;
@@ -152,8 +152,8 @@ Human make_human(const PersonSpec& spec) {
   m->rig = choose_rig_map(spec, m->clip);
   drop_leading_frames(m->clip, m->rig.reference_frames, spec.mark);
   const Skeleton& sk = m->clip.skeleton;
-  for (int j = 0; j < kNumJoints; ++j)
-    m->joint_bone[j] = resolve(sk, m->rig.joints[j], "joint " + std::string(joint_name(static_cast<Joint>(j))), m->clip);
+  for (int j = 0; j < core::kNumJoints; ++j)
+    m->joint_bone[j] = resolve(sk, m->rig.joints[j], "joint " + std::string(core::joint_name(static_cast<core::Joint>(j))), m->clip);
   m->face_bone = resolve(sk, {m->rig.face_bone, {}, m->rig.face_mark}, "face", m->clip);
   for (const auto* lm : {&m->rig.head_top, &m->rig.r_toe, &m->rig.l_toe})
     if (*lm) resolve(sk, **lm, "landmark", m->clip);
@@ -162,7 +162,7 @@ Human make_human(const PersonSpec& spec) {
 
   std::vector<Eigen::Affine3d> rest_clip;
   compose_global(sk, sk.rest_local, rest_clip);
-  for (int j = 0; j < kNumJoints; ++j)
+  for (int j = 0; j < core::kNumJoints; ++j)
     m->joint_local[j] = to_bone_local(*m, rest_clip, m->joint_bone[j], m->rig.joints[j].offset_m);
   for (int i = 0; i < kNumFacePoints; ++i) m->face_local[i] = to_bone_local(*m, rest_clip, m->face_bone, m->rig.face_offsets_m[i]);
 
@@ -180,15 +180,15 @@ Human make_human(const PersonSpec& spec) {
   {
     const RestLandmarks r = rest_landmarks(*m);
     const auto& p = r.joint;
-    const Eigen::Vector3d hip_centre = 0.5 * (p[index(Joint::RHip)] + p[index(Joint::LHip)]);
-    const double legs = 0.5 * ((p[index(Joint::RHip)] - p[index(Joint::RKnee)]).norm() +
-                               (p[index(Joint::RKnee)] - p[index(Joint::RAnkle)]).norm() +
-                               (p[index(Joint::LHip)] - p[index(Joint::LKnee)]).norm() +
-                               (p[index(Joint::LKnee)] - p[index(Joint::LAnkle)]).norm());
+    const Eigen::Vector3d hip_centre = 0.5 * (p[core::index(core::Joint::RHip)] + p[core::index(core::Joint::LHip)]);
+    const double legs = 0.5 * ((p[core::index(core::Joint::RHip)] - p[core::index(core::Joint::RKnee)]).norm() +
+                               (p[core::index(core::Joint::RKnee)] - p[core::index(core::Joint::RAnkle)]).norm() +
+                               (p[core::index(core::Joint::LHip)] - p[core::index(core::Joint::LKnee)]).norm() +
+                               (p[core::index(core::Joint::LKnee)] - p[core::index(core::Joint::LAnkle)]).norm());
     m->clip_standing_height_m = (r.head_top.z() - hip_centre.z() + legs) / (1.0 - kAnkleHeightPerH);
   }
   if (!(m->clip_standing_height_m > 1e-3))
-    throw InputError(spec.mark, "the rest skeleton of '" + spec.motion.clip.string() + "' has no height (check the rig map's up axis)");
+    throw core::InputError(spec.mark, "the rest skeleton of '" + spec.motion.clip.string() + "' has no height (check the rig map's up axis)");
   m->height_scale = spec.body.height_m / m->clip_standing_height_m;
   set_frame(m->unit_scale_m * m->height_scale, 0.0);
 
@@ -196,7 +196,7 @@ Human make_human(const PersonSpec& spec) {
   // clip's lowest instant, so a clip that jumps leaves the floor rather than sinking into it.
   {
     const RestLandmarks r = rest_landmarks(*m);
-    const int ra = m->joint_bone[index(Joint::RAnkle)], la = m->joint_bone[index(Joint::LAnkle)];
+    const int ra = m->joint_bone[core::index(core::Joint::RAnkle)], la = m->joint_bone[core::index(core::Joint::LAnkle)];
     const std::array<std::pair<int, Eigen::Vector3d>, 4> soles = {{
         {ra, m->rest_global_body[ra].inverse() * r.r_heel}, {ra, m->rest_global_body[ra].inverse() * r.r_toe},
         {la, m->rest_global_body[la].inverse() * r.l_heel}, {la, m->rest_global_body[la].inverse() * r.l_toe}}};
@@ -241,11 +241,11 @@ static RetargetPose& scratch_retarget() {
   return pose;
 }
 
-PersonPose pose_at(const Human& human, double t_s) {
+core::PersonPose pose_at(const Human& human, double t_s) {
   const HumanModel& m = *human.model;
   BonePose& pose = scratch_pose();
   pose_bones(m, t_s, pose);
-  PersonPose out;
+  core::PersonPose out;
   out.person_id = human.person_id;
   if (m.retarget) {
     RetargetPose& rp = scratch_retarget();
@@ -253,18 +253,18 @@ PersonPose pose_at(const Human& human, double t_s) {
     out.p_world_m = rp.joint_world;
     return out;
   }
-  for (int j = 0; j < kNumJoints; ++j) out.p_world_m[j] = carried_point(pose, m.joint_bone[j], m.joint_local[j]);
+  for (int j = 0; j < core::kNumJoints; ++j) out.p_world_m[j] = carried_point(pose, m.joint_bone[j], m.joint_local[j]);
   return out;
 }
 
 std::array<Eigen::Vector3d, 17> coco17_at(const Human& human, double t_s) {
   const HumanModel& m = *human.model;
-  const PersonPose p = pose_at(human, t_s);
+  const core::PersonPose p = pose_at(human, t_s);
   BonePose& pose = scratch_pose();  // still holds t_s's bones
   std::array<Eigen::Vector3d, 17> out{};
   for (int i = 0; i < kNumFacePoints; ++i)
     out[i] = m.retarget ? scratch_retarget().face_world[i] : carried_point(pose, m.face_bone, m.face_local[i]);
-  for (int c = kNumFacePoints; c < 17; ++c) out[c] = p.p_world_m[index(*coco17_to_paper(c))];
+  for (int c = kNumFacePoints; c < 17; ++c) out[c] = p.p_world_m[core::index(*core::coco17_to_paper(c))];
   return out;
 }
 
@@ -311,4 +311,4 @@ HumanInfo describe(const Human& human) {
   return i;
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::humans

@@ -16,52 +16,52 @@
 
 #include "humans/clip_axes.hpp"
 #include "humans/tube_mesh.hpp"
-#include "mvskel/core/yaml_reader.hpp"
+#include "mvskel/core/yaml/reader.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::humans {
 namespace {
 
 // Target points: the 15 joints, then these.
-enum Extra { kHipCentre = kNumJoints, kHeadTop, kRHandTip, kLHandTip, kRToe, kLToe, kFace0, kNumPoints = kFace0 + kNumFacePoints };
+enum Extra { kHipCentre = core::kNumJoints, kHeadTop, kRHandTip, kLHandTip, kRToe, kLToe, kFace0, kNumPoints = kFace0 + kNumFacePoints };
 enum class Secondary { Points, BoneForward, BoneUp };
 
 struct TargetBone {
-  BodyPart part;
+  core::BodyPart part;
   int origin;                 // target point the bone turns about
   int end;                    // target point along its primary direction
   std::vector<int> carries;   // target points that move with it
-  Joint src_bone_joint;       // clip bone (via this joint's mapping) for BoneForward / BoneUp / hand & foot
+  core::Joint src_bone_joint;       // clip bone (via this joint's mapping) for BoneForward / BoneUp / hand & foot
   Secondary secondary;
   int sec_a = 0, sec_b = 0;   // for Points: the direction sec_b - sec_a (target and source points)
   double radius_m;            // thickness at 1.75 m, for the weights
 };
 
 const std::vector<TargetBone>& target_bones() {
-  using J = Joint;
+  using J = core::Joint;
   static const std::vector<TargetBone> k = {
-      {BodyPart::Pelvis, kHipCentre, index(J::Chest), {index(J::Chest), index(J::RHip), index(J::LHip)}, J::Chest, Secondary::Points, index(J::RHip), index(J::LHip), 0.15},
-      {BodyPart::Torso, index(J::Chest), index(J::Neck), {index(J::Neck), index(J::RShoulder), index(J::LShoulder)}, J::Chest, Secondary::Points, index(J::RShoulder), index(J::LShoulder), 0.15},
-      {BodyPart::Head, index(J::Neck), index(J::Head), {index(J::Head), kHeadTop, kFace0, kFace0 + 1, kFace0 + 2, kFace0 + 3, kFace0 + 4}, J::Head, Secondary::Points, kFace0 + 4, kFace0 + 3, 0.09},
-      {BodyPart::RUpperArm, index(J::RShoulder), index(J::RElbow), {index(J::RElbow)}, J::RShoulder, Secondary::BoneForward, 0, 0, 0.05},
-      {BodyPart::RForearm, index(J::RElbow), index(J::RWrist), {index(J::RWrist)}, J::RElbow, Secondary::BoneForward, 0, 0, 0.04},
-      {BodyPart::RHand, index(J::RWrist), kRHandTip, {kRHandTip}, J::RWrist, Secondary::BoneForward, 0, 0, 0.035},
-      {BodyPart::LUpperArm, index(J::LShoulder), index(J::LElbow), {index(J::LElbow)}, J::LShoulder, Secondary::BoneForward, 0, 0, 0.05},
-      {BodyPart::LForearm, index(J::LElbow), index(J::LWrist), {index(J::LWrist)}, J::LElbow, Secondary::BoneForward, 0, 0, 0.04},
-      {BodyPart::LHand, index(J::LWrist), kLHandTip, {kLHandTip}, J::LWrist, Secondary::BoneForward, 0, 0, 0.035},
-      {BodyPart::RThigh, index(J::RHip), index(J::RKnee), {index(J::RKnee)}, J::RHip, Secondary::BoneForward, 0, 0, 0.08},
-      {BodyPart::RShin, index(J::RKnee), index(J::RAnkle), {index(J::RAnkle)}, J::RKnee, Secondary::BoneForward, 0, 0, 0.055},
-      {BodyPart::RFoot, index(J::RAnkle), kRToe, {kRToe}, J::RAnkle, Secondary::BoneUp, 0, 0, 0.04},
-      {BodyPart::LThigh, index(J::LHip), index(J::LKnee), {index(J::LKnee)}, J::LHip, Secondary::BoneForward, 0, 0, 0.08},
-      {BodyPart::LShin, index(J::LKnee), index(J::LAnkle), {index(J::LAnkle)}, J::LKnee, Secondary::BoneForward, 0, 0, 0.055},
-      {BodyPart::LFoot, index(J::LAnkle), kLToe, {kLToe}, J::LAnkle, Secondary::BoneUp, 0, 0, 0.04}};
+      {core::BodyPart::Pelvis, kHipCentre, core::index(J::Chest), {core::index(J::Chest), core::index(J::RHip), core::index(J::LHip)}, J::Chest, Secondary::Points, core::index(J::RHip), core::index(J::LHip), 0.15},
+      {core::BodyPart::Torso, core::index(J::Chest), core::index(J::Neck), {core::index(J::Neck), core::index(J::RShoulder), core::index(J::LShoulder)}, J::Chest, Secondary::Points, core::index(J::RShoulder), core::index(J::LShoulder), 0.15},
+      {core::BodyPart::Head, core::index(J::Neck), core::index(J::Head), {core::index(J::Head), kHeadTop, kFace0, kFace0 + 1, kFace0 + 2, kFace0 + 3, kFace0 + 4}, J::Head, Secondary::Points, kFace0 + 4, kFace0 + 3, 0.09},
+      {core::BodyPart::RUpperArm, core::index(J::RShoulder), core::index(J::RElbow), {core::index(J::RElbow)}, J::RShoulder, Secondary::BoneForward, 0, 0, 0.05},
+      {core::BodyPart::RForearm, core::index(J::RElbow), core::index(J::RWrist), {core::index(J::RWrist)}, J::RElbow, Secondary::BoneForward, 0, 0, 0.04},
+      {core::BodyPart::RHand, core::index(J::RWrist), kRHandTip, {kRHandTip}, J::RWrist, Secondary::BoneForward, 0, 0, 0.035},
+      {core::BodyPart::LUpperArm, core::index(J::LShoulder), core::index(J::LElbow), {core::index(J::LElbow)}, J::LShoulder, Secondary::BoneForward, 0, 0, 0.05},
+      {core::BodyPart::LForearm, core::index(J::LElbow), core::index(J::LWrist), {core::index(J::LWrist)}, J::LElbow, Secondary::BoneForward, 0, 0, 0.04},
+      {core::BodyPart::LHand, core::index(J::LWrist), kLHandTip, {kLHandTip}, J::LWrist, Secondary::BoneForward, 0, 0, 0.035},
+      {core::BodyPart::RThigh, core::index(J::RHip), core::index(J::RKnee), {core::index(J::RKnee)}, J::RHip, Secondary::BoneForward, 0, 0, 0.08},
+      {core::BodyPart::RShin, core::index(J::RKnee), core::index(J::RAnkle), {core::index(J::RAnkle)}, J::RKnee, Secondary::BoneForward, 0, 0, 0.055},
+      {core::BodyPart::RFoot, core::index(J::RAnkle), kRToe, {kRToe}, J::RAnkle, Secondary::BoneUp, 0, 0, 0.04},
+      {core::BodyPart::LThigh, core::index(J::LHip), core::index(J::LKnee), {core::index(J::LKnee)}, J::LHip, Secondary::BoneForward, 0, 0, 0.08},
+      {core::BodyPart::LShin, core::index(J::LKnee), core::index(J::LAnkle), {core::index(J::LAnkle)}, J::LKnee, Secondary::BoneForward, 0, 0, 0.055},
+      {core::BodyPart::LFoot, core::index(J::LAnkle), kLToe, {kLToe}, J::LAnkle, Secondary::BoneUp, 0, 0, 0.04}};
   return k;
 }
 
 // Hand and foot directions are not given by two clip joints: they come from the clip bone's
 // rotation applied to its rest direction.
 bool primary_from_bone(int bone_index) {
-  const BodyPart p = target_bones()[bone_index].part;
-  return p == BodyPart::RHand || p == BodyPart::LHand || p == BodyPart::RFoot || p == BodyPart::LFoot;
+  const core::BodyPart p = target_bones()[bone_index].part;
+  return p == core::BodyPart::RHand || p == core::BodyPart::LHand || p == core::BodyPart::RFoot || p == core::BodyPart::LFoot;
 }
 
 Eigen::Matrix3d frame(const Eigen::Vector3d& primary, const Eigen::Vector3d& secondary) {
@@ -95,8 +95,8 @@ Eigen::Matrix3d bone_rotation(const HumanModel& m, const Eigen::Affine3d& global
 // Source points at one instant (body frame): the 15 joints, hip centre, face.
 std::array<Eigen::Vector3d, kNumPoints> source_points(const HumanModel& m, const std::vector<Eigen::Affine3d>& global) {
   std::array<Eigen::Vector3d, kNumPoints> p{};
-  for (int j = 0; j < kNumJoints; ++j) p[j] = m.T_body_clip * (global[m.joint_bone[j]] * m.joint_local[j]);
-  p[kHipCentre] = 0.5 * (p[index(Joint::RHip)] + p[index(Joint::LHip)]);
+  for (int j = 0; j < core::kNumJoints; ++j) p[j] = m.T_body_clip * (global[m.joint_bone[j]] * m.joint_local[j]);
+  p[kHipCentre] = 0.5 * (p[core::index(core::Joint::RHip)] + p[core::index(core::Joint::LHip)]);
   for (int i = 0; i < kNumFacePoints; ++i) p[kFace0 + i] = m.T_body_clip * (global[m.face_bone] * m.face_local[i]);
   return p;
 }
@@ -111,7 +111,7 @@ void solve(const HumanModel& m, const Retarget& r, const std::vector<Eigen::Affi
   q[kHipCentre] = src[kHipCentre] + Eigen::Vector3d(0, 0, r.dz_m);
   for (std::size_t b = 0; b < bones.size(); ++b) {
     const TargetBone& tb = bones[b];
-    const Eigen::Matrix3d rel = bone_rotation(m, global[m.joint_bone[index(tb.src_bone_joint)]]) * r.src_rest_rotation[b].transpose();
+    const Eigen::Matrix3d rel = bone_rotation(m, global[m.joint_bone[core::index(tb.src_bone_joint)]]) * r.src_rest_rotation[b].transpose();
     const Eigen::Vector3d primary = primary_from_bone(static_cast<int>(b)) ? Eigen::Vector3d(rel * r.src_rest_primary[b])
                                                                            : Eigen::Vector3d(src[tb.end] - src[tb.origin]);
     Eigen::Vector3d secondary;
@@ -138,10 +138,10 @@ Landmarks load_landmarks(const std::filesystem::path& file) {
       "nose", "left_eye", "right_eye", "left_ear", "right_ear"};
   // Strict like a rig map (core's YAML reader): a misspelt or missing point is an error at its line.
   const std::string label = file.string();
-  const yaml::Value doc(yaml::load_document(file), label, "", SourceMark{label, 1, 1});
-  yaml::MapReader r = doc.as_map({"units_m", "up", "forward", "points"});
+  const core::yaml::Value doc(core::yaml::load_document(file), label, "", core::SourceMark{label, 1, 1});
+  core::yaml::MapReader r = doc.as_map({"units_m", "up", "forward", "points"});
   const ClipAxes axes = read_clip_axes(r);
-  const double units = r.number_or("units_m", 1.0, yaml::Range::positive());
+  const double units = r.number_or("units_m", 1.0, core::yaml::Range::positive());
   Landmarks L;
   L.to_body.row(0) = axes.forward.transpose();
   L.to_body.row(1) = axes.up.cross(axes.forward).transpose();
@@ -150,10 +150,10 @@ Landmarks load_landmarks(const std::filesystem::path& file) {
   std::vector<std::string> names;
   for (const char* n : kNames)
     if (*n != '\0') names.emplace_back(n);
-  yaml::MapReader pts = r.get("points").as_map(names);
+  core::yaml::MapReader pts = r.get("points").as_map(names);
   for (int i = 0; i < kNumPoints; ++i)
     if (i != kHipCentre) L.p[i] = L.to_body * pts.get(kNames[i]).as_vector<3>();
-  L.p[kHipCentre] = 0.5 * (L.p[index(Joint::RHip)] + L.p[index(Joint::LHip)]);
+  L.p[kHipCentre] = 0.5 * (L.p[core::index(core::Joint::RHip)] + L.p[core::index(core::Joint::LHip)]);
   return L;
 }
 
@@ -164,11 +164,11 @@ SkinnedBody build_human_zae_body(HumanModel& m) {
   const char* models = std::getenv("MVSKEL_ASSIMP_MODELS_DIR");
   const std::filesystem::path models_dir = models != nullptr && *models != '\0' ? models : "/usr/share/assimp/models";
   const std::filesystem::path file = m.spec.body.asset.empty() ? models_dir / "Collada" / "human.zae" : m.spec.body.asset;
-  if (!std::filesystem::is_regular_file(file)) throw InputError(m.spec.mark, "body mesh '" + file.string() + "' does not exist");
+  if (!std::filesystem::is_regular_file(file)) throw core::InputError(m.spec.mark, "body mesh '" + file.string() + "' does not exist");
   Landmarks L = load_landmarks(default_rigs_dir() / "human_zae_landmarks.yaml");
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
-  if (scene == nullptr || scene->mNumMeshes == 0) throw InputError(m.spec.mark, "cannot read body mesh '" + file.string() + "': " + importer.GetErrorString());
+  if (scene == nullptr || scene->mNumMeshes == 0) throw core::InputError(m.spec.mark, "cannot read body mesh '" + file.string() + "': " + importer.GetErrorString());
 
   // Gather all meshes (body and eyes) in the body frame, scaled to height_m, soles at z = 0.
   std::vector<float> xyz;
@@ -214,24 +214,24 @@ SkinnedBody build_human_zae_body(HumanModel& m) {
   const auto src = source_points(m, rest_clip);
   for (std::size_t b = 0; b < bones.size(); ++b) {
     const TargetBone& tb = bones[b];
-    const int clip_bone = m.joint_bone[index(tb.src_bone_joint)];
+    const int clip_bone = m.joint_bone[core::index(tb.src_bone_joint)];
     r->src_rest_rotation.push_back(bone_rotation(m, rest_clip[clip_bone]));
     Eigen::Vector3d src_primary = src[tb.end] - src[tb.origin];
-    if (tb.part == BodyPart::RHand) src_primary = src[index(Joint::RWrist)] - src[index(Joint::RElbow)];
-    if (tb.part == BodyPart::LHand) src_primary = src[index(Joint::LWrist)] - src[index(Joint::LElbow)];
-    if (tb.part == BodyPart::RFoot) src_primary = src_rest.r_toe - src[index(Joint::RAnkle)];
-    if (tb.part == BodyPart::LFoot) src_primary = src_rest.l_toe - src[index(Joint::LAnkle)];
+    if (tb.part == core::BodyPart::RHand) src_primary = src[core::index(core::Joint::RWrist)] - src[core::index(core::Joint::RElbow)];
+    if (tb.part == core::BodyPart::LHand) src_primary = src[core::index(core::Joint::LWrist)] - src[core::index(core::Joint::LElbow)];
+    if (tb.part == core::BodyPart::RFoot) src_primary = src_rest.r_toe - src[core::index(core::Joint::RAnkle)];
+    if (tb.part == core::BodyPart::LFoot) src_primary = src_rest.l_toe - src[core::index(core::Joint::LAnkle)];
     r->src_rest_primary.push_back(src_primary);
     Eigen::Vector3d secondary = tb.secondary == Secondary::Points ? Eigen::Vector3d(r->rest[tb.sec_b] - r->rest[tb.sec_a])
                               : tb.secondary == Secondary::BoneForward ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitZ();
     r->rest_frame.push_back(frame(r->rest[tb.end] - r->rest[tb.origin], secondary));
   }
   // Hip height: the target's legs (plus ankle height) against the clip's, so the feet stay on the floor.
-  const auto leg = [](const auto& p, Joint h, Joint k, Joint a) { return (p[index(h)] - p[index(k)]).norm() + (p[index(k)] - p[index(a)]).norm(); };
-  const double tgt_leg = 0.5 * (leg(r->rest, Joint::RHip, Joint::RKnee, Joint::RAnkle) + leg(r->rest, Joint::LHip, Joint::LKnee, Joint::LAnkle)) +
-                         0.5 * (r->rest[index(Joint::RAnkle)].z() + r->rest[index(Joint::LAnkle)].z());
-  const double src_leg = 0.5 * (leg(src, Joint::RHip, Joint::RKnee, Joint::RAnkle) + leg(src, Joint::LHip, Joint::LKnee, Joint::LAnkle)) +
-                         (src[index(Joint::RAnkle)].z() - src_rest.r_heel.z());
+  const auto leg = [](const auto& p, core::Joint h, core::Joint k, core::Joint a) { return (p[core::index(h)] - p[core::index(k)]).norm() + (p[core::index(k)] - p[core::index(a)]).norm(); };
+  const double tgt_leg = 0.5 * (leg(r->rest, core::Joint::RHip, core::Joint::RKnee, core::Joint::RAnkle) + leg(r->rest, core::Joint::LHip, core::Joint::LKnee, core::Joint::LAnkle)) +
+                         0.5 * (r->rest[core::index(core::Joint::RAnkle)].z() + r->rest[core::index(core::Joint::LAnkle)].z());
+  const double src_leg = 0.5 * (leg(src, core::Joint::RHip, core::Joint::RKnee, core::Joint::RAnkle) + leg(src, core::Joint::LHip, core::Joint::LKnee, core::Joint::LAnkle)) +
+                         (src[core::index(core::Joint::RAnkle)].z() - src_rest.r_heel.z());
   r->dz_m = tgt_leg - src_leg;
   r->T_clip_body = m.T_body_clip.inverse();
 
@@ -255,12 +255,12 @@ SkinnedBody build_human_zae_body(HumanModel& m) {
     }
   body.rest.indices = idx;
   const Appearance& look = m.spec.appearance;
-  const Eigen::Vector3d nose = r->rest[index(Joint::Head)];
+  const Eigen::Vector3d nose = r->rest[core::index(core::Joint::Head)];
   for (std::size_t v = 0; v < nv; ++v) {
     const Eigen::Vector3d p = body.rest.positions_m[v].cast<double>();
     std::vector<std::pair<double, int>> d;
     for (std::size_t b = 0; b < bones.size(); ++b) {
-      const Eigen::Vector3d a = r->rest[bones[b].origin], e = r->rest[bones[b].end == index(Joint::Head) ? kHeadTop : bones[b].end];
+      const Eigen::Vector3d a = r->rest[bones[b].origin], e = r->rest[bones[b].end == core::index(core::Joint::Head) ? kHeadTop : bones[b].end];
       const Eigen::Vector3d ab = e - a;
       const double u = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
       d.push_back({(p - (a + u * ab)).norm() / (bones[b].radius_m * size), static_cast<int>(b)});
@@ -277,15 +277,15 @@ SkinnedBody build_human_zae_body(HumanModel& m) {
     }
     for (float& w : inf.weight) w /= total;
     body.influence.push_back(inf);
-    BodyPart part = bones[d[0].second].part;
+    core::BodyPart part = bones[d[0].second].part;
     Rgb8 colour = look.skin;
     switch (part) {
-      case BodyPart::Pelvis: case BodyPart::RThigh: case BodyPart::LThigh: case BodyPart::RShin: case BodyPart::LShin: colour = look.trousers; break;
-      case BodyPart::Torso: colour = look.shirt; break;
-      case BodyPart::RUpperArm: case BodyPart::LUpperArm: colour = look.shirt; break;
-      case BodyPart::RFoot: case BodyPart::LFoot: colour = look.shoes; break;
-      case BodyPart::Head:
-        if (p.z() < nose.z() - 0.07 * size) part = BodyPart::Neck;
+      case core::BodyPart::Pelvis: case core::BodyPart::RThigh: case core::BodyPart::LThigh: case core::BodyPart::RShin: case core::BodyPart::LShin: colour = look.trousers; break;
+      case core::BodyPart::Torso: colour = look.shirt; break;
+      case core::BodyPart::RUpperArm: case core::BodyPart::LUpperArm: colour = look.shirt; break;
+      case core::BodyPart::RFoot: case core::BodyPart::LFoot: colour = look.shoes; break;
+      case core::BodyPart::Head:
+        if (p.z() < nose.z() - 0.07 * size) part = core::BodyPart::Neck;
         else if (p.z() > nose.z() + 0.06 * size || (p.x() < nose.x() - 0.11 * size && p.z() > nose.z() - 0.04 * size)) colour = look.hair;
         break;
       default: break;
@@ -315,8 +315,8 @@ void retarget_pose(const HumanModel& m, const BonePose& pose, RetargetPose& out)
     out.skin[b] = (T_world_body * M).matrix().topRows<3>().cast<float>();
     out.segments[b] = {T_world_body * q[bones[b].origin], T_world_body * q[bones[b].end]};
   }
-  for (int j = 0; j < kNumJoints; ++j) out.joint_world[j] = T_world_body * q[j];
+  for (int j = 0; j < core::kNumJoints; ++j) out.joint_world[j] = T_world_body * q[j];
   for (int i = 0; i < kNumFacePoints; ++i) out.face_world[i] = T_world_body * q[kFace0 + i];
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::humans

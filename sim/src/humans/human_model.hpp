@@ -11,11 +11,11 @@
 
 #include <Eigen/Geometry>
 
-#include "mvskel/sim/human.hpp"
-#include "mvskel/sim/motion.hpp"
-#include "mvskel/sim/rig_map.hpp"
+#include "mvskel/sim/humans/human.hpp"
+#include "mvskel/sim/humans/motion.hpp"
+#include "mvskel/sim/humans/rig_map.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::humans {
 
 // Up to four bone influences per vertex (linear-blend skinning). Indices are into
 // SkinnedBody::skin_bones; unused slots have weight 0.
@@ -39,8 +39,8 @@ struct HumanModel {
   PersonSpec spec;
   MotionClip clip;
   RigMap rig;
-  JointArray<int> joint_bone{};               // skeleton bone carrying each joint
-  JointArray<Eigen::Vector3d> joint_local = zero_joints<Eigen::Vector3d>();  // in that bone's frame, clip units
+  core::JointArray<int> joint_bone{};               // skeleton bone carrying each joint
+  core::JointArray<Eigen::Vector3d> joint_local = core::zero_joints<Eigen::Vector3d>();  // in that bone's frame, clip units
   int face_bone = -1;
   std::array<Eigen::Vector3d, kNumFacePoints> face_local{};
   int root_bone = -1;                         // topmost bone with position keys (root motion)
@@ -79,7 +79,7 @@ void skin_with(const SkinnedBody& body, const SkinMatrix* bone_matrices, Triangl
 // The retargeted skeleton at one instant (world frame).
 struct RetargetPose {
   std::vector<SkinMatrix> skin;                      // per skin bone of the body
-  JointArray<Eigen::Vector3d> joint_world = zero_joints<Eigen::Vector3d>();
+  core::JointArray<Eigen::Vector3d> joint_world = core::zero_joints<Eigen::Vector3d>();
   std::array<Eigen::Vector3d, kNumFacePoints> face_world{};
   std::vector<BoneSegment> segments;
 };
@@ -94,10 +94,10 @@ SkinnedBody build_human_zae_body(HumanModel& model);
 
 // Rest-pose body-frame landmarks the bodies are built around (human.cpp).
 struct RestLandmarks {
-  JointArray<Eigen::Vector3d> joint;  // the 15 joints
+  core::JointArray<Eigen::Vector3d> joint;  // the 15 joints
   Eigen::Vector3d head_base, head_top, r_toe, l_toe, r_heel, l_heel;
   double size = 1.0;                  // height_m / 1.75: scales the body's radii
 };
 RestLandmarks rest_landmarks(const HumanModel& model);
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::humans

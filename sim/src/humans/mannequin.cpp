@@ -7,7 +7,7 @@
 
 #include "humans/tube_mesh.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::humans {
 namespace {
 
 struct Builder {
@@ -40,8 +40,8 @@ int common_ancestor(const Skeleton& s, int a, int b) {
 SkinnedBody build_mannequin(const HumanModel& m) {
   Builder B{m, {}, {}};
   const RestLandmarks L = rest_landmarks(m);
-  const auto J = [&](Joint j) { return L.joint[index(j)]; };
-  const auto bone = [&](Joint j) { return m.joint_bone[index(j)]; };
+  const auto J = [&](core::Joint j) { return L.joint[core::index(j)]; };
+  const auto bone = [&](core::Joint j) { return m.joint_bone[core::index(j)]; };
   const double s = L.size, g = m.spec.body.girth;
   const Appearance& look = m.spec.appearance;
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ(), fwd = Eigen::Vector3d::UnitX();
@@ -50,15 +50,15 @@ SkinnedBody build_mannequin(const HumanModel& m) {
 
   // --- Torso and pelvis: one tube up the spine chain, elliptical, widest at hips and chest.
   {
-    const int pelvis = common_ancestor(sk, bone(Joint::RHip), bone(Joint::LHip));
+    const int pelvis = common_ancestor(sk, bone(core::Joint::RHip), bone(core::Joint::LHip));
     std::vector<int> chain;
-    for (int x = bone(Joint::Neck); x >= 0; x = sk.parent[x]) {
+    for (int x = bone(core::Joint::Neck); x >= 0; x = sk.parent[x]) {
       chain.push_back(x);
       if (x == pelvis) break;
     }
     std::reverse(chain.begin(), chain.end());
-    const Eigen::Vector3d hip_c = 0.5 * (J(Joint::RHip) + J(Joint::LHip));
-    const Eigen::Vector3d neck = J(Joint::Neck);
+    const Eigen::Vector3d hip_c = 0.5 * (J(core::Joint::RHip) + J(core::Joint::LHip));
+    const Eigen::Vector3d neck = J(core::Joint::Neck);
     const Eigen::Vector3d bottom = hip_c - up * 0.08 * s, top = neck + up * 0.04 * s;
     // The chain as a polyline in height, for the spine's curve.
     std::vector<Eigen::Vector3d> line = {bottom, hip_c};
@@ -76,8 +76,8 @@ SkinnedBody build_mannequin(const HumanModel& m) {
     };
     const double z0 = bottom.z(), z1 = top.z();
     const double f_hip = (hip_c.z() - z0) / (z1 - z0), f_sh = (neck.z() - z0) / (z1 - z0);
-    const double w_hip = 0.5 * (J(Joint::LHip) - J(Joint::RHip)).norm() + 0.07 * s * g;
-    const double w_sh = 0.5 * (J(Joint::LShoulder) - J(Joint::RShoulder)).norm();
+    const double w_hip = 0.5 * (J(core::Joint::LHip) - J(core::Joint::RHip)).norm() + 0.07 * s * g;
+    const double w_sh = 0.5 * (J(core::Joint::LShoulder) - J(core::Joint::RShoulder)).norm();
     // Profile (fraction of height, half-width, half-depth): hips, waist, chest, shoulders.
     const double f_belt = f_hip + 0.22 * (f_sh - f_hip);
     const std::vector<std::array<double, 3>> profile = {
@@ -121,7 +121,7 @@ SkinnedBody build_mannequin(const HumanModel& m) {
     for (std::size_t i = 0; i + 1 < t.keys.size(); ++i) {
       const double zmid = 0.5 * (t.keys[i].p.z() + t.keys[i + 1].p.z());
       const bool lower = (zmid - z0) / (z1 - z0) < f_belt;
-      t.segments.push_back({B.skin(driver(t.keys[i].p.z() + 1e-4)), lower ? BodyPart::Pelvis : BodyPart::Torso,
+      t.segments.push_back({B.skin(driver(t.keys[i].p.z() + 1e-4)), lower ? core::BodyPart::Pelvis : core::BodyPart::Torso,
                             lower ? look.trousers : look.shirt});
       if (i > 0 && t.segments[i].skin_bone != t.segments[i - 1].skin_bone) t.keys[i].blend_m = 0.05 * s;
     }
@@ -135,9 +135,9 @@ SkinnedBody build_mannequin(const HumanModel& m) {
     t.around = 12;
     t.ring_spacing_m = spacing;
     const double r = 0.05 * s * g;
-    t.keys = {{J(Joint::Neck) - up * 0.03 * s, r, r, 0.0}, {L.head_base, 0.9 * r, 0.9 * r, 0.03 * s},
+    t.keys = {{J(core::Joint::Neck) - up * 0.03 * s, r, r, 0.0}, {L.head_base, 0.9 * r, 0.9 * r, 0.03 * s},
               {L.head_base + up * 0.04 * s, 0.9 * r, 0.9 * r, 0.0}};
-    t.segments = {{B.skin(bone(Joint::Neck)), BodyPart::Neck, look.skin}, {B.skin(m.face_bone), BodyPart::Neck, look.skin}};
+    t.segments = {{B.skin(bone(core::Joint::Neck)), core::BodyPart::Neck, look.skin}, {B.skin(m.face_bone), core::BodyPart::Neck, look.skin}};
     append_tube(t, B.body);
   }
 
@@ -146,12 +146,12 @@ SkinnedBody build_mannequin(const HumanModel& m) {
   {
     // The crown at the rig's head top (so the body is height_m tall), kept 8-14.5 cm above the
     // nose so that a rig with an odd head end still gets a head-sized head.
-    const double top_z = std::clamp(L.head_top.z(), J(Joint::Head).z() + 0.08 * s, J(Joint::Head).z() + 0.145 * s);
-    Eigen::Vector3d centre = J(Joint::Head) - fwd * 0.085 * s;
+    const double top_z = std::clamp(L.head_top.z(), J(core::Joint::Head).z() + 0.08 * s, J(core::Joint::Head).z() + 0.145 * s);
+    Eigen::Vector3d centre = J(core::Joint::Head) - fwd * 0.085 * s;
     centre.z() = top_z - 0.115 * s;
     const std::size_t first = B.body.rest.positions_m.size();
     append_ellipsoid(centre, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.10, 0.08, 0.115) * s, 16, 24,
-                     B.skin(m.face_bone), BodyPart::Head, look.skin, B.body);
+                     B.skin(m.face_bone), core::BodyPart::Head, look.skin, B.body);
     for (std::size_t v = first; v < B.body.rest.positions_m.size(); ++v) {
       const Eigen::Vector3d d = B.body.rest.positions_m[v].cast<double>() - centre;
       if (d.z() > 0.045 * s || (d.x() < -0.03 * s && d.z() > -0.05 * s)) B.body.rest.colours[v] = look.hair;
@@ -160,8 +160,8 @@ SkinnedBody build_mannequin(const HumanModel& m) {
 
   // --- Arms: shoulder -> elbow -> wrist -> hand tip; short sleeves; flat hands.
   for (const bool right : {true, false}) {
-    const Joint sh = right ? Joint::RShoulder : Joint::LShoulder, el = right ? Joint::RElbow : Joint::LElbow,
-                wr = right ? Joint::RWrist : Joint::LWrist;
+    const core::Joint sh = right ? core::Joint::RShoulder : core::Joint::LShoulder, el = right ? core::Joint::RElbow : core::Joint::LElbow,
+                wr = right ? core::Joint::RWrist : core::Joint::LWrist;
     const Eigen::Vector3d dir = (J(wr) - J(el)).normalized();
     Tube t;
     t.ref = fwd;
@@ -175,9 +175,9 @@ SkinnedBody build_mannequin(const HumanModel& m) {
               {J(wr) + dir * 0.08 * s, 0.045 * gs, 0.018 * gs, 0.0},
               {J(wr) + dir * 0.17 * s, 0.03 * gs, 0.012 * gs, 0.0}};
     const int b_sh = B.skin(bone(sh)), b_el = B.skin(bone(el)), b_wr = B.skin(bone(wr));
-    const BodyPart upper = right ? BodyPart::RUpperArm : BodyPart::LUpperArm;
-    const BodyPart fore = right ? BodyPart::RForearm : BodyPart::LForearm;
-    const BodyPart hand = right ? BodyPart::RHand : BodyPart::LHand;
+    const core::BodyPart upper = right ? core::BodyPart::RUpperArm : core::BodyPart::LUpperArm;
+    const core::BodyPart fore = right ? core::BodyPart::RForearm : core::BodyPart::LForearm;
+    const core::BodyPart hand = right ? core::BodyPart::RHand : core::BodyPart::LHand;
     t.segments = {{b_sh, upper, look.shirt}, {b_sh, upper, look.skin}, {b_el, fore, look.skin},
                   {b_wr, hand, look.skin}, {b_wr, hand, look.skin}};
     append_tube(t, B.body);
@@ -185,8 +185,8 @@ SkinnedBody build_mannequin(const HumanModel& m) {
 
   // --- Legs: hip -> knee -> ankle in trousers.
   for (const bool right : {true, false}) {
-    const Joint hp = right ? Joint::RHip : Joint::LHip, kn = right ? Joint::RKnee : Joint::LKnee,
-                an = right ? Joint::RAnkle : Joint::LAnkle;
+    const core::Joint hp = right ? core::Joint::RHip : core::Joint::LHip, kn = right ? core::Joint::RKnee : core::Joint::LKnee,
+                an = right ? core::Joint::RAnkle : core::Joint::LAnkle;
     Tube t;
     t.ref = fwd;
     t.around = 16;
@@ -198,8 +198,8 @@ SkinnedBody build_mannequin(const HumanModel& m) {
               {J(kn) + 0.3 * (J(an) - J(kn)), 0.052 * gs, 0.052 * gs, 0.0},
               {J(an), 0.036 * gs, 0.036 * gs, 0.0}};
     const int b_hp = B.skin(bone(hp)), b_kn = B.skin(bone(kn));
-    const BodyPart thigh = right ? BodyPart::RThigh : BodyPart::LThigh;
-    const BodyPart shin = right ? BodyPart::RShin : BodyPart::LShin;
+    const core::BodyPart thigh = right ? core::BodyPart::RThigh : core::BodyPart::LThigh;
+    const core::BodyPart shin = right ? core::BodyPart::RShin : core::BodyPart::LShin;
     t.segments = {{b_hp, thigh, look.trousers}, {b_hp, thigh, look.trousers}, {b_kn, shin, look.trousers},
                   {b_kn, shin, look.trousers}};
     append_tube(t, B.body);
@@ -220,8 +220,8 @@ SkinnedBody build_mannequin(const HumanModel& m) {
     t.keys = {{heel + dir * h + lift, h, 0.8 * w, 0.0},
               {toe - dir * 0.06 * s + lift, 0.9 * h, w, 0.0},
               {toe - dir * 0.6 * h + up * 0.7 * h, 0.6 * h, 0.8 * w, 0.0}};
-    const int b = B.skin(bone(right ? Joint::RAnkle : Joint::LAnkle));
-    const BodyPart foot = right ? BodyPart::RFoot : BodyPart::LFoot;
+    const int b = B.skin(bone(right ? core::Joint::RAnkle : core::Joint::LAnkle));
+    const core::BodyPart foot = right ? core::BodyPart::RFoot : core::BodyPart::LFoot;
     t.segments = {{b, foot, look.shoes}, {b, foot, look.shoes}};
     append_tube(t, B.body);
   }
@@ -230,4 +230,4 @@ SkinnedBody build_mannequin(const HumanModel& m) {
   return std::move(B.body);
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::humans

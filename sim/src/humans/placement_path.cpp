@@ -4,7 +4,7 @@
 
 #include "humans/human_model.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::humans {
 namespace {
 // Half-width of the window the heading is measured over: a corner turns the body over ~0.5 s
 // instead of snapping (people turn over a step or two).
@@ -37,4 +37,4 @@ double path_heading_rad(const std::vector<Waypoint>& path, double t) {
   return use ? std::atan2(use->y(), use->x()) : 0.0;
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::humans

@@ -7,13 +7,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "mvskel/core/transform.hpp"
-#include "mvskel/sim/human.hpp"
+#include "mvskel/sim/humans/human.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::humans {
 namespace {
 
 struct Pinhole {
-  Isometry3 T_camera_world;
+  core::Isometry3 T_camera_world;
   double f, cx, cy;
   bool project(const Eigen::Vector3d& p_world, Eigen::Vector3d& uvz) const {
     const Eigen::Vector3d p = T_camera_world * p_world;
@@ -24,18 +24,18 @@ struct Pinhole {
 };
 
 // The 15-joint skeleton's limbs.
-constexpr std::array<std::pair<Joint, Joint>, 14> kLimbs = {{
-    {Joint::Head, Joint::Neck}, {Joint::Neck, Joint::RShoulder}, {Joint::RShoulder, Joint::RElbow},
-    {Joint::RElbow, Joint::RWrist}, {Joint::Neck, Joint::LShoulder}, {Joint::LShoulder, Joint::LElbow},
-    {Joint::LElbow, Joint::LWrist}, {Joint::Neck, Joint::Chest}, {Joint::Chest, Joint::RHip},
-    {Joint::RHip, Joint::RKnee}, {Joint::RKnee, Joint::RAnkle}, {Joint::Chest, Joint::LHip},
-    {Joint::LHip, Joint::LKnee}, {Joint::LKnee, Joint::LAnkle}}};
+constexpr std::array<std::pair<core::Joint, core::Joint>, 14> kLimbs = {{
+    {core::Joint::Head, core::Joint::Neck}, {core::Joint::Neck, core::Joint::RShoulder}, {core::Joint::RShoulder, core::Joint::RElbow},
+    {core::Joint::RElbow, core::Joint::RWrist}, {core::Joint::Neck, core::Joint::LShoulder}, {core::Joint::LShoulder, core::Joint::LElbow},
+    {core::Joint::LElbow, core::Joint::LWrist}, {core::Joint::Neck, core::Joint::Chest}, {core::Joint::Chest, core::Joint::RHip},
+    {core::Joint::RHip, core::Joint::RKnee}, {core::Joint::RKnee, core::Joint::RAnkle}, {core::Joint::Chest, core::Joint::LHip},
+    {core::Joint::LHip, core::Joint::LKnee}, {core::Joint::LKnee, core::Joint::LAnkle}}};
 
 }  // namespace
 
 cv::Mat preview_image(const std::vector<Human>& people, double t_s, const Eigen::Vector3d& eye,
                       const Eigen::Vector3d& target, int width, int height, double hfov_deg) {
-  const Pinhole cam{look_at(eye, target).inverse(), 0.5 * width / std::tan(0.5 * hfov_deg * std::numbers::pi / 180.0),
+  const Pinhole cam{core::look_at(eye, target).inverse(), 0.5 * width / std::tan(0.5 * hfov_deg * std::numbers::pi / 180.0),
                     0.5 * width, 0.5 * height};
   cv::Mat image(height, width, CV_8UC3, cv::Scalar(235, 235, 235));
   cv::Mat zbuf(height, width, CV_32FC1, cv::Scalar(1e9f));
@@ -90,15 +90,15 @@ cv::Mat preview_image(const std::vector<Human>& people, double t_s, const Eigen:
   }
   // Ground truth on top, whatever occludes it, so it can be compared with the body.
   for (const Human& h : people) {
-    const PersonPose p = pose_at(h, t_s);
-    JointArray<Eigen::Vector3d> uv;
-    JointArray<bool> in{};
-    for (int j = 0; j < kNumJoints; ++j) in[j] = cam.project(p.p_world_m[j], uv[j]);
+    const core::PersonPose p = pose_at(h, t_s);
+    core::JointArray<Eigen::Vector3d> uv;
+    core::JointArray<bool> in{};
+    for (int j = 0; j < core::kNumJoints; ++j) in[j] = cam.project(p.p_world_m[j], uv[j]);
     for (const auto& [a, b] : kLimbs)
-      if (in[index(a)] && in[index(b)])
-        cv::line(image, {int(uv[index(a)].x()), int(uv[index(a)].y())}, {int(uv[index(b)].x()), int(uv[index(b)].y())},
+      if (in[core::index(a)] && in[core::index(b)])
+        cv::line(image, {int(uv[core::index(a)].x()), int(uv[core::index(a)].y())}, {int(uv[core::index(b)].x()), int(uv[core::index(b)].y())},
                  cv::Scalar(0, 200, 255), 1, cv::LINE_AA);
-    for (int j = 0; j < kNumJoints; ++j)
+    for (int j = 0; j < core::kNumJoints; ++j)
       if (in[j]) cv::circle(image, {int(uv[j].x()), int(uv[j].y())}, 3, cv::Scalar(0, 0, 255), cv::FILLED, cv::LINE_AA);
     for (const auto& q : coco17_at(h, t_s)) {
       Eigen::Vector3d u;
@@ -108,4 +108,4 @@ cv::Mat preview_image(const std::vector<Human>& people, double t_s, const Eigen:
   return image;
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::humans

@@ -6,16 +6,16 @@
 #include <string>
 #include <vector>
 
-#include "mvskel/sim/rig_map.hpp"
+#include "mvskel/sim/humans/rig_map.hpp"
 
 #include "humans/clip_axes.hpp"
-#include "mvskel/core/yaml_reader.hpp"
+#include "mvskel/core/yaml/reader.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::humans {
 namespace {
 
-using yaml::MapReader;
-using yaml::Value;
+using core::yaml::MapReader;
+using core::yaml::Value;
 
 constexpr std::array<const char*, kNumFacePoints> kFaceNames = {"nose", "left_eye", "right_eye",
                                                                  "left_ear", "right_ear"};
@@ -44,17 +44,17 @@ BonePoint parse_bone_point(const Value& v) {
 
 std::vector<std::string> paper_joint_names() {
   std::vector<std::string> names;
-  for (int i = 0; i < kNumJoints; ++i) names.emplace_back(joint_name(static_cast<Joint>(i)));
+  for (int i = 0; i < core::kNumJoints; ++i) names.emplace_back(core::joint_name(static_cast<core::Joint>(i)));
   return names;
 }
 
 // joint name -> bone point, all 15 joints, each once. The keys are read one by one (rather than
 // through MapReader's key check) so that a wrong one reads "unknown joint name".
-JointArray<BonePoint> parse_joints(const Value& joints) {
+core::JointArray<BonePoint> parse_joints(const Value& joints) {
   joints.expect_map();
   const std::vector<std::string> names = paper_joint_names();
-  JointArray<BonePoint> out;
-  JointArray<std::optional<SourceMark>> first;  // where each joint was mapped
+  core::JointArray<BonePoint> out;
+  core::JointArray<std::optional<core::SourceMark>> first;  // where each joint was mapped
   for (const auto& kv : joints.node()) {
     const Value key(kv.first, joints.file(), joints.path(), joints.mark());
     const std::size_t j = key.as_choice(names, "joint name");
@@ -68,11 +68,11 @@ JointArray<BonePoint> parse_joints(const Value& joints) {
 }
 
 RigMap parse_root(const YAML::Node& root, const std::string& file) {
-  const Value doc(root, file, "", SourceMark{file, 1, 1});
+  const Value doc(root, file, "", core::SourceMark{file, 1, 1});
   MapReader r = doc.as_map({"units_m", "up", "forward", "reference_frames", "joints", "face", "landmarks"});
   RigMap map;
   map.file = file;
-  map.unit_scale_m = r.get("units_m", "metres per clip unit").as_number(yaml::Range::positive());
+  map.unit_scale_m = r.get("units_m", "metres per clip unit").as_number(core::yaml::Range::positive());
   const ClipAxes axes = read_clip_axes(r);
   map.up_clip = axes.up;
   map.forward_clip = axes.forward;
@@ -98,11 +98,11 @@ RigMap parse_root(const YAML::Node& root, const std::string& file) {
 }  // namespace
 
 RigMap parse_rig_map(const std::string& yaml_text, const std::string& file_label) {
-  return parse_root(yaml::parse_document(yaml_text, file_label), file_label);
+  return parse_root(core::yaml::parse_document(yaml_text, file_label), file_label);
 }
 
 RigMap load_rig_map(const std::filesystem::path& file) {
-  RigMap map = parse_root(yaml::load_document(file), file.string());
+  RigMap map = parse_root(core::yaml::load_document(file), file.string());
   map.file = file;
   return map;
 }
@@ -113,4 +113,4 @@ std::filesystem::path default_rigs_dir() {
   return std::filesystem::path(MVSKEL_SOURCE_DIR) / "scenes" / "rigs";
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::humans

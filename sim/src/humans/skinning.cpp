@@ -3,7 +3,7 @@
 // bones blend (each bone's matrix is a rigid motion, so the inverse transpose is not needed).
 #include "humans/human_model.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::humans {
 
 void skin_body(const SkinnedBody& body, const BonePose& pose, TriangleMesh& out) {
   thread_local std::vector<SkinMatrix> skin;
@@ -48,4 +48,4 @@ void skin_with(const SkinnedBody& body, const SkinMatrix* bone_m, TriangleMesh& 
   }
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::humans

@@ -5,14 +5,14 @@
 #include <cmath>
 #include <numbers>
 
-namespace mvskel::sim {
+namespace mvskel::sim::humans {
 namespace {
 
 struct Ring {
   Eigen::Vector3d c, t;
   double rx, ry;
   SkinInfluence influence;
-  BodyPart part;
+  core::BodyPart part;
   Rgb8 colour;
 };
 
@@ -41,7 +41,7 @@ void frame(const Eigen::Vector3d& t, const Eigen::Vector3d& ref, Eigen::Vector3d
   v = t.cross(u);
 }
 
-std::uint32_t add_vertex(SkinnedBody& body, const Eigen::Vector3d& p, const SkinInfluence& inf, BodyPart part, Rgb8 colour) {
+std::uint32_t add_vertex(SkinnedBody& body, const Eigen::Vector3d& p, const SkinInfluence& inf, core::BodyPart part, Rgb8 colour) {
   body.rest.positions_m.push_back(p.cast<float>());
   body.rest.normals.push_back(Eigen::Vector3f::UnitZ());
   body.rest.colours.push_back(colour);
@@ -155,7 +155,7 @@ void append_tube(const Tube& tube, SkinnedBody& body) {
 }
 
 void append_ellipsoid(const Eigen::Vector3d& centre, const Eigen::Matrix3d& R, const Eigen::Vector3d& half,
-                      int rings, int around, int skin_bone, BodyPart part, Rgb8 colour, SkinnedBody& body) {
+                      int rings, int around, int skin_bone, core::BodyPart part, Rgb8 colour, SkinnedBody& body) {
   SkinInfluence inf;
   inf.bone[0] = static_cast<std::uint16_t>(skin_bone);
   inf.weight[0] = 1.0f;
@@ -202,4 +202,4 @@ void finish_normals(TriangleMesh& mesh) {
     mesh.normals[v] = acc[v].norm() > 0 ? acc[v].normalized() : Eigen::Vector3f::UnitZ();
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::humans

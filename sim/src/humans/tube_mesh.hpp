@@ -6,7 +6,7 @@
 
 #include "humans/human_model.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::humans {
 
 struct TubeKey {
   Eigen::Vector3d p;
@@ -16,7 +16,7 @@ struct TubeKey {
 
 struct TubeSegment {  // between key i and key i + 1
   int skin_bone = 0;
-  BodyPart part = BodyPart::None;
+  core::BodyPart part = core::BodyPart::None;
   Rgb8 colour;
 };
 
@@ -34,9 +34,9 @@ void append_tube(const Tube& tube, SkinnedBody& body);
 
 // Appends an ellipsoid with the given half-axes along the axes of `R` (columns), rigid to one bone.
 void append_ellipsoid(const Eigen::Vector3d& centre, const Eigen::Matrix3d& R, const Eigen::Vector3d& half_axes,
-                      int rings, int around, int skin_bone, BodyPart part, Rgb8 colour, SkinnedBody& body);
+                      int rings, int around, int skin_bone, core::BodyPart part, Rgb8 colour, SkinnedBody& body);
 
 // Area-weighted vertex normals of the rest mesh.
 void finish_normals(TriangleMesh& mesh);
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::humans

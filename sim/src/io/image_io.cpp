@@ -1,4 +1,4 @@
-#include "mvskel/sim/image_io.hpp"
+#include "mvskel/sim/io/image_io.hpp"
 
 #include <cmath>
 #include <vector>
@@ -11,17 +11,17 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "mvskel/core/atomic_file.hpp"
 #include "mvskel/core/error.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::io {
 namespace fs = std::filesystem;
 
 void write_depth_exr(const fs::path& path, const cv::Mat& depth_m) {
   if (depth_m.type() != CV_32FC1 || depth_m.empty())
     throw std::invalid_argument("write_depth_exr: expected a non-empty CV_32FC1 image for " + path.string());
   const cv::Mat img = depth_m.isContinuous() ? depth_m : depth_m.clone();
-  write_via_temp(path, [&](const fs::path& tmp) {
+  core::io::write_via_temp(path, [&](const fs::path& tmp) {
     // ZIP compression is lossless and deterministic; one FLOAT channel named Z (depth convention).
     Imf::Header header(img.cols, img.rows);
     header.compression() = Imf::ZIP_COMPRESSION;
@@ -36,13 +36,13 @@ void write_depth_exr(const fs::path& path, const cv::Mat& depth_m) {
 }
 
 cv::Mat read_depth_exr(const fs::path& path) {
-  if (!fs::exists(path)) throw InputError({path.string(), 0, 0}, "depth file not found");
+  if (!fs::exists(path)) throw core::InputError({path.string(), 0, 0}, "depth file not found");
   try {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
     const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
     if (!file.header().channels().findChannel("Z"))
-      throw InputError({path.string(), 0, 0}, "EXR has no 'Z' channel");
+      throw core::InputError({path.string(), 0, 0}, "EXR has no 'Z' channel");
     cv::Mat depth(h, w, CV_32FC1, cv::Scalar(0));
     Imf::FrameBuffer fb;
     char* base = reinterpret_cast<char*>(depth.ptr<float>()) -
@@ -52,10 +52,10 @@ cv::Mat read_depth_exr(const fs::path& path) {
     file.setFrameBuffer(fb);
     file.readPixels(dw.min.y, dw.max.y);
     return depth;
-  } catch (const InputError&) {
+  } catch (const core::InputError&) {
     throw;
   } catch (const std::exception& e) {
-    throw InputError({path.string(), 0, 0}, std::string("cannot read EXR: ") + e.what());
+    throw core::InputError({path.string(), 0, 0}, std::string("cannot read EXR: ") + e.what());
   }
 }
 
@@ -83,23 +83,23 @@ cv::Mat mm16_to_depth(const cv::Mat& depth_mm) {
 void write_png(const fs::path& path, const cv::Mat& image) {
   // Compression level fixed so output bytes do not depend on OpenCV's defaults changing.
   const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 3};
-  write_via_temp(path, [&](const fs::path& tmp) {
+  core::io::write_via_temp(path, [&](const fs::path& tmp) {
     if (!cv::imwrite(tmp.string(), image, params)) throw std::runtime_error("cannot write " + path.string());
   });
 }
 
 void write_jpeg(const fs::path& path, const cv::Mat& bgr, int quality) {
   const std::vector<int> params = {cv::IMWRITE_JPEG_QUALITY, quality};
-  write_via_temp(path, [&](const fs::path& tmp) {
+  core::io::write_via_temp(path, [&](const fs::path& tmp) {
     if (!cv::imwrite(tmp.string(), bgr, params)) throw std::runtime_error("cannot write " + path.string());
   });
 }
 
 cv::Mat read_image(const fs::path& path, int flags) {
-  if (!fs::exists(path)) throw InputError({path.string(), 0, 0}, "image file not found");
+  if (!fs::exists(path)) throw core::InputError({path.string(), 0, 0}, "image file not found");
   cv::Mat img = cv::imread(path.string(), flags);
-  if (img.empty()) throw InputError({path.string(), 0, 0}, "cannot decode image");
+  if (img.empty()) throw core::InputError({path.string(), 0, 0}, "cannot decode image");
   return img;
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::io

@@ -1,16 +1,16 @@
-#include "mvskel/sim/recorder.hpp"
+#include "mvskel/sim/io/recorder.hpp"
 
 #include <cstdio>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "mvskel/core/atomic_file.hpp"
 #include "mvskel/core/error.hpp"
-#include "mvskel/sim/image_io.hpp"
-#include "mvskel/sim/truth_jsonl.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/sim/io/image_io.hpp"
+#include "mvskel/sim/io/truth_jsonl.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::io {
 namespace fs = std::filesystem;
 namespace {
 
@@ -42,7 +42,7 @@ Recorder::Recorder(fs::path dir, std::vector<std::string> cameras, nlohmann::jso
 }
 
 void Recorder::write(const SimulatedCapture& c) {
-  const RgbdFrame& f = c.frame;
+  const core::RgbdFrame& f = c.frame;
   if (f.camera_index < 0 || static_cast<std::size_t>(f.camera_index) >= cameras_.size())
     throw std::invalid_argument("Recorder::write: camera index out of range");
   const fs::path cam = cameras_[static_cast<std::size_t>(f.camera_index)];
@@ -94,20 +94,20 @@ void Recorder::finish() {
   for (std::size_t i = 0; i < cameras_.size(); ++i) counts[cameras_[i]] = per_camera_[i];
   nlohmann::json manifest = {{"format", "mvskel-render/1"}, {"complete", true}, {"captures", written_},
                              {"captures_per_camera", counts}, {"cameras", cameras_}, {"scene", scene_info_}};
-  write_file_atomic(dir_ / "manifest.json", manifest.dump(2) + "\n");
+  core::io::write_file_atomic(dir_ / "manifest.json", manifest.dump(2) + "\n");
 }
 
 std::vector<RecordedCaptureEntry> read_frame_index(const fs::path& dir) {
   const fs::path index = dir / "frames.jsonl";
   std::ifstream in(index);
-  if (!in) throw InputError({index.string(), 0, 0}, "not a rendered folder (no frames.jsonl)");
+  if (!in) throw core::InputError({index.string(), 0, 0}, "not a rendered folder (no frames.jsonl)");
   std::vector<RecordedCaptureEntry> entries;
   std::string line;
   int line_no = 0;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty()) continue;
-    const SourceMark where{index.string(), line_no, 0};
+    const core::SourceMark where{index.string(), line_no, 0};
     try {
       const auto j = nlohmann::json::parse(line);
       RecordedCaptureEntry e;
@@ -125,14 +125,14 @@ std::vector<RecordedCaptureEntry> read_frame_index(const fs::path& dir) {
       e.colour_part = file("colour_part");
       entries.push_back(std::move(e));
     } catch (const nlohmann::json::exception& ex) {
-      throw InputError(where, std::string("bad frame record: ") + ex.what());
+      throw core::InputError(where, std::string("bad frame record: ") + ex.what());
     }
   }
   return entries;
 }
 
-RgbdFrame load_recorded_frame(const RecordedCaptureEntry& e) {
-  RgbdFrame f;
+core::RgbdFrame load_recorded_frame(const RecordedCaptureEntry& e) {
+  core::RgbdFrame f;
   f.camera_index = e.camera_index;
   f.camera_name = e.camera_name;
   f.frame_index = e.frame_index;
@@ -145,39 +145,39 @@ RgbdFrame load_recorded_frame(const RecordedCaptureEntry& e) {
 }
 
 RecordedTruthReader::RecordedTruthReader(const fs::path& dir) : file_(dir / "ground_truth.jsonl"), in_(file_) {
-  if (!in_) throw InputError({file_.string(), 0, 0}, "cannot open the ground truth (rendered folder without ground_truth.jsonl?)");
+  if (!in_) throw core::InputError({file_.string(), 0, 0}, "cannot open the ground truth (rendered folder without ground_truth.jsonl?)");
 }
 
-FrameTruth RecordedTruthReader::next(const RecordedCaptureEntry& e) {
+core::FrameTruth RecordedTruthReader::next(const RecordedCaptureEntry& e) {
   std::string line;
   do {
     if (!std::getline(in_, line))
-      throw InputError({file_.string(), line_no_, 0}, "ends before the capture of camera '" + e.camera_name +
+      throw core::InputError({file_.string(), line_no_, 0}, "ends before the capture of camera '" + e.camera_name +
                                                            "' frame " + std::to_string(e.frame_index) +
                                                            " listed in frames.jsonl");
     ++line_no_;
   } while (line.empty());
-  const SourceMark where{file_.string(), line_no_, 0};
+  const core::SourceMark where{file_.string(), line_no_, 0};
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(line);
   } catch (const nlohmann::json::exception& ex) {
-    throw InputError(where, std::string("bad ground-truth record: ") + ex.what());
+    throw core::InputError(where, std::string("bad ground-truth record: ") + ex.what());
   }
-  FrameTruth t = truth_from_json(j, where);
+  core::FrameTruth t = truth_from_json(j, where);
   if (t.camera_index != e.camera_index || t.frame_index != e.frame_index)
-    throw InputError(where, "camera " + std::to_string(t.camera_index) + " frame " + std::to_string(t.frame_index) +
+    throw core::InputError(where, "camera " + std::to_string(t.camera_index) + " frame " + std::to_string(t.frame_index) +
                                 " but frames.jsonl lists camera " + std::to_string(e.camera_index) + " frame " +
                                 std::to_string(e.frame_index) + " here (the two files must be in the same order)");
 
   const auto label = [&](const fs::path& path, const char* name, int type) {
     if (path.empty())
-      throw InputError(where, "frames.jsonl lists no " + std::string(name) + " label image for camera '" +
+      throw core::InputError(where, "frames.jsonl lists no " + std::string(name) + " label image for camera '" +
                                   e.camera_name + "' frame " + std::to_string(e.frame_index) +
                                   " (render with label images)");
     cv::Mat img = read_image(path, cv::IMREAD_UNCHANGED);
     if (img.type() != type)
-      throw InputError({path.string(), 0, 0}, std::string(name) + " label image has OpenCV type " +
+      throw core::InputError({path.string(), 0, 0}, std::string(name) + " label image has OpenCV type " +
                                                   std::to_string(img.type()) + ", expected " +
                                                   (type == CV_16UC1 ? "CV_16UC1" : "CV_8UC1"));
     return img;
@@ -185,8 +185,8 @@ FrameTruth RecordedTruthReader::next(const RecordedCaptureEntry& e) {
   t.instance_colour = label(e.colour_instance, "colour_instance", CV_16UC1);
   t.part_colour = label(e.colour_part, "colour_part", CV_8UC1);
   if (t.instance_colour.size() != t.part_colour.size())
-    throw InputError({e.colour_part.string(), 0, 0}, "colour_part label image is not the size of colour_instance");
+    throw core::InputError({e.colour_part.string(), 0, 0}, "colour_part label image is not the size of colour_instance");
   return t;
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::io

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "mvskel/sim/gl_context.hpp"
+#include "mvskel/sim/render/gl_context.hpp"
 
 namespace mvskel::sim::render {
 

@@ -2,7 +2,7 @@
 
 namespace mvskel::sim::render {
 
-Eigen::Matrix4f clip_from_camera(const PinholeCamera& c, double near_m, double far_m) {
+Eigen::Matrix4f clip_from_camera(const core::PinholeCamera& c, double near_m, double far_m) {
   const double w = c.width_px, h = c.height_px;
   // x_ndc = 2 (u + 0.5) / w - 1 with u = fx X / Z + cx, i.e. x_clip = (2 fx / w) X + ((2 cx + 1) / w - 1) Z
   // and w_clip = Z; the same for y with fy, cy, h.
@@ -17,7 +17,7 @@ Eigen::Matrix4f clip_from_camera(const PinholeCamera& c, double near_m, double f
   return m.cast<float>();
 }
 
-Eigen::Matrix4f camera_from_world(const Isometry3& T_world_camera) {
+Eigen::Matrix4f camera_from_world(const core::Isometry3& T_world_camera) {
   return T_world_camera.inverse().matrix().cast<float>();
 }
 

@@ -15,9 +15,9 @@ namespace mvskel::sim::render {
 // OpenCV row order without a flip. The mirror turns front faces clockwise (glFrontFace(GL_CW)).
 // Depth: the standard perspective mapping of [near_m, far_m] onto [-1, 1]; metric z is not read
 // from the depth buffer (see the plane output of the shaders), so its precision only orders hits.
-Eigen::Matrix4f clip_from_camera(const PinholeCamera& camera, double near_m, double far_m);
+Eigen::Matrix4f clip_from_camera(const core::PinholeCamera& camera, double near_m, double far_m);
 
 // The world -> camera matrix, T_world_camera.inverse(), computed in double and rounded once.
-Eigen::Matrix4f camera_from_world(const Isometry3& T_world_camera);
+Eigen::Matrix4f camera_from_world(const core::Isometry3& T_world_camera);
 
 }  // namespace mvskel::sim::render

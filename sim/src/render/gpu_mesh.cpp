@@ -18,7 +18,7 @@ bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
 void check_lengths(const TriangleMesh& m, const std::string& what) {
   const std::size_t n = m.positions_m.size();
   auto mismatch = [&](const char* field, std::size_t size) {
-    return InputError(what + " mesh: " + field + " has " + std::to_string(size) + " entries but positions_m has " +
+    return core::InputError(what + " mesh: " + field + " has " + std::to_string(size) + " entries but positions_m has " +
                       std::to_string(n));
   };
   if (m.normals.size() != n) throw mismatch("normals", m.normals.size());
@@ -31,19 +31,19 @@ void check_lengths(const TriangleMesh& m, const std::string& what) {
 void validate_mesh(const TriangleMesh& m, const std::string& what) {
   check_lengths(m, what);
   if (m.indices.size() % 3 != 0)
-    throw InputError(what + " mesh: indices has " + std::to_string(m.indices.size()) + " entries, not a multiple of 3");
+    throw core::InputError(what + " mesh: indices has " + std::to_string(m.indices.size()) + " entries, not a multiple of 3");
   if (m.indices.size() > static_cast<std::size_t>(std::numeric_limits<GLsizei>::max()) ||
       m.positions_m.size() > static_cast<std::size_t>(std::numeric_limits<std::uint32_t>::max()))
-    throw InputError(what + " mesh: too large for the renderer");
+    throw core::InputError(what + " mesh: too large for the renderer");
   const std::size_t n = m.positions_m.size();
   for (std::size_t i = 0; i < m.indices.size(); ++i)
     if (m.indices[i] >= n)
-      throw InputError(what + " mesh: indices[" + std::to_string(i) + "] = " + std::to_string(m.indices[i]) +
+      throw core::InputError(what + " mesh: indices[" + std::to_string(i) + "] = " + std::to_string(m.indices[i]) +
                        " is out of range (" + std::to_string(n) + " vertices)");
   for (std::size_t i = 0; i < m.parts.size(); ++i)
-    if (static_cast<unsigned>(m.parts[i]) >= static_cast<unsigned>(BodyPart::Count))
-      throw InputError(what + " mesh: parts[" + std::to_string(i) + "] = " +
-                       std::to_string(static_cast<unsigned>(m.parts[i])) + " is not a BodyPart");
+    if (static_cast<unsigned>(m.parts[i]) >= static_cast<unsigned>(core::BodyPart::Count))
+      throw core::InputError(what + " mesh: parts[" + std::to_string(i) + "] = " +
+                       std::to_string(static_cast<unsigned>(m.parts[i])) + " is not a core::BodyPart");
 }
 
 GpuMesh::GpuMesh(const GlFunctions& gl) : gl_(gl) {
@@ -58,7 +58,7 @@ GpuMesh::GpuMesh(const GlFunctions& gl) : gl_(gl) {
   gl_.BindVertexArray(vao_);
   // Eigen::Vector3f is three packed floats, Rgb8 three bytes, BodyPart one byte: the std::vectors
   // are uploaded as they are.
-  static_assert(sizeof(Eigen::Vector3f) == 12 && sizeof(Rgb8) == 3 && sizeof(BodyPart) == 1);
+  static_assert(sizeof(Eigen::Vector3f) == 12 && sizeof(Rgb8) == 3 && sizeof(core::BodyPart) == 1);
   gl_.BindBuffer(GL_ARRAY_BUFFER, position_buffer_);
   gl_.VertexAttribPointer(kAttributePosition, 3, GL_FLOAT, GL_FALSE, 12, nullptr);
   gl_.EnableVertexAttribArray(kAttributePosition);

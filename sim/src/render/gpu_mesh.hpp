@@ -39,7 +39,7 @@ class GpuMesh {
   GLsizei index_count_ = 0;
   bool has_static_ = false;
   std::vector<Rgb8> colours_;
-  std::vector<BodyPart> parts_;
+  std::vector<core::BodyPart> parts_;
   std::vector<std::uint32_t> indices_;
 };
 

@@ -33,22 +33,22 @@ void for_rows(int height, const Rows& rows) {
 
 }  // namespace
 
-void validate_camera(const PinholeCamera& c, const std::string& what) {
+void validate_camera(const core::PinholeCamera& c, const std::string& what) {
   if (c.width_px <= 0 || c.height_px <= 0 || c.width_px > kMaxImageSidePx || c.height_px > kMaxImageSidePx)
-    throw InputError(what + ": image size " + std::to_string(c.width_px) + "x" + std::to_string(c.height_px) +
+    throw core::InputError(what + ": image size " + std::to_string(c.width_px) + "x" + std::to_string(c.height_px) +
                      " px is empty or larger than " + std::to_string(kMaxImageSidePx) + " px");
   if (!(std::isfinite(c.fx_px) && std::isfinite(c.fy_px) && c.fx_px > 0 && c.fy_px > 0))
-    throw InputError(what + ": focal lengths fx_px = " + std::to_string(c.fx_px) + ", fy_px = " +
+    throw core::InputError(what + ": focal lengths fx_px = " + std::to_string(c.fx_px) + ", fy_px = " +
                      std::to_string(c.fy_px) + " must be finite and positive");
   if (!(std::isfinite(c.cx_px) && std::isfinite(c.cy_px)))
-    throw InputError(what + ": principal point is not finite");
+    throw core::InputError(what + ": principal point is not finite");
   const auto& d = c.distortion;
   if (!(std::isfinite(d.k1) && std::isfinite(d.k2) && std::isfinite(d.k3) && std::isfinite(d.p1) &&
         std::isfinite(d.p2)))
-    throw InputError(what + ": distortion coefficients are not finite");
+    throw core::InputError(what + ": distortion coefficients are not finite");
 }
 
-bool same_intrinsics(const PinholeCamera& a, const PinholeCamera& b) {
+bool same_intrinsics(const core::PinholeCamera& a, const core::PinholeCamera& b) {
   const auto& p = a.distortion;
   const auto& q = b.distortion;
   return a.width_px == b.width_px && a.height_px == b.height_px && a.fx_px == b.fx_px && a.fy_px == b.fy_px &&
@@ -56,7 +56,7 @@ bool same_intrinsics(const PinholeCamera& a, const PinholeCamera& b) {
          p.p2 == q.p2;
 }
 
-LensResampler make_lens_resampler(const PinholeCamera& camera, const std::string& what, int margin_px) {
+LensResampler make_lens_resampler(const core::PinholeCamera& camera, const std::string& what, int margin_px) {
   validate_camera(camera, what);
   LensResampler lens;
   lens.output = camera;
@@ -82,9 +82,9 @@ LensResampler make_lens_resampler(const PinholeCamera& camera, const std::string
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
       const Eigen::Vector2d uv(u, v);
-      const Eigen::Vector2d ideal = undistort_pixel(camera, uv);
-      if (!ideal.allFinite() || (distort_pixel(camera, ideal) - uv).norm() > 1e-3)
-        throw InputError(what + ": the lens distortion cannot be inverted at pixel (" + std::to_string(u) + ", " +
+      const Eigen::Vector2d ideal = core::undistort_pixel(camera, uv);
+      if (!ideal.allFinite() || (core::distort_pixel(camera, ideal) - uv).norm() > 1e-3)
+        throw core::InputError(what + ": the lens distortion cannot be inverted at pixel (" + std::to_string(u) + ", " +
                          std::to_string(v) + "); the coefficients do not describe a real lens over this image");
       ideal_uv[static_cast<std::size_t>(v) * w + u] = ideal;
       u_min = std::min(u_min, ideal.x());
@@ -100,7 +100,7 @@ LensResampler make_lens_resampler(const PinholeCamera& camera, const std::string
   lens.ideal.width_px = static_cast<int>(std::ceil(u_max) + margin_px - u0) + 1;
   lens.ideal.height_px = static_cast<int>(std::ceil(v_max) + margin_px - v0) + 1;
   if (lens.ideal.width_px > 4 * w || lens.ideal.height_px > 4 * h)
-    throw InputError(what + ": the lens distortion is too strong to render (the undistorted view would be " +
+    throw core::InputError(what + ": the lens distortion is too strong to render (the undistorted view would be " +
                      std::to_string(lens.ideal.width_px) + "x" + std::to_string(lens.ideal.height_px) + " px)");
 
   cv::Mat map_x(h, w, CV_32FC1), map_y(h, w, CV_32FC1);

@@ -13,14 +13,14 @@
 #include <opencv2/core/mat.hpp>
 
 #include "mvskel/core/camera.hpp"
-#include "mvskel/sim/rendered_view.hpp"
+#include "mvskel/sim/render/rendered_view.hpp"
 
 namespace mvskel::sim::render {
 
 // Throws InputError naming `what` (the camera) if the image size is empty or absurd, or the
 // focal lengths or principal point are not finite and positive.
-void validate_camera(const PinholeCamera& camera, const std::string& what);
-bool same_intrinsics(const PinholeCamera& a, const PinholeCamera& b);
+void validate_camera(const core::PinholeCamera& camera, const std::string& what);
+bool same_intrinsics(const core::PinholeCamera& a, const core::PinholeCamera& b);
 
 // Where one output pixel takes its values from.
 struct LensLookup {
@@ -29,8 +29,8 @@ struct LensLookup {
 };
 
 struct LensResampler {
-  PinholeCamera output;   // the real camera, distortion included
-  PinholeCamera ideal;    // what GL renders: no distortion, same fx, fy, shifted centre, larger size
+  core::PinholeCamera output;   // the real camera, distortion included
+  core::PinholeCamera ideal;    // what GL renders: no distortion, same fx, fy, shifted centre, larger size
   bool identity = false;  // no distortion: ideal == output and pixel i is pixel i
   std::vector<LensLookup> lookup;    // per output pixel, row-major
   cv::Mat colour_map1, colour_map2;  // cv::remap maps (fixed point) for the bilinear colour remap
@@ -40,7 +40,7 @@ struct LensResampler {
 // ideal pixels around the region the lens sees keep nearest and bilinear lookups inside.
 // Throws InputError if the lens model cannot be inverted over the image (undistort then
 // distort does not return to the pixel) or would need an ideal image over 4x the real one.
-LensResampler make_lens_resampler(const PinholeCamera& camera, const std::string& what, int margin_px = 2);
+LensResampler make_lens_resampler(const core::PinholeCamera& camera, const std::string& what, int margin_px = 2);
 
 // Depth pass buffers of the ideal image (RGBA32F plane + z, RGBA16UI instance, part, cos, albedo)
 // -> the distorted DepthView. Output Mats are (re)allocated only if their size or type differs.

@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "mvskel/sim/gl_context.hpp"
+#include "mvskel/sim/render/gl_context.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::render {
 namespace {
 
 class OsMesaContext final : public GlContext {
@@ -69,4 +69,4 @@ class OsMesaContext final : public GlContext {
 
 std::unique_ptr<GlContext> create_osmesa_context() { return std::make_unique<OsMesaContext>(); }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::render

@@ -1,7 +1,7 @@
 // The renderer: one depth pass and one colour pass per view, each a single draw of every mesh
 // into several render targets at once, read back into preallocated buffers and resampled through
 // the lens (render/lens_resampler.hpp).
-#include "mvskel/sim/renderer.hpp"
+#include "mvskel/sim/render/renderer.hpp"
 
 #include <cmath>
 #include <map>
@@ -16,14 +16,8 @@
 #include "render/render_target.hpp"
 #include "render/shaders.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::render {
 
-using render::AttachmentFormat;
-using render::GpuMesh;
-using render::LensResampler;
-using render::Pass;
-using render::RenderTarget;
-using render::ShaderProgram;
 
 namespace {
 
@@ -58,9 +52,9 @@ struct ViewResources {
 };
 
 // The same error with the rig camera's name in front.
-InputError with_camera_name(const InputError& e, const std::string& name) {
+core::InputError with_camera_name(const core::InputError& e, const std::string& name) {
   const std::string message = "camera '" + name + "': " + e.message();
-  return e.where().file.empty() ? InputError(message) : InputError(e.where(), message);
+  return e.where().file.empty() ? core::InputError(message) : core::InputError(e.where(), message);
 }
 
 }  // namespace
@@ -88,9 +82,9 @@ struct Renderer::Impl {
     colour_views.clear();
   }
 
-  ViewResources& resources(const PinholeCamera& camera, const Isometry3& T_world_camera, Pass pass,
+  ViewResources& resources(const core::PinholeCamera& camera, const core::Isometry3& T_world_camera, Pass pass,
                            const std::string& what) {
-    if (!T_world_camera.matrix().allFinite()) throw InputError(what + ": pose T_world_camera is not finite");
+    if (!T_world_camera.matrix().allFinite()) throw core::InputError(what + ": pose T_world_camera is not finite");
     auto& cache = pass == Pass::Depth ? depth_views : colour_views;
     for (auto& r : cache)
       if (render::same_intrinsics(r->lens.output, camera)) return *r;
@@ -112,18 +106,18 @@ struct Renderer::Impl {
     for (std::size_t i = 0; i < people.size(); ++i) {
       const PersonMeshRef& p = people[i];
       if (p.person_id < 0 || p.person_id > kMaxPersonId)
-        throw InputError("person id " + std::to_string(p.person_id) + " is outside 0.." + std::to_string(kMaxPersonId));
-      if (p.mesh == nullptr) throw InputError("person " + std::to_string(p.person_id) + " has no mesh");
+        throw core::InputError("person id " + std::to_string(p.person_id) + " is outside 0.." + std::to_string(kMaxPersonId));
+      if (p.mesh == nullptr) throw core::InputError("person " + std::to_string(p.person_id) + " has no mesh");
       for (std::size_t j = 0; j < i; ++j)
         if (people[j].person_id == p.person_id)
-          throw InputError("person id " + std::to_string(p.person_id) + " appears twice in one render");
+          throw core::InputError("person id " + std::to_string(p.person_id) + " appears twice in one render");
       auto& slot = person_meshes[p.person_id];
       if (!slot) slot = std::make_unique<GpuMesh>(gl);
       slot->update(*p.mesh, "person " + std::to_string(p.person_id));
     }
   }
 
-  void draw(const ShaderProgram& program, const ViewResources& view, const Isometry3& T_world_camera,
+  void draw(const ShaderProgram& program, const ViewResources& view, const core::Isometry3& T_world_camera,
             std::span<const PersonMeshRef> people) {
     view.target->bind_and_clear();
     gl.Enable(GL_DEPTH_TEST);
@@ -159,7 +153,7 @@ struct Renderer::Impl {
 
 Renderer::Renderer(RendererOptions options, std::unique_ptr<GlContext> context) {
   if (!(options.near_m > 0) || !(options.far_m > options.near_m) || !std::isfinite(options.far_m))
-    throw InputError("renderer: clipping planes near_m = " + std::to_string(options.near_m) + ", far_m = " +
+    throw core::InputError("renderer: clipping planes near_m = " + std::to_string(options.near_m) + ", far_m = " +
                      std::to_string(options.far_m) + " need 0 < near_m < far_m < infinity");
   if (!context) context = create_osmesa_context();
   impl_ = std::make_unique<Impl>(options, std::move(context));
@@ -180,7 +174,7 @@ void Renderer::set_scene_meshes(std::span<const TriangleMesh> meshes) {
   impl_->scene_meshes = std::move(uploaded);
 }
 
-void Renderer::render_depth(const PinholeCamera& camera, const Isometry3& T_world_camera,
+void Renderer::render_depth(const core::PinholeCamera& camera, const core::Isometry3& T_world_camera,
                             std::span<const PersonMeshRef> people, DepthView& out) {
   Impl& r = *impl_;
   r.context->make_current();
@@ -193,7 +187,7 @@ void Renderer::render_depth(const PinholeCamera& camera, const Isometry3& T_worl
   render::resample_depth_view(view.lens, view.plane.data(), view.labels.data(), out);
 }
 
-void Renderer::render_colour(const PinholeCamera& camera, const Isometry3& T_world_camera,
+void Renderer::render_colour(const core::PinholeCamera& camera, const core::Isometry3& T_world_camera,
                              std::span<const PersonMeshRef> people, ColourView& out) {
   Impl& r = *impl_;
   r.context->make_current();
@@ -207,21 +201,21 @@ void Renderer::render_colour(const PinholeCamera& camera, const Isometry3& T_wor
   render::resample_colour_view(view.lens, view.bgra, view.plane.data(), view.labels.data(), view.scratch, out);
 }
 
-DepthView Renderer::render_depth(const RigCamera& camera, std::span<const PersonMeshRef> people) {
+DepthView Renderer::render_depth(const core::RigCamera& camera, std::span<const PersonMeshRef> people) {
   DepthView out;
   try {
     render_depth(camera.calib.depth, camera.T_world_depth(), people, out);
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     throw with_camera_name(e, camera.name);
   }
   return out;
 }
 
-ColourView Renderer::render_colour(const RigCamera& camera, std::span<const PersonMeshRef> people) {
+ColourView Renderer::render_colour(const core::RigCamera& camera, std::span<const PersonMeshRef> people) {
   ColourView out;
   try {
     render_colour(camera.calib.colour, camera.T_world_colour, people, out);
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     throw with_camera_name(e, camera.name);
   }
   return out;
@@ -229,4 +223,4 @@ ColourView Renderer::render_colour(const RigCamera& camera, std::span<const Pers
 
 std::string Renderer::context_description() const { return impl_->context->description(); }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::render

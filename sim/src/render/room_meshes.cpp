@@ -7,9 +7,9 @@
 #include <string>
 
 #include "mvskel/core/error.hpp"
-#include "mvskel/sim/room.hpp"
+#include "mvskel/sim/render/room_meshes.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::render {
 namespace {
 
 constexpr double kTileSizeM = 0.5;
@@ -34,7 +34,7 @@ void add_quad(TriangleMesh& mesh, const Eigen::Vector3d& origin, const Eigen::Ve
     mesh.positions_m.push_back(p.cast<float>());
     mesh.normals.push_back(normal);
     mesh.colours.push_back(colour);
-    mesh.parts.push_back(BodyPart::None);
+    mesh.parts.push_back(core::BodyPart::None);
   }
   for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) mesh.indices.push_back(first + i);
 }
@@ -47,7 +47,7 @@ void add_vertical_face(TriangleMesh& mesh, const Eigen::Vector3d& bottom_centre,
   add_quad(mesh, origin, along * width_m, Eigen::Vector3d(0, 0, z1_m - z0_m), colour);
 }
 
-TriangleMesh floor_mesh(const Room& room) {
+TriangleMesh floor_mesh(const scene::Room& room) {
   TriangleMesh mesh;
   const double x0 = -room.size_m.x() / 2, y0 = -room.size_m.y() / 2;
   const int nx = static_cast<int>(std::ceil(room.size_m.x() / kTileSizeM - 1e-9));
@@ -62,7 +62,7 @@ TriangleMesh floor_mesh(const Room& room) {
   return mesh;
 }
 
-TriangleMesh wall_mesh(const Room& room, const Eigen::Vector3d& inward) {
+TriangleMesh wall_mesh(const scene::Room& room, const Eigen::Vector3d& inward) {
   TriangleMesh mesh;
   const Eigen::Vector3d along = Eigen::Vector3d::UnitZ().cross(inward);
   const double length = std::abs(along.x()) > 0.5 ? room.size_m.x() : room.size_m.y();
@@ -81,7 +81,7 @@ TriangleMesh wall_mesh(const Room& room, const Eigen::Vector3d& inward) {
   return mesh;
 }
 
-TriangleMesh box_mesh(const Box& box) {
+TriangleMesh box_mesh(const scene::Box& box) {
   TriangleMesh mesh;
   const double heading = box.heading_deg * std::numbers::pi / 180.0;
   const Eigen::Vector3d ex(std::cos(heading), std::sin(heading), 0), ey(-std::sin(heading), std::cos(heading), 0);
@@ -100,12 +100,12 @@ bool positive(double v) { return std::isfinite(v) && v > 0; }
 
 }  // namespace
 
-std::vector<TriangleMesh> build_room_meshes(const Room& room) {
+std::vector<TriangleMesh> build_room_meshes(const scene::Room& room) {
   if (!positive(room.size_m.x()) || !positive(room.size_m.y()))
-    throw InputError("room: size_m must be positive, got " + std::to_string(room.size_m.x()) + " x " +
+    throw core::InputError("room: size_m must be positive, got " + std::to_string(room.size_m.x()) + " x " +
                      std::to_string(room.size_m.y()));
   if (room.walls && !positive(room.wall_height_m))
-    throw InputError("room: wall_height_m must be positive, got " + std::to_string(room.wall_height_m));
+    throw core::InputError("room: wall_height_m must be positive, got " + std::to_string(room.wall_height_m));
   std::vector<TriangleMesh> meshes;
   meshes.push_back(floor_mesh(room));
   if (room.walls)
@@ -113,13 +113,13 @@ std::vector<TriangleMesh> build_room_meshes(const Room& room) {
                                          Eigen::Vector3d(0, -1, 0)})
       meshes.push_back(wall_mesh(room, inward));
   for (std::size_t i = 0; i < room.furniture.size(); ++i) {
-    const Box& box = room.furniture[i];
+    const scene::Box& box = room.furniture[i];
     if (!positive(box.size_m.x()) || !positive(box.size_m.y()) || !positive(box.size_m.z()) ||
         !box.centre_xy_m.allFinite() || !std::isfinite(box.heading_deg))
-      throw InputError("room: furniture[" + std::to_string(i) + "] needs a finite centre and heading and a positive size");
+      throw core::InputError("room: furniture[" + std::to_string(i) + "] needs a finite centre and heading and a positive size");
     meshes.push_back(box_mesh(box));
   }
   return meshes;
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::render

@@ -2,9 +2,9 @@
 
 #include <cctype>
 
-#include "mvskel/core/calib_io.hpp"
+#include "mvskel/core/io/iai_kinect2.hpp"
 #include "mvskel/core/transform.hpp"
-#include "mvskel/sim/sensor_presets.hpp"
+#include "mvskel/sim/sensor/sensor_presets.hpp"
 #include "scene/room_parser.hpp"
 #include "scene/scene_paths.hpp"
 #include "scene/sensor_parser.hpp"
@@ -13,19 +13,19 @@
 namespace mvskel::sim::scene {
 namespace {
 
-using yaml::MapReader;
-using yaml::Range;
-using yaml::Value;
+using core::yaml::MapReader;
+using core::yaml::Range;
+using core::yaml::Value;
 
-ColourResolution parse_resolution(MapReader& r) {
+core::ColourResolution parse_resolution(MapReader& r) {
   if (auto v = r.find("colour_resolution"))
-    return v->as_enum<ColourResolution>({{"qhd", ColourResolution::QHD540p}, {"full", ColourResolution::Full1080p}});
-  return ColourResolution::QHD540p;  // what the simulator renders by default (iai_kinect2's qhd topics)
+    return v->as_enum<core::ColourResolution>({{"qhd", core::ColourResolution::QHD540p}, {"full", core::ColourResolution::Full1080p}});
+  return core::ColourResolution::QHD540p;  // what the simulator renders by default (iai_kinect2's qhd topics)
 }
 
-PinholeCamera parse_intrinsics(const Value& value) {
+core::PinholeCamera parse_intrinsics(const Value& value) {
   MapReader r = value.as_map({"width_px", "height_px", "fx_px", "fy_px", "cx_px", "cy_px", "distortion"});
-  PinholeCamera c;
+  core::PinholeCamera c;
   c.width_px = static_cast<int>(r.get("width_px").as_integer(1, 8192));
   c.height_px = static_cast<int>(r.get("height_px").as_integer(1, 8192));
   c.fx_px = r.number("fx_px", Range::positive());
@@ -41,13 +41,13 @@ PinholeCamera parse_intrinsics(const Value& value) {
 
 // A Brown model whose polynomial folds back inside the image cannot be inverted there: every
 // pixel along the border must survive undistort -> distort.
-void check_distortion_invertible(const Value& where, const PinholeCamera& cam, const std::string& which) {
+void check_distortion_invertible(const Value& where, const core::PinholeCamera& cam, const std::string& which) {
   const int steps = 16;
   for (int i = 0; i <= steps; ++i) {
     const double u = (cam.width_px - 1) * i / double(steps), v = (cam.height_px - 1) * i / double(steps);
     for (const Eigen::Vector2d& px : {Eigen::Vector2d(u, 0), Eigen::Vector2d(u, cam.height_px - 1),
                                      Eigen::Vector2d(0, v), Eigen::Vector2d(cam.width_px - 1, v)}) {
-      const Eigen::Vector2d back = distort_pixel(cam, undistort_pixel(cam, px));
+      const Eigen::Vector2d back = core::distort_pixel(cam, core::undistort_pixel(cam, px));
       if ((back - px).norm() > 1e-3)
         where.fail("the " + which + " camera's distortion cannot be inverted at pixel " + xy(px) +
                    " (the lens model folds back inside the image)");
@@ -55,11 +55,11 @@ void check_distortion_invertible(const Value& where, const PinholeCamera& cam, c
   }
 }
 
-KinectCalibration parse_model(const Value& value, const std::filesystem::path& base_dir) {
+core::KinectCalibration parse_model(const Value& value, const std::filesystem::path& base_dir) {
   if (value.is_scalar()) {
     const std::string name = value.as_string();
     if (name != "kinect_v2") value.fail("unknown camera model preset '" + name + "' (valid: kinect_v2)");
-    return kinect_v2_preset(ColourResolution::QHD540p);
+    return core::kinect_v2_preset(core::ColourResolution::QHD540p);
   }
   MapReader r = value.as_map({"preset", "colour_resolution", "calibration", "colour", "depth", "T_colour_depth",
                               "depth_shift_m"});
@@ -67,18 +67,18 @@ KinectCalibration parse_model(const Value& value, const std::filesystem::path& b
   if (forms != 1)
     r.fail("give exactly one of 'preset', 'calibration' (an iai_kinect2 directory) or explicit 'colour' and 'depth' "
            "intrinsics");
-  KinectCalibration calib;
+  core::KinectCalibration calib;
   if (auto p = r.find("preset")) {
     const std::string name = p->as_string();
     if (name != "kinect_v2") p->fail("unknown camera model preset '" + name + "' (valid: kinect_v2)");
-    calib = kinect_v2_preset(parse_resolution(r));
+    calib = core::kinect_v2_preset(parse_resolution(r));
   } else if (auto c = r.find("calibration")) {
     const std::filesystem::path dir = resolve_input_path(*c, base_dir, PathKind::Directory);
-    IaiKinect2ReadOptions options;
+    core::io::IaiKinect2ReadOptions options;
     options.colour_resolution = parse_resolution(r);
     try {
-      calib = read_iai_kinect2(dir, options);
-    } catch (const InputError& e) {
+      calib = core::io::read_iai_kinect2(dir, options);
+    } catch (const core::InputError& e) {
       // Point at the scene key; the message keeps the calibration file and field.
       c->fail(e.what());
     }
@@ -90,11 +90,11 @@ KinectCalibration parse_model(const Value& value, const std::filesystem::path& b
     calib.depth = parse_intrinsics(depth);
     check_distortion_invertible(colour, calib.colour, "colour");
     check_distortion_invertible(depth, calib.depth, "depth");
-    calib.T_colour_depth = kinect_v2_preset().T_colour_depth;
+    calib.T_colour_depth = core::kinect_v2_preset().T_colour_depth;
     if (auto t = r.find("T_colour_depth")) {
       try {
-        calib.T_colour_depth = isometry_from_matrix(t->as_matrix(4, 4), 1e-6);
-      } catch (const InputError& e) {
+        calib.T_colour_depth = core::isometry_from_matrix(t->as_matrix(4, 4), 1e-6);
+      } catch (const core::InputError& e) {
         t->fail(e.message());
       }
     }
@@ -104,16 +104,16 @@ KinectCalibration parse_model(const Value& value, const std::filesystem::path& b
   return calib;
 }
 
-Isometry3 parse_pose(const Value& value, const Room& room) {
+core::Isometry3 parse_pose(const Value& value, const Room& room) {
   MapReader r = value.as_map({"position", "look_at", "up", "matrix"});
-  Isometry3 T;
+  core::Isometry3 T;
   Value position_value;
   if (auto m = r.find("matrix")) {
     if (r.has("position") || r.has("look_at") || r.has("up"))
       r.fail("give either 'matrix' or 'position' + 'look_at' (+ 'up'), not both");
     try {
-      T = isometry_from_matrix(m->as_matrix(4, 4), 1e-6);
-    } catch (const InputError& e) {
+      T = core::isometry_from_matrix(m->as_matrix(4, 4), 1e-6);
+    } catch (const core::InputError& e) {
       m->fail(e.message());
     }
     position_value = *m;
@@ -130,13 +130,13 @@ Isometry3 parse_pose(const Value& value, const Room& room) {
       (up_value ? *up_value : target_value)
           .fail("up " + xyz(up) + " is parallel to the viewing direction " + xyz((target - position).normalized()) +
                 " (the image's up direction is undefined)");
-    T = look_at(position, target, up);
+    T = core::look_at(position, target, up);
   }
   if (auto problem = camera_position_problem(room, T.translation())) position_value.fail(*problem);
   return T;
 }
 
-CameraClockParams parse_clock(const Value& value, CameraClockParams c) {
+sensor::CameraClockParams parse_clock(const Value& value, sensor::CameraClockParams c) {
   MapReader r = value.as_map({"rate_hz", "offset_s", "jitter_s", "drop_probability", "colour_depth_offset_s"});
   c.rate_hz = r.number_or("rate_hz", c.rate_hz, Range{0.0, 1000.0, false, true});
   c.offset_s = r.number_or("offset_s", c.offset_s, Range::closed(0.0, 3600.0));
@@ -146,7 +146,7 @@ CameraClockParams parse_clock(const Value& value, CameraClockParams c) {
   return c;
 }
 
-CalibrationErrorParams parse_calibration_error(const Value& value, CalibrationErrorParams e) {
+sensor::CalibrationErrorParams parse_calibration_error(const Value& value, sensor::CalibrationErrorParams e) {
   MapReader r = value.as_map({"rotation_deg", "translation_m", "focal_scale"});
   e.rotation_deg = r.number_or("rotation_deg", e.rotation_deg, Range::closed(0.0, 180.0));
   e.translation_m = r.number_or("translation_m", e.translation_m, Range::closed(0.0, 10.0));
@@ -157,7 +157,7 @@ CalibrationErrorParams parse_calibration_error(const Value& value, CalibrationEr
 }  // namespace
 
 CameraDefaults::CameraDefaults()
-    : calib(kinect_v2_preset(ColourResolution::QHD540p)), sensor(*sensor_preset("kinect_v2")) {}
+    : calib(core::kinect_v2_preset(core::ColourResolution::QHD540p)), sensor(*sensor::sensor_preset("kinect_v2")) {}
 
 void check_name(const Value& value, const std::string& name) {
   if (name.empty()) value.fail("name must not be empty");

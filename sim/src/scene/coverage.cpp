@@ -1,4 +1,4 @@
-#include "mvskel/sim/coverage.hpp"
+#include "mvskel/sim/scene/coverage.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,12 +9,12 @@ bool depth_camera_sees(const SceneCamera& cam, const Eigen::Vector3d& p_world) {
   const Eigen::Vector3d p = (cam.T_world_colour * cam.calib.T_colour_depth).inverse() * p_world;
   const auto& d = cam.sensor.depth;
   if (p.z() < d.min_range_m || p.z() > d.max_range_m || p.z() <= 0) return false;
-  const PinholeCamera& depth = cam.calib.depth;
-  const Eigen::Vector2d uv = project(depth, p);
+  const core::PinholeCamera& depth = cam.calib.depth;
+  const Eigen::Vector2d uv = core::project(depth, p);
   if (!depth.contains(uv)) return false;
   // Far outside the field of view a Brown polynomial can fold back into the image; a real ray
   // survives the round trip through undistortion, a folded one does not.
-  const Eigen::Vector3d back = unproject(depth, uv, 1.0);
+  const Eigen::Vector3d back = core::unproject(depth, uv, 1.0);
   return (back.head<2>() - p.head<2>() / p.z()).norm() < 1e-6;
 }
 

@@ -8,28 +8,28 @@
 namespace mvskel::sim::scene {
 namespace {
 
-using yaml::MapReader;
-using yaml::Range;
-using yaml::Value;
+using core::yaml::MapReader;
+using core::yaml::Range;
+using core::yaml::Value;
 
 // assimp-testmodels' textured human mesh, the `human` body's default asset.
 constexpr const char* kDefaultHumanAsset = "assimp:Collada/human.zae";
 
 std::array<std::uint8_t, 3> from_rgb8(const Rgb8& c) { return {c.r, c.g, c.b}; }
 
-BodySpec parse_body(const Value& value, const std::filesystem::path& base_dir) {
+humans::BodySpec parse_body(const Value& value, const std::filesystem::path& base_dir) {
   MapReader r = value.as_map({"kind", "asset", "height_m", "girth", "max_triangles"});
-  BodySpec b;
+  humans::BodySpec b;
   const auto kind_value = r.find("kind");
   if (kind_value)
-    b.kind = kind_value->as_enum<BodyKind>(
-        {{"mannequin", BodyKind::Mannequin}, {"human", BodyKind::Human}, {"asset", BodyKind::Asset}});
+    b.kind = kind_value->as_enum<humans::BodyKind>(
+        {{"mannequin", humans::BodyKind::Mannequin}, {"human", humans::BodyKind::Human}, {"asset", humans::BodyKind::Asset}});
   if (auto a = r.find("asset")) {
-    if (b.kind == BodyKind::Mannequin) a->fail("a mannequin body has no asset (use kind: human or kind: asset)");
+    if (b.kind == humans::BodyKind::Mannequin) a->fail("a mannequin body has no asset (use kind: human or kind: asset)");
     b.asset = resolve_input_path(*a, base_dir, PathKind::File);
-  } else if (b.kind == BodyKind::Asset) {
+  } else if (b.kind == humans::BodyKind::Asset) {
     r.fail("kind: asset needs 'asset: path/to/rigged_model' (FBX, glTF or Collada with a skin)");
-  } else if (b.kind == BodyKind::Human) {
+  } else if (b.kind == humans::BodyKind::Human) {
     b.asset = resolve_path_text(kDefaultHumanAsset, base_dir);
     if (!std::filesystem::is_regular_file(b.asset))
       kind_value->fail("the human body's mesh " + b.asset.string() +
@@ -42,9 +42,9 @@ BodySpec parse_body(const Value& value, const std::filesystem::path& base_dir) {
   return b;
 }
 
-MotionSpec parse_motion(const Value& value, const std::filesystem::path& base_dir) {
+humans::MotionSpec parse_motion(const Value& value, const std::filesystem::path& base_dir) {
   MapReader r = value.as_map({"clip", "rig_map", "time_offset_s", "speed", "loop", "unit_scale"});
-  MotionSpec m;
+  humans::MotionSpec m;
   m.clip = resolve_input_path(r.get("clip"), base_dir, PathKind::File);
   if (auto map = r.find("rig_map")) m.rig_map = resolve_input_path(*map, base_dir, PathKind::File);
   m.time_offset_s = r.number_or("time_offset_s", m.time_offset_s, Range::closed(-3600.0, 3600.0));
@@ -54,9 +54,9 @@ MotionSpec parse_motion(const Value& value, const std::filesystem::path& base_di
   return m;
 }
 
-Placement parse_placement(const Value& value, const Room& room) {
+humans::Placement parse_placement(const Value& value, const Room& room) {
   MapReader r = value.as_map({"xy_m", "heading_deg", "keep_root_translation", "path"});
-  Placement p;
+  humans::Placement p;
   if (r.has("xy_m") && r.has("path")) r.fail("give either 'xy_m' or 'path' (a path sets where the person is)");
   if (auto xy = r.find("xy_m")) {
     p.xy_m = xy->as_vector<2>();
@@ -69,7 +69,7 @@ Placement parse_placement(const Value& value, const Room& room) {
     if (points.size() < 2) path->fail("a path needs at least two waypoints [{t_s, xy_m}, ...]");
     for (const Value& point : points) {
       MapReader w = point.as_map({"t_s", "xy_m"});
-      Waypoint wp;
+      humans::Waypoint wp;
       const Value t = w.get("t_s");
       wp.t_s = t.as_number(Range::non_negative());
       if (!p.path.empty() && wp.t_s <= p.path.back().t_s)
@@ -84,7 +84,7 @@ Placement parse_placement(const Value& value, const Room& room) {
   return p;
 }
 
-Appearance parse_appearance(const Value& value, Appearance a) {
+humans::Appearance parse_appearance(const Value& value, humans::Appearance a) {
   MapReader r = value.as_map({"skin", "shirt", "trousers", "shoes", "hair"});
   a.skin = to_rgb8(r.rgb_or("skin", from_rgb8(a.skin)));
   a.shirt = to_rgb8(r.rgb_or("shirt", from_rgb8(a.shirt)));
@@ -96,23 +96,23 @@ Appearance parse_appearance(const Value& value, Appearance a) {
 
 }  // namespace
 
-Appearance default_appearance(int id) {
+humans::Appearance default_appearance(int id) {
   // Shirts of well separated hues, trousers alternating dark tones; skin tones cycle through
   // three shades so that a group does not look cloned.
   static constexpr Rgb8 shirts[] = {{40, 90, 170}, {190, 50, 40}, {50, 150, 60}, {220, 180, 40},
                                     {130, 60, 160}, {230, 120, 30}, {40, 160, 170}, {200, 200, 200}};
   static constexpr Rgb8 trousers[] = {{50, 50, 60}, {30, 40, 80}, {90, 75, 55}, {20, 20, 20}};
   static constexpr Rgb8 skins[] = {{224, 172, 140}, {170, 120, 90}, {110, 75, 55}};
-  Appearance a;
+  humans::Appearance a;
   a.shirt = shirts[id % 8];
   a.trousers = trousers[id % 4];
   a.skin = skins[id % 3];
   return a;
 }
 
-PersonSpec parse_person(const Value& value, int id, const Room& room, const std::filesystem::path& base_dir) {
+humans::PersonSpec parse_person(const Value& value, int id, const Room& room, const std::filesystem::path& base_dir) {
   MapReader r = value.as_map({"name", "body", "motion", "placement", "appearance"});
-  PersonSpec p;
+  humans::PersonSpec p;
   p.id = id;
   p.mark = value.mark();
   const Value name = r.get("name");

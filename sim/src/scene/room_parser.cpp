@@ -9,13 +9,13 @@ namespace {
 
 std::array<std::uint8_t, 3> from_rgb8(const Rgb8& c) { return {c.r, c.g, c.b}; }
 
-Box parse_box(const yaml::Value& value, const Room& room) {
-  yaml::MapReader r = value.as_map({"centre_xy_m", "size_m", "heading_deg", "colour"});
+Box parse_box(const core::yaml::Value& value, const Room& room) {
+  core::yaml::MapReader r = value.as_map({"centre_xy_m", "size_m", "heading_deg", "colour"});
   Box b;
-  const yaml::Value centre = r.get("centre_xy_m");
+  const core::yaml::Value centre = r.get("centre_xy_m");
   b.centre_xy_m = centre.as_vector<2>();
-  b.size_m = r.get("size_m").as_vector<3>(yaml::Range::positive());
-  b.heading_deg = r.number_or("heading_deg", b.heading_deg, yaml::Range::closed(-360.0, 360.0));
+  b.size_m = r.get("size_m").as_vector<3>(core::yaml::Range::positive());
+  b.heading_deg = r.number_or("heading_deg", b.heading_deg, core::yaml::Range::closed(-360.0, 360.0));
   b.colour = to_rgb8(r.rgb_or("colour", from_rgb8(b.colour)));
   if (b.size_m.z() > room.wall_height_m && room.walls)
     r.get("size_m").fail("furniture taller than the walls (" + num(room.wall_height_m) + " m)");
@@ -27,18 +27,18 @@ Box parse_box(const yaml::Value& value, const Room& room) {
 
 Rgb8 to_rgb8(const std::array<std::uint8_t, 3>& c) { return {c[0], c[1], c[2]}; }
 
-Room parse_room(const yaml::Value& value) {
+Room parse_room(const core::yaml::Value& value) {
   Room room;
-  yaml::MapReader r =
+  core::yaml::MapReader r =
       value.as_map_or_empty({"size_m", "wall_height_m", "walls", "floor_colour", "wall_colour", "furniture"});
   // 0.5 m: nobody fits in less; 100 m: beyond any Kinect network (4.5 m range) and float precision games.
-  room.size_m = r.vector_or<2>("size_m", room.size_m, yaml::Range::closed(0.5, 100.0));
-  room.wall_height_m = r.number_or("wall_height_m", room.wall_height_m, yaml::Range{0.5, 20.0, true, true});
+  room.size_m = r.vector_or<2>("size_m", room.size_m, core::yaml::Range::closed(0.5, 100.0));
+  room.wall_height_m = r.number_or("wall_height_m", room.wall_height_m, core::yaml::Range{0.5, 20.0, true, true});
   room.walls = r.boolean_or("walls", room.walls);
   room.floor_colour = to_rgb8(r.rgb_or("floor_colour", from_rgb8(room.floor_colour)));
   room.wall_colour = to_rgb8(r.rgb_or("wall_colour", from_rgb8(room.wall_colour)));
   if (auto f = r.find("furniture"))
-    for (const yaml::Value& box : f->as_sequence()) room.furniture.push_back(parse_box(box, room));
+    for (const core::yaml::Value& box : f->as_sequence()) room.furniture.push_back(parse_box(box, room));
   return room;
 }
 

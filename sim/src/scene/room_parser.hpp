@@ -4,9 +4,9 @@
 #include <optional>
 #include <string>
 
-#include "mvskel/core/yaml_reader.hpp"
+#include "mvskel/core/yaml/reader.hpp"
 #include "mvskel/sim/mesh.hpp"
-#include "mvskel/sim/scene.hpp"
+#include "mvskel/sim/scene/scene.hpp"
 
 namespace mvskel::sim::scene {
 
@@ -14,7 +14,7 @@ namespace mvskel::sim::scene {
 // camera centre closer to a wall than this would render the wall's inside.
 inline constexpr double kCameraWallMargin_m = 0.05;
 
-Room parse_room(const yaml::Value& value);  // null: the default room
+Room parse_room(const core::yaml::Value& value);  // null: the default room
 Rgb8 to_rgb8(const std::array<std::uint8_t, 3>& c);
 
 // Why `p_world` is not a valid camera position in `room` (nullopt if it is).

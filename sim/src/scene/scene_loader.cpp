@@ -1,18 +1,18 @@
 // Scene files (docs/scene-format.md): the top level, cross-entry checks, and the two entry points
 // of scene_loader.hpp. The sections have their own parsers in this folder.
-#include "mvskel/sim/scene_loader.hpp"
+#include "mvskel/sim/scene/scene_loader.hpp"
 
-#include "mvskel/core/yaml_reader.hpp"
+#include "mvskel/core/yaml/reader.hpp"
 #include "scene/camera_parser.hpp"
 #include "scene/person_parser.hpp"
 #include "scene/room_parser.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::scene {
 namespace {
 
-using yaml::MapReader;
-using yaml::Range;
-using yaml::Value;
+using core::yaml::MapReader;
+using core::yaml::Range;
+using core::yaml::Value;
 
 // The tracker's parsers (tracker/detector_settings, tracker/fusion_settings) check what is inside;
 // here it only has to be a mapping, so that a stray scalar is caught at the scene's own line.
@@ -31,7 +31,7 @@ Value name_value(const Value& entry) {
 }
 
 Scene parse_root(const YAML::Node& root, const std::string& file, const std::filesystem::path& base_dir) {
-  const Value doc(root, file, "", SourceMark{file, 1, 1});
+  const Value doc(root, file, "", core::SourceMark{file, 1, 1});
   MapReader r = doc.as_map(
       {"duration_s", "seed", "room", "camera_defaults", "cameras", "people", "detector", "tracker"});
   Scene s;
@@ -56,7 +56,7 @@ Scene parse_root(const YAML::Node& root, const std::string& file, const std::fil
 
   if (auto people = r.find("people")) {
     for (const Value& p : people->as_sequence()) {
-      PersonSpec person = scene::parse_person(p, static_cast<int>(s.people.size()), s.room, base_dir);
+      humans::PersonSpec person = scene::parse_person(p, static_cast<int>(s.people.size()), s.room, base_dir);
       for (const auto& other : s.people)
         if (other.name == person.name)
           name_value(p).fail("duplicate person name '" + person.name + "' (first at line " + std::to_string(other.mark.line) +
@@ -72,18 +72,18 @@ Scene parse_root(const YAML::Node& root, const std::string& file, const std::fil
 }  // namespace
 
 Scene parse_scene(const std::string& yaml_text, const std::string& file_label, const std::filesystem::path& base_dir) {
-  const YAML::Node root = yaml::parse_document(yaml_text, file_label);
+  const YAML::Node root = core::yaml::parse_document(yaml_text, file_label);
   Scene s = parse_root(root, file_label, base_dir);
   s.path = file_label;
   return s;
 }
 
 Scene load_scene(const std::filesystem::path& file) {
-  const YAML::Node root = yaml::load_document(file);
+  const YAML::Node root = core::yaml::load_document(file);
   const std::filesystem::path base_dir = std::filesystem::absolute(file).parent_path();
   Scene s = parse_root(root, file.string(), base_dir);
   s.path = file;
   return s;
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::scene

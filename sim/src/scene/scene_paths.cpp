@@ -19,7 +19,7 @@ std::filesystem::path resolve_path_text(const std::string& text, const std::file
   return p.lexically_normal();
 }
 
-std::filesystem::path resolve_input_path(const yaml::Value& value, const std::filesystem::path& base_dir,
+std::filesystem::path resolve_input_path(const core::yaml::Value& value, const std::filesystem::path& base_dir,
                                          PathKind kind) {
   const std::string text = value.as_string();
   if (text.empty()) value.fail("empty path");

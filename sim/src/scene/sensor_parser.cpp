@@ -2,13 +2,13 @@
 
 #include <vector>
 
-#include "mvskel/sim/sensor_presets.hpp"
+#include "mvskel/sim/sensor/sensor_presets.hpp"
 #include "scene/text_format.hpp"
 
 namespace mvskel::sim::scene {
 namespace {
 
-using yaml::Range;
+using core::yaml::Range;
 
 // One overridable field: its name in the file (the member's name), where it lives, what is valid.
 template <class Params>
@@ -28,8 +28,8 @@ Field<Params> number(const char* name, double Params::*m, Range r) {
   return {name, nullptr, m, r};
 }
 
-const std::vector<Field<DepthNoiseParams>>& depth_fields() {
-  using D = DepthNoiseParams;
+const std::vector<Field<sensor::DepthNoiseParams>>& depth_fields() {
+  using D = sensor::DepthNoiseParams;
   static const std::vector<Field<D>> fields = {
       flag("axial", &D::axial),
       number("axial_a0_mm", &D::axial_a0_mm, Range::any()),
@@ -64,8 +64,8 @@ const std::vector<Field<DepthNoiseParams>>& depth_fields() {
   return fields;
 }
 
-const std::vector<Field<ColourNoiseParams>>& colour_fields() {
-  using C = ColourNoiseParams;
+const std::vector<Field<sensor::ColourNoiseParams>>& colour_fields() {
+  using C = sensor::ColourNoiseParams;
   static const std::vector<Field<C>> fields = {
       flag("enabled", &C::enabled),
       number("shot_noise_gain", &C::shot_noise_gain, Range::non_negative()),
@@ -75,10 +75,10 @@ const std::vector<Field<ColourNoiseParams>>& colour_fields() {
 }
 
 template <class Params>
-void apply_overrides(const yaml::Value& value, const std::vector<Field<Params>>& fields, Params& params) {
+void apply_overrides(const core::yaml::Value& value, const std::vector<Field<Params>>& fields, Params& params) {
   std::vector<std::string> names;
   for (const auto& f : fields) names.emplace_back(f.name);
-  yaml::MapReader r = value.as_map(names);
+  core::yaml::MapReader r = value.as_map(names);
   for (const auto& f : fields) {
     auto v = r.find(f.name);
     if (!v) continue;
@@ -91,16 +91,16 @@ void apply_overrides(const yaml::Value& value, const std::vector<Field<Params>>&
 
 }  // namespace
 
-SensorModelParams parse_sensor(const yaml::Value& value, const SensorModelParams& base) {
-  const auto preset_of = [](const yaml::Value& v) {
+sensor::SensorModelParams parse_sensor(const core::yaml::Value& value, const sensor::SensorModelParams& base) {
+  const auto preset_of = [](const core::yaml::Value& v) {
     const std::string name = v.as_string();
-    if (auto p = sensor_preset(name)) return *p;
-    v.fail("unknown sensor preset '" + name + "' (valid: " + std::string(sensor_preset_names()) + ")");
+    if (auto p = sensor::sensor_preset(name)) return *p;
+    v.fail("unknown sensor preset '" + name + "' (valid: " + std::string(sensor::sensor_preset_names()) + ")");
   };
   if (value.is_scalar()) return preset_of(value);
 
-  yaml::MapReader r = value.as_map({"preset", "depth", "colour"});
-  SensorModelParams params = base;
+  core::yaml::MapReader r = value.as_map({"preset", "depth", "colour"});
+  sensor::SensorModelParams params = base;
   if (auto p = r.find("preset")) params = preset_of(*p);
   if (auto d = r.find("depth")) {
     apply_overrides(*d, depth_fields(), params.depth);

@@ -1,4 +1,4 @@
-#include "mvskel/sim/camera_clock.hpp"
+#include "mvskel/sim/sensor/camera_clock.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include "mvskel/core/random.hpp"
 #include "sensor/noise_tables.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::sensor {
 
 namespace {
 constexpr double kJitterTruncation = 3.0;  // sigmas
@@ -24,21 +24,21 @@ CameraClock::CameraClock(const CameraClockParams& params, std::uint64_t scene_se
     : params_(params), scene_seed_(scene_seed), camera_index_(camera_index) {
   const auto& p = params_;
   if (!(p.rate_hz > 0.0 && std::isfinite(p.rate_hz)))
-    throw InputError("clock.rate_hz = " + std::to_string(p.rate_hz) + ": must be > 0");
+    throw core::InputError("clock.rate_hz = " + std::to_string(p.rate_hz) + ": must be > 0");
   if (!(p.jitter_s >= 0.0))
-    throw InputError("clock.jitter_s = " + std::to_string(p.jitter_s) + ": must be >= 0");
+    throw core::InputError("clock.jitter_s = " + std::to_string(p.jitter_s) + ": must be >= 0");
   if (kJitterTruncation * p.jitter_s >= 0.5 / p.rate_hz)
-    throw InputError("clock.jitter_s = " + std::to_string(p.jitter_s) +
+    throw core::InputError("clock.jitter_s = " + std::to_string(p.jitter_s) +
                      ": must be < 1 / (6 rate_hz), or one camera's captures could swap order");
   if (!(p.drop_probability >= 0.0 && p.drop_probability <= 1.0))
-    throw InputError("clock.drop_probability = " + std::to_string(p.drop_probability) + ": must be in [0, 1]");
+    throw core::InputError("clock.drop_probability = " + std::to_string(p.drop_probability) + ": must be in [0, 1]");
   if (!std::isfinite(p.offset_s) || !std::isfinite(p.colour_depth_offset_s))
-    throw InputError("clock.offset_s / colour_depth_offset_s must be finite");
+    throw core::InputError("clock.offset_s / colour_depth_offset_s must be finite");
 }
 
 std::optional<Capture> CameraClock::capture(std::uint64_t k, double duration_s) const {
   const auto& p = params_;
-  Rng rng = Rng::stream(scene_seed_, static_cast<std::uint64_t>(camera_index_), k, detail::kTagClock);
+  core::Rng rng = core::Rng::stream(scene_seed_, static_cast<std::uint64_t>(camera_index_), k, detail::kTagClock);
   // Draw drop and jitter in a fixed order whatever the parameters, so that switching drops on
   // does not change the jitter of the frames that remain.
   const bool dropped = rng.uniform() < p.drop_probability;
@@ -87,4 +87,4 @@ std::vector<Capture> merged_schedule(const std::vector<CameraClock>& clocks, dou
   return merge_schedules(per_camera);
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::sensor

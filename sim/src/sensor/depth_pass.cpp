@@ -15,7 +15,7 @@
 #include "sensor/noise_tables.hpp"
 #include "sensor/pixel_model.hpp"
 
-namespace mvskel::sim::detail {
+namespace mvskel::sim::sensor::detail {
 
 namespace {
 
@@ -31,7 +31,7 @@ void punch_random_holes(double p, std::uint64_t seed, cv::Mat& out) {
     out.setTo(0.0f);
     return;
   }
-  Rng rng(seed);
+  core::Rng rng(seed);
   const double log_q = std::log1p(-p);
   const std::size_t count = out.total(), w = static_cast<std::size_t>(out.cols);
   std::size_t index = 0;
@@ -51,7 +51,7 @@ void punch_random_holes(double p, std::uint64_t seed, cv::Mat& out) {
 // centre (the first disc sits on it) with radii uniform in [R/2, R]. A pixel is a hole when its
 // centre lies inside a disc.
 void punch_clusters(const DepthNoiseParams& d, std::uint64_t seed, cv::Mat& out) {
-  Rng rng(seed);
+  core::Rng rng(seed);
   const int clusters = rng.poisson(d.cluster_rate_per_frame);
   const double radius = d.cluster_radius_px;
   for (int c = 0; c < clusters; ++c) {
@@ -132,12 +132,12 @@ std::vector<float>& scratch(int which, std::size_t size, float fill_value) {
   return b;
 }
 
-void measure_pixels(const DepthNoiseParams& d, double fx_px, const DepthView& view, const DepthPassKeys& keys,
+void measure_pixels(const DepthNoiseParams& d, double fx_px, const render::DepthView& view, const DepthPassKeys& keys,
                     SimdPath path, cv::Mat& out);
 
 }  // namespace
 
-void measure_depth_pass(const DepthNoiseParams& d, double fx_px, const DepthView& view,
+void measure_depth_pass(const DepthNoiseParams& d, double fx_px, const render::DepthView& view,
                         const DepthPassKeys& keys, cv::Mat& out, SimdPath path) {
   const int w = view.depth_m.cols, h = view.depth_m.rows;
   if (static_cast<std::size_t>(w) >= kTextureSize) throw std::invalid_argument("measure_depth: image too wide");
@@ -160,7 +160,7 @@ void measure_depth_pass(const DepthNoiseParams& d, double fx_px, const DepthView
 }
 
 namespace {
-void measure_pixels(const DepthNoiseParams& d, double fx_px, const DepthView& view, const DepthPassKeys& keys,
+void measure_pixels(const DepthNoiseParams& d, double fx_px, const render::DepthView& view, const DepthPassKeys& keys,
                     SimdPath path, cv::Mat& out) {
   const int w = view.depth_m.cols, h = view.depth_m.rows;
   const bool need_cos = d.axial || d.grazing_dropout;
@@ -221,4 +221,4 @@ void measure_pixels(const DepthNoiseParams& d, double fx_px, const DepthView& vi
 }
 }  // namespace
 
-}  // namespace mvskel::sim::detail
+}  // namespace mvskel::sim::sensor::detail

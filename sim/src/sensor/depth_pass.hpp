@@ -4,11 +4,11 @@
 
 #include <opencv2/core/mat.hpp>
 
-#include "mvskel/sim/rendered_view.hpp"
-#include "mvskel/sim/sensor_params.hpp"
+#include "mvskel/sim/render/rendered_view.hpp"
+#include "mvskel/sim/sensor/sensor_params.hpp"
 #include "sensor/depth_rows.hpp"
 
-namespace mvskel::sim::detail {
+namespace mvskel::sim::sensor::detail {
 
 struct DepthPassKeys {
   std::uint64_t pixels = 0;    // per-pixel bits: lateral, axial, dropout ramps
@@ -23,7 +23,7 @@ double incidence_factor(double cos_incidence);
 
 // out: CV_32FC1, allocated by the caller at view.depth_m's size. `path` only picks the
 // instruction set (the frame is byte-identical on every path; tests compare them).
-void measure_depth_pass(const DepthNoiseParams& params, double fx_px, const DepthView& view,
+void measure_depth_pass(const DepthNoiseParams& params, double fx_px, const render::DepthView& view,
                         const DepthPassKeys& keys, cv::Mat& out, SimdPath path = SimdPath::Best);
 
-}  // namespace mvskel::sim::detail
+}  // namespace mvskel::sim::sensor::detail

@@ -3,7 +3,7 @@
 
 #include <bit>
 
-namespace mvskel::sim::detail {
+namespace mvskel::sim::sensor::detail {
 
 SimdPath resolve(SimdPath requested) {
 #if MVSKEL_SENSOR_AVX2
@@ -196,4 +196,4 @@ void lateral_row(SimdPath path, const LateralSweep& s, const LateralRow& r) {
   for (int u = 0; u < s.w; ++u) lateral_scalar_pixel(s, r, u);
 }
 
-}  // namespace mvskel::sim::detail
+}  // namespace mvskel::sim::sensor::detail

@@ -11,7 +11,7 @@
 #include "sensor/pixel_model.hpp"
 #include "sensor/pixel_model_avx2.hpp"
 
-namespace mvskel::sim::detail {
+namespace mvskel::sim::sensor::detail {
 
 // Which instruction set the sweeps use. Best: AVX2 where the CPU has it, else SSE2 (x86-64's
 // baseline), else scalar. The others exist for the identity tests.
@@ -111,4 +111,4 @@ inline void lateral_scalar_pixel(const LateralSweep& s, const LateralRow& r, int
 
 void lateral_row(SimdPath path, const LateralSweep& s, const LateralRow& r);
 
-}  // namespace mvskel::sim::detail
+}  // namespace mvskel::sim::sensor::detail

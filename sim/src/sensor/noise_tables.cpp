@@ -4,14 +4,14 @@
 
 #include "mvskel/core/random.hpp"
 
-namespace mvskel::sim::detail {
+namespace mvskel::sim::sensor::detail {
 
 namespace {
 
 constexpr std::uint64_t kTextureSeed = 0x5445585455524531ULL;  // "TEXTURE1"
 
 std::vector<float> build_normal_texture() {
-  Rng rng = Rng::stream(kTextureSeed, 1);
+  core::Rng rng = core::Rng::stream(kTextureSeed, 1);
   std::vector<double> x(kTextureSize);
   double sum = 0.0;
   for (double& v : x) {
@@ -31,7 +31,7 @@ std::vector<float> build_normal_texture() {
 }
 
 std::vector<float> build_uniform_texture() {
-  Rng rng = Rng::stream(kTextureSeed, 2);
+  core::Rng rng = core::Rng::stream(kTextureSeed, 2);
   std::vector<float> t(kTextureSize);
   // 24 random bits: exactly representable, so the float stays below 1.
   for (float& v : t) v = static_cast<float>(rng.next_u64() >> 40) * 0x1.0p-24f;
@@ -50,4 +50,4 @@ const std::vector<float>& uniform_texture() {
   return t;
 }
 
-}  // namespace mvskel::sim::detail
+}  // namespace mvskel::sim::sensor::detail

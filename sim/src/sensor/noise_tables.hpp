@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace mvskel::sim::detail {
+namespace mvskel::sim::sensor::detail {
 
 inline constexpr std::uint64_t kGoldenGamma = 0x9e3779b97f4a7c15ULL;
 
@@ -57,4 +57,4 @@ inline double uniform32(std::uint64_t bits) {
   return static_cast<double>(bits & 0xffffffffULL) * 0x1.0p-32;
 }
 
-}  // namespace mvskel::sim::detail
+}  // namespace mvskel::sim::sensor::detail

@@ -12,7 +12,7 @@
 #define MVSKEL_SENSOR_SSE2 1
 #endif
 
-namespace mvskel::sim::detail {
+namespace mvskel::sim::sensor::detail {
 
 struct PixelConsts {
   bool axial = false, grazing = false, dark = false, bias = false, clip = false, quantise = false;
@@ -124,4 +124,4 @@ inline __m128 measure_pixel4(__m128 z, __m128 c, __m128 a, __m128 n, __m128 ug, 
 }
 #endif
 
-}  // namespace mvskel::sim::detail
+}  // namespace mvskel::sim::sensor::detail

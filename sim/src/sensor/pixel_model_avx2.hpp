@@ -10,7 +10,7 @@
 #define MVSKEL_SENSOR_AVX2 1
 #define MVSKEL_TARGET_AVX2 __attribute__((target("avx2")))
 
-namespace mvskel::sim::detail {
+namespace mvskel::sim::sensor::detail {
 
 inline bool cpu_has_avx2() {
   static const bool has = __builtin_cpu_supports("avx2");
@@ -98,5 +98,5 @@ MVSKEL_TARGET_AVX2 inline __m256 measure_pixel8(__m256 z, __m256 c, __m256 a, __
   return _mm256_and_ps(keep, value);
 }
 
-}  // namespace mvskel::sim::detail
+}  // namespace mvskel::sim::sensor::detail
 #endif

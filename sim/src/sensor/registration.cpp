@@ -1,4 +1,4 @@
-#include "mvskel/sim/registration.hpp"
+#include "mvskel/sim/sensor/registration.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "mvskel/core/camera.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::sensor {
 
 namespace {
 
@@ -18,13 +18,13 @@ inline int ceil_int(float x) {
 }
 
 // The colour pixel that a colour-frame direction projects to (distortion applied).
-Eigen::Vector2d project_direction(const PinholeCamera& colour, const Eigen::Vector3d& d) {
-  return project(colour, d);
+Eigen::Vector2d project_direction(const core::PinholeCamera& colour, const Eigen::Vector3d& d) {
+  return core::project(colour, d);
 }
 
 // Undistorted depth ray (x_n, y_n, 1) through depth pixel (u, v).
-Eigen::Vector3d depth_ray(const PinholeCamera& depth, double u, double v) {
-  return unproject(depth, Eigen::Vector2d(u, v), 1.0);
+Eigen::Vector3d depth_ray(const core::PinholeCamera& depth, double u, double v) {
+  return core::unproject(depth, Eigen::Vector2d(u, v), 1.0);
 }
 
 bool same_surface(float a, float b) {
@@ -33,7 +33,7 @@ bool same_surface(float a, float b) {
 
 }  // namespace
 
-Registration::Registration(const KinectCalibration& calib) : calib_(calib) {
+Registration::Registration(const core::KinectCalibration& calib) : calib_(calib) {
   const auto& depth = calib_.depth;
   const auto& colour = calib_.colour;
   if (depth.width_px <= 0 || depth.height_px <= 0 || colour.width_px <= 0 || colour.height_px <= 0)
@@ -98,7 +98,7 @@ void Registration::apply(const cv::Mat& depth_m, cv::Mat& out) const {
       const float iz = 1.0f / Z;
       float x = X * iz, y = Y * iz;
       if (colour_distorted_) {
-        const Eigen::Vector2d xy = distort_normalized(colour.distortion, Eigen::Vector2d(x, y));
+        const Eigen::Vector2d xy = core::distort_normalized(colour.distortion, Eigen::Vector2d(x, y));
         x = static_cast<float>(xy.x());
         y = static_cast<float>(xy.y());
       }
@@ -150,4 +150,4 @@ cv::Mat Registration::apply(const cv::Mat& depth_m) const {
   return out;
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::sensor

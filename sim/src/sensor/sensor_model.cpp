@@ -1,4 +1,4 @@
-#include "mvskel/sim/sensor_model.hpp"
+#include "mvskel/sim/sensor/sensor_model.hpp"
 
 #include <algorithm>
 #include <array>
@@ -11,12 +11,12 @@
 #include "sensor/noise_tables.hpp"
 #include "sensor/pixel_model.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::sensor {
 
 namespace {
 
 void require(bool ok, const char* field, double value, const char* rule) {
-  if (!ok) throw InputError(std::string("sensor.") + field + " = " + std::to_string(value) + ": must be " + rule);
+  if (!ok) throw core::InputError(std::string("sensor.") + field + " = " + std::to_string(value) + ": must be " + rule);
 }
 
 void require_probability(const char* field, double p) {
@@ -26,7 +26,7 @@ void require_probability(const char* field, double p) {
 void require_non_negative(const char* field, double x) { require(x >= 0.0, field, x, ">= 0"); }
 
 std::uint64_t stream_key(const FrameSeed& s, std::uint64_t tag) {
-  return Rng::stream(s.scene_seed, static_cast<std::uint64_t>(s.camera_index), s.frame_index, tag).next_u64();
+  return core::Rng::stream(s.scene_seed, static_cast<std::uint64_t>(s.camera_index), s.frame_index, tag).next_u64();
 }
 
 bool same_size(const cv::Mat& a, const cv::Mat& b) { return a.rows == b.rows && a.cols == b.cols; }
@@ -73,14 +73,14 @@ double colour_sigma(const ColourNoiseParams& c, double level) {
   return std::sqrt(c.shot_noise_gain * std::max(level, 0.0) + c.read_noise_sigma * c.read_noise_sigma);
 }
 
-SensorModel::SensorModel(const SensorModelParams& params, const PinholeCamera& depth_camera)
+SensorModel::SensorModel(const SensorModelParams& params, const core::PinholeCamera& depth_camera)
     : params_(params), depth_camera_(depth_camera) {
   validate(params_);
   if (params_.depth.lateral && !(depth_camera_.fx_px > 0.0))
-    throw InputError("sensor model: the depth camera needs fx_px > 0 for lateral noise");
+    throw core::InputError("sensor model: the depth camera needs fx_px > 0 for lateral noise");
 }
 
-void SensorModel::measure_depth(const DepthView& view, const FrameSeed& seed, cv::Mat& out) const {
+void SensorModel::measure_depth(const render::DepthView& view, const FrameSeed& seed, cv::Mat& out) const {
   const auto& d = params_.depth;
   if (view.depth_m.type() != CV_32FC1)
     throw std::invalid_argument("SensorModel::measure_depth: depth_m must be CV_32FC1");
@@ -99,7 +99,7 @@ void SensorModel::measure_depth(const DepthView& view, const FrameSeed& seed, cv
   detail::measure_depth_pass(d, depth_camera_.fx_px, view, keys, out);
 }
 
-cv::Mat SensorModel::measure_depth(const DepthView& view, const FrameSeed& seed) const {
+cv::Mat SensorModel::measure_depth(const render::DepthView& view, const FrameSeed& seed) const {
   cv::Mat out;
   measure_depth(view, seed, out);
   return out;
@@ -163,10 +163,10 @@ cv::Mat SensorModel::add_colour_noise(const cv::Mat& bgr, const FrameSeed& seed)
   return out;
 }
 
-RgbdFrame measure_frame(const SensorModel& model, const Registration& registration, const DepthView& depth,
-                        const ColourView& colour, const Capture& capture, const std::string& camera_name,
+core::RgbdFrame measure_frame(const SensorModel& model, const Registration& registration, const render::DepthView& depth,
+                        const render::ColourView& colour, const Capture& capture, const std::string& camera_name,
                         std::uint64_t scene_seed) {
-  RgbdFrame f;
+  core::RgbdFrame f;
   f.camera_index = capture.camera_index;
   f.camera_name = camera_name;
   f.frame_index = capture.frame_index;
@@ -179,4 +179,4 @@ RgbdFrame measure_frame(const SensorModel& model, const Registration& registrati
   return f;
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::sensor

@@ -1,43 +1,37 @@
 #pragma once
-// Body-part labels of FrameTruth::part_colour, as numbers. They are sim::BodyPart's values
-// (sim/include/mvskel/sim/mesh.hpp); the tracker does not link the simulator, so they are mirrored
-// here and a test (tests/detector/simulated_backend_test.cpp) pins them to sim::BodyPart.
+// Which body parts (core::BodyPart, the labels of FrameTruth::part_colour) a CNN may take for a
+// joint, for the simulated detector's snapping of occluded joints onto another person's limb.
 #include <cstdint>
 
+#include "mvskel/core/ground_truth.hpp"
 #include "mvskel/core/joints.hpp"
 
-namespace mvskel::detail {
+namespace mvskel::tracker::detector::detail {
 
-enum PartLabel : std::uint8_t {
-  kPartNone = 0, kPartHead, kPartNeck, kPartTorso, kPartPelvis,
-  kPartRUpperArm, kPartRForearm, kPartRHand, kPartLUpperArm, kPartLForearm, kPartLHand,
-  kPartRThigh, kPartRShin, kPartRFoot, kPartLThigh, kPartLShin, kPartLFoot,
-  kPartCount
-};
-
-// Bit mask over PartLabel of the body parts a CNN may confuse with joint j when another person's
-// limb covers it: the segments that meet at that joint, of either side (a CNN does not know whose
-// or which side's forearm it sees).
-inline std::uint32_t similar_parts_mask(Joint j) {
-  const auto bit = [](PartLabel p) { return std::uint32_t{1} << p; };
+// Bit mask over core::BodyPart of the body parts a CNN may confuse with joint j when another
+// person's limb covers it: the segments that meet at that joint, of either side (a CNN does not
+// know whose or which side's forearm it sees).
+inline std::uint32_t similar_parts_mask(core::Joint j) {
+  using core::BodyPart;
+  const auto bit = [](BodyPart p) { return std::uint32_t{1} << static_cast<int>(p); };
   switch (j) {
-    case Joint::Head: return bit(kPartHead);
-    case Joint::Neck: return bit(kPartNeck) | bit(kPartHead) | bit(kPartTorso);
-    case Joint::RShoulder: case Joint::LShoulder:
-      return bit(kPartTorso) | bit(kPartRUpperArm) | bit(kPartLUpperArm);
-    case Joint::RElbow: case Joint::LElbow:
-      return bit(kPartRUpperArm) | bit(kPartLUpperArm) | bit(kPartRForearm) | bit(kPartLForearm);
-    case Joint::RWrist: case Joint::LWrist:
-      return bit(kPartRForearm) | bit(kPartLForearm) | bit(kPartRHand) | bit(kPartLHand);
-    case Joint::RHip: case Joint::LHip:
-      return bit(kPartPelvis) | bit(kPartRThigh) | bit(kPartLThigh);
-    case Joint::RKnee: case Joint::LKnee:
-      return bit(kPartRThigh) | bit(kPartLThigh) | bit(kPartRShin) | bit(kPartLShin);
-    case Joint::RAnkle: case Joint::LAnkle:
-      return bit(kPartRShin) | bit(kPartLShin) | bit(kPartRFoot) | bit(kPartLFoot);
-    case Joint::Chest: return bit(kPartTorso);
+    case core::Joint::Head: return bit(BodyPart::Head);
+    case core::Joint::Neck: return bit(BodyPart::Neck) | bit(BodyPart::Head) | bit(BodyPart::Torso);
+    case core::Joint::RShoulder: case core::Joint::LShoulder:
+      return bit(BodyPart::Torso) | bit(BodyPart::RUpperArm) | bit(BodyPart::LUpperArm);
+    case core::Joint::RElbow: case core::Joint::LElbow:
+      return bit(BodyPart::RUpperArm) | bit(BodyPart::LUpperArm) | bit(BodyPart::RForearm) | bit(BodyPart::LForearm);
+    case core::Joint::RWrist: case core::Joint::LWrist:
+      return bit(BodyPart::RForearm) | bit(BodyPart::LForearm) | bit(BodyPart::RHand) | bit(BodyPart::LHand);
+    case core::Joint::RHip: case core::Joint::LHip:
+      return bit(BodyPart::Pelvis) | bit(BodyPart::RThigh) | bit(BodyPart::LThigh);
+    case core::Joint::RKnee: case core::Joint::LKnee:
+      return bit(BodyPart::RThigh) | bit(BodyPart::LThigh) | bit(BodyPart::RShin) | bit(BodyPart::LShin);
+    case core::Joint::RAnkle: case core::Joint::LAnkle:
+      return bit(BodyPart::RShin) | bit(BodyPart::LShin) | bit(BodyPart::RFoot) | bit(BodyPart::LFoot);
+    case core::Joint::Chest: return bit(BodyPart::Torso);
   }
   return 0;
 }
 
-}  // namespace mvskel::detail
+}  // namespace mvskel::tracker::detector::detail

@@ -2,7 +2,7 @@
 // file:line:col (1-based) of the offending node, its dotted key and the bad value. The simulated
 // backend's limits come from detail::kSimDoubleFields & co., the lifter's from validate(), so
 // that each limit is written once.
-#include "mvskel/tracker/detector_settings.hpp"
+#include "mvskel/tracker/detector/detector_settings.hpp"
 
 #include <limits>
 #include <string>
@@ -11,22 +11,22 @@
 #include "detector/simulated_fields.hpp"
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/joints.hpp"
-#include "mvskel/core/yaml_reader.hpp"
+#include "mvskel/core/yaml/reader.hpp"
 
-namespace mvskel {
+namespace mvskel::tracker::detector {
 namespace {
 
-using yaml::MapReader;
-using yaml::Range;
-using yaml::Value;
+using core::yaml::MapReader;
+using core::yaml::Range;
+using core::yaml::Value;
 
 // {joint_name: value, ...}: on_joint(joint, value) for each entry, in file order.
 template <class F>
 void for_each_joint(const Value& table, F&& on_joint) {
   std::vector<std::string> names;
-  for (int j = 0; j < kNumJoints; ++j) names.emplace_back(joint_name(static_cast<Joint>(j)));
+  for (int j = 0; j < core::kNumJoints; ++j) names.emplace_back(core::joint_name(static_cast<core::Joint>(j)));
   MapReader r = table.as_map(names);
-  for (const std::string& key : r.present_keys()) on_joint(*joint_from_name(key), *r.find(key));
+  for (const std::string& key : r.present_keys()) on_joint(*core::joint_from_name(key), *r.find(key));
 }
 
 std::vector<std::string> simulated_keys() {
@@ -47,8 +47,8 @@ void parse_simulated(const Value& section, SimulatedBackendParams& out) {
   out.min_joints_in_view = r.int_or("min_joints_in_view", out.min_joints_in_view, kMinJointsInViewLo, kMinJointsInViewHi);
   out.emit_chest = r.boolean_or("emit_chest", out.emit_chest);
   if (auto t = r.find("joint_sigma_factor"))
-    for_each_joint(*t, [&](Joint j, const Value& v) {
-      out.joint_sigma_factor[index(j)] = v.as_number(Range::closed(kJointSigmaFactorLo, kJointSigmaFactorHi));
+    for_each_joint(*t, [&](core::Joint j, const Value& v) {
+      out.joint_sigma_factor[core::index(j)] = v.as_number(Range::closed(kJointSigmaFactorLo, kJointSigmaFactorHi));
     });
   // Checked once every key is read, so that the order of the keys does not matter. The error is
   // at the bound that the file sets (the lower one where it sets both).
@@ -63,7 +63,7 @@ void parse_simulated(const Value& section, SimulatedBackendParams& out) {
   }
   try {
     validate(out);  // what the table-driven checks above do not cover
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     section.fail(e.message());
   }
 }
@@ -77,7 +77,7 @@ void parse_lifting(const Value& section, LifterSettings& out) {
   const auto checked = [&](const Value& v) {
     try {
       validate(out);
-    } catch (const InputError& e) {
+    } catch (const core::InputError& e) {
       v.fail(e.message());
     }
   };
@@ -100,8 +100,8 @@ void parse_lifting(const Value& section, LifterSettings& out) {
   out.chest_rule = r.boolean_or("chest_rule", out.chest_rule);
   out.inward_offsets = r.boolean_or("inward_offsets", out.inward_offsets);
   if (auto t = r.find("inward_offset_m"))
-    for_each_joint(*t, [&](Joint j, const Value& v) {
-      out.inward_offset_m[index(j)] = v.as_number();
+    for_each_joint(*t, [&](core::Joint j, const Value& v) {
+      out.inward_offset_m[core::index(j)] = v.as_number();
       checked(v);
     });
 }
@@ -126,4 +126,4 @@ DetectorSettings parse_detector_settings(const YAML::Node& node, const std::stri
   return out;
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::tracker::detector

@@ -1,5 +1,5 @@
 // Estimation of the per-joint inward offsets (beyond the paper; see joint_offsets.hpp).
-#include "mvskel/tracker/joint_offsets.hpp"
+#include "mvskel/tracker/detector/joint_offsets.hpp"
 
 #include <cmath>
 #include <limits>
@@ -7,14 +7,14 @@
 
 #include "mvskel/core/error.hpp"
 
-namespace mvskel {
+namespace mvskel::tracker::detector {
 
 JointOffsetAccumulator::JointOffsetAccumulator(double max_abs_offset_m) : max_abs_offset_m_(max_abs_offset_m) {
-  if (!(max_abs_offset_m > 0)) throw InputError("joint offsets: max_abs_offset_m must be > 0");
+  if (!(max_abs_offset_m > 0)) throw core::InputError("joint offsets: max_abs_offset_m must be > 0");
 }
 
-void JointOffsetAccumulator::add(Joint joint, const Eigen::Vector3d& p_lifted, const Eigen::Vector3d& p_true) {
-  const int j = index(joint);
+void JointOffsetAccumulator::add(core::Joint joint, const Eigen::Vector3d& p_lifted, const Eigen::Vector3d& p_true) {
+  const int j = core::index(joint);
   const double range = p_lifted.norm();
   if (!(range > 0) || !p_true.allFinite()) {
     ++rejected_[j];
@@ -32,19 +32,19 @@ void JointOffsetAccumulator::add(Joint joint, const Eigen::Vector3d& p_lifted, c
   m2_[j] += delta * (d - mean_[j]);
 }
 
-int JointOffsetAccumulator::add(const Detection& detection, const FrameTruth& truth, double max_match_px) {
+int JointOffsetAccumulator::add(const core::Detection& detection, const core::FrameTruth& truth, double max_match_px) {
   if (detection.camera_index != truth.camera_index || detection.frame_index != truth.frame_index)
-    throw InputError("joint offsets: detection of camera " + std::to_string(detection.camera_index) + " frame " +
+    throw core::InputError("joint offsets: detection of camera " + std::to_string(detection.camera_index) + " frame " +
                      std::to_string(detection.frame_index) + " paired with ground truth of camera " +
                      std::to_string(truth.camera_index) + " frame " + std::to_string(truth.frame_index));
   int matched = 0;
-  for (const DetectedSkeleton& sk : detection.skeletons) {
-    const PersonView* best = nullptr;
+  for (const core::DetectedSkeleton& sk : detection.skeletons) {
+    const core::PersonView* best = nullptr;
     double best_px = max_match_px;
-    for (const PersonView& person : truth.people) {
+    for (const core::PersonView& person : truth.people) {
       double sum = 0;
       int n = 0;
-      for (int j = 0; j < kNumJoints; ++j) {
+      for (int j = 0; j < core::kNumJoints; ++j) {
         if (!sk.joints[j].valid) continue;
         sum += (sk.joints[j].uv_px - person.uv_colour_px[j]).norm();
         ++n;
@@ -56,15 +56,15 @@ int JointOffsetAccumulator::add(const Detection& detection, const FrameTruth& tr
     }
     if (!best) continue;
     ++matched;
-    for (int j = 0; j < kNumJoints; ++j)
-      if (sk.joints[j].valid) add(static_cast<Joint>(j), sk.joints[j].p_camera_m, best->p_colour_m[j]);
+    for (int j = 0; j < core::kNumJoints; ++j)
+      if (sk.joints[j].valid) add(static_cast<core::Joint>(j), sk.joints[j].p_camera_m, best->p_colour_m[j]);
   }
   return matched;
 }
 
 JointOffsetEstimate JointOffsetAccumulator::estimate() const {
   JointOffsetEstimate e;
-  for (int j = 0; j < kNumJoints; ++j) {
+  for (int j = 0; j < core::kNumJoints; ++j) {
     e.samples[j] = n_[j];
     e.rejected[j] = rejected_[j];
     e.offset_m[j] = n_[j] > 0 ? mean_[j] : 0.0;
@@ -79,4 +79,4 @@ JointOffsetEstimate estimate_joint_offsets(const std::vector<JointOffsetSample>&
   return acc.estimate();
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::tracker::detector

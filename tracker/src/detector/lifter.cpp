@@ -1,6 +1,6 @@
 // Eq. (4)-(6) of the paper and the original implementation's validity rules
 // (shared/notes/original-implementation.md).
-#include "mvskel/tracker/lifter.hpp"
+#include "mvskel/tracker/detector/lifter.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "mvskel/core/error.hpp"
 
-namespace mvskel {
+namespace mvskel::tracker::detector {
 namespace {
 
 // Largest epsilon accepted at 1080p: beyond it the window spans a whole limb and the median no
@@ -40,7 +40,7 @@ double reference_median(double* v, int n) {
 
 void validate(const LifterSettings& s) {
   const auto fail = [](const std::string& field, double v, const std::string& range) {
-    throw InputError("lifting: " + field + " = " + std::to_string(v) + " is outside " + range);
+    throw core::InputError("lifting: " + field + " = " + std::to_string(v) + " is outside " + range);
   };
   if (!(s.epsilon_px_at_1080p > 0) || s.epsilon_px_at_1080p > kMaxEpsilonPx)
     fail("epsilon_px_at_1080p", s.epsilon_px_at_1080p, "(0, 50]");
@@ -48,16 +48,16 @@ void validate(const LifterSettings& s) {
   if (!(s.min_depth_m >= 0 && s.min_depth_m <= 100)) fail("min_depth_m", s.min_depth_m, "[0, 100]");
   if (!(s.max_depth_deviation_m > 0 && s.max_depth_deviation_m <= 1000))
     fail("max_depth_deviation_m", s.max_depth_deviation_m, "(0, 1000]");
-  if (s.min_valid_joints < 0 || s.min_valid_joints > kNumJoints) fail("min_valid_joints", s.min_valid_joints, "[0, 15]");
-  for (int j = 0; j < kNumJoints; ++j)
+  if (s.min_valid_joints < 0 || s.min_valid_joints > core::kNumJoints) fail("min_valid_joints", s.min_valid_joints, "[0, 15]");
+  for (int j = 0; j < core::kNumJoints; ++j)
     if (!(std::abs(s.inward_offset_m[j]) <= 1.0))
-      fail("inward_offset_m." + std::string(joint_name(static_cast<Joint>(j))), s.inward_offset_m[j], "[-1, 1]");
+      fail("inward_offset_m." + std::string(core::joint_name(static_cast<core::Joint>(j))), s.inward_offset_m[j], "[-1, 1]");
 }
 
-Lifter::Lifter(const PinholeCamera& colour, LifterSettings settings) : camera_(colour), settings_(settings) {
+Lifter::Lifter(const core::PinholeCamera& colour, LifterSettings settings) : camera_(colour), settings_(settings) {
   validate(settings_);
   if (colour.width_px <= 0 || colour.height_px <= 0 || !(colour.fx_px > 0) || !(colour.fy_px > 0))
-    throw InputError("lifting: the colour camera has no valid size or focal length (" + std::to_string(colour.width_px) +
+    throw core::InputError("lifting: the colour camera has no valid size or focal length (" + std::to_string(colour.width_px) +
                      "x" + std::to_string(colour.height_px) + ", fx " + std::to_string(colour.fx_px) + ")");
   // The window is defined at 1080p (the original ran on the Kinect's full-HD image with +-7 px);
   // at other resolutions it covers the same part of the scene.
@@ -86,21 +86,21 @@ float Lifter::window_depth_m(const cv::Mat& depth, const Eigen::Vector2d& uv) co
   return *mid;
 }
 
-bool Lifter::lift(const Skeleton2D& sk, const cv::Mat& depth, DetectedSkeleton& out) const {
+bool Lifter::lift(const Skeleton2D& sk, const cv::Mat& depth, core::DetectedSkeleton& out) const {
   const LifterSettings& s = settings_;
-  out = DetectedSkeleton{};
+  out = core::DetectedSkeleton{};
   out.confidence = sk.score;
 
-  double depths[kNumJoints];
+  double depths[core::kNumJoints];
   int n_depths = 0;
-  for (int j = 0; j < kNumJoints; ++j) {
-    DetectedJoint& dj = out.joints[j];
+  for (int j = 0; j < core::kNumJoints; ++j) {
+    core::DetectedJoint& dj = out.joints[j];
     dj.uv_px = sk.uv_px[j];
     dj.confidence = sk.confidence[j];
     if (!(sk.confidence[j] > 0) || sk.confidence[j] < s.min_confidence) continue;
     const double z = window_depth_m(depth, sk.uv_px[j]);
     if (!(z >= s.min_depth_m) || z <= 0) continue;
-    dj.p_camera_m = unproject(camera_, sk.uv_px[j], z);  // eq. (6), undistorting first
+    dj.p_camera_m = core::unproject(camera_, sk.uv_px[j], z);  // eq. (6), undistorting first
     dj.valid = true;
     depths[n_depths++] = z;
   }
@@ -116,28 +116,28 @@ bool Lifter::lift(const Skeleton2D& sk, const cv::Mat& depth, DetectedSkeleton& 
   if (out.valid_joints() < s.min_valid_joints) return false;
 
   if (s.inward_offsets)
-    for (int j = 0; j < kNumJoints; ++j) {
-      DetectedJoint& dj = out.joints[j];
+    for (int j = 0; j < core::kNumJoints; ++j) {
+      core::DetectedJoint& dj = out.joints[j];
       if (dj.valid) dj.p_camera_m += s.inward_offset_m[j] * dj.p_camera_m.normalized();
     }
 
-  DetectedJoint& chest = out.joints[index(Joint::Chest)];
+  core::DetectedJoint& chest = out.joints[core::index(core::Joint::Chest)];
   if (s.chest_rule && !chest.valid) {
-    JointArray<Eigen::Vector3d> p;
-    JointArray<bool> valid;
-    for (int j = 0; j < kNumJoints; ++j) {
+    core::JointArray<Eigen::Vector3d> p;
+    core::JointArray<bool> valid;
+    for (int j = 0; j < core::kNumJoints; ++j) {
       p[j] = out.joints[j].p_camera_m;
       valid[j] = out.joints[j].valid;
     }
-    if (auto c = chest_rule(p, valid); c && c->z() > 0) {
+    if (auto c = core::chest_rule(p, valid); c && c->z() > 0) {
       // Confidence of a synthesised joint: the weakest of its sources (as core coco17_to_paper15).
-      const auto conf = [&](Joint j) { return out.joints[index(j)].confidence; };
-      const bool first_rule = valid[index(Joint::Neck)] && valid[index(Joint::RHip)] && valid[index(Joint::LHip)];
-      float cmin = std::min(conf(Joint::RHip), conf(Joint::LHip));
-      cmin = first_rule ? std::min(cmin, conf(Joint::Neck))
-                        : std::min({cmin, conf(Joint::RShoulder), conf(Joint::LShoulder)});
+      const auto conf = [&](core::Joint j) { return out.joints[core::index(j)].confidence; };
+      const bool first_rule = valid[core::index(core::Joint::Neck)] && valid[core::index(core::Joint::RHip)] && valid[core::index(core::Joint::LHip)];
+      float cmin = std::min(conf(core::Joint::RHip), conf(core::Joint::LHip));
+      cmin = first_rule ? std::min(cmin, conf(core::Joint::Neck))
+                        : std::min({cmin, conf(core::Joint::RShoulder), conf(core::Joint::LShoulder)});
       chest.p_camera_m = *c;
-      chest.uv_px = project(camera_, *c);
+      chest.uv_px = core::project(camera_, *c);
       chest.confidence = cmin;
       chest.valid = true;
     }
@@ -145,13 +145,13 @@ bool Lifter::lift(const Skeleton2D& sk, const cv::Mat& depth, DetectedSkeleton& 
   return true;
 }
 
-std::vector<DetectedSkeleton> Lifter::lift_all(const std::vector<Skeleton2D>& skeletons, const cv::Mat& depth) const {
-  std::vector<DetectedSkeleton> out;
+std::vector<core::DetectedSkeleton> Lifter::lift_all(const std::vector<Skeleton2D>& skeletons, const cv::Mat& depth) const {
+  std::vector<core::DetectedSkeleton> out;
   out.reserve(skeletons.size());
-  DetectedSkeleton lifted;
+  core::DetectedSkeleton lifted;
   for (const Skeleton2D& sk : skeletons)
     if (lift(sk, depth, lifted)) out.push_back(lifted);
   return out;
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::tracker::detector

@@ -2,9 +2,9 @@
 // The fields of SimulatedBackendParams with their names and ranges, shared by validate() and the
 // settings parser so a field's name and limits are written once.
 #include "mvskel/core/joints.hpp"
-#include "mvskel/tracker/simulated_backend.hpp"
+#include "mvskel/tracker/detector/simulated_backend.hpp"
 
-namespace mvskel::detail {
+namespace mvskel::tracker::detector::detail {
 
 struct SimDoubleField {
   const char* name;
@@ -48,7 +48,7 @@ inline constexpr SimDoubleField kSimDoubleFields[] = {
 
 // joint_sigma_factor[j], each joint (inclusive), and min_joints_in_view.
 inline constexpr double kJointSigmaFactorLo = 0, kJointSigmaFactorHi = 100;
-inline constexpr int kMinJointsInViewLo = 1, kMinJointsInViewHi = kNumJoints;
+inline constexpr int kMinJointsInViewLo = 1, kMinJointsInViewHi = core::kNumJoints;
 
 // Pairs of fields that bound an interval: lo <= hi (checked after the ranges above).
 struct SimOrderedPair {
@@ -65,4 +65,4 @@ inline constexpr SimOrderedPair kSimOrderedPairs[] = {
      &SimulatedBackendParams::fp_confidence_max},
 };
 
-}  // namespace mvskel::detail
+}  // namespace mvskel::tracker::detector::detail

@@ -4,9 +4,9 @@
 
 #include "detector/simulated_fields.hpp"
 #include "mvskel/core/error.hpp"
-#include "mvskel/tracker/simulated_backend.hpp"
+#include "mvskel/tracker/detector/simulated_backend.hpp"
 
-namespace mvskel {
+namespace mvskel::tracker::detector {
 namespace {
 
 SimulatedBackendParams perfect() {
@@ -66,7 +66,7 @@ std::vector<std::string> simulated_backend_preset_names() { return {"perfect", "
 
 void validate(const SimulatedBackendParams& p) {
   const auto fail = [](const std::string& field, double v, const std::string& why) {
-    throw InputError("simulated backend: " + field + " = " + std::to_string(v) + " " + why);
+    throw core::InputError("simulated backend: " + field + " = " + std::to_string(v) + " " + why);
   };
   for (const auto& f : detail::kSimDoubleFields) {
     const double v = p.*(f.member);
@@ -74,10 +74,10 @@ void validate(const SimulatedBackendParams& p) {
       fail(f.name, v, "is outside [" + std::to_string(f.lo) + ", " + std::to_string(f.hi) + "]");
   }
   using namespace detail;
-  for (int j = 0; j < kNumJoints; ++j) {
+  for (int j = 0; j < core::kNumJoints; ++j) {
     const double v = p.joint_sigma_factor[j];
     if (!std::isfinite(v) || v < kJointSigmaFactorLo || v > kJointSigmaFactorHi)
-      fail("joint_sigma_factor." + std::string(joint_name(static_cast<Joint>(j))), v,
+      fail("joint_sigma_factor." + std::string(core::joint_name(static_cast<core::Joint>(j))), v,
            "is outside [" + std::to_string(kJointSigmaFactorLo) + ", " + std::to_string(kJointSigmaFactorHi) + "]");
   }
   if (p.min_joints_in_view < kMinJointsInViewLo || p.min_joints_in_view > kMinJointsInViewHi)
@@ -87,4 +87,4 @@ void validate(const SimulatedBackendParams& p) {
     if (p.*(pair.lo) > p.*(pair.hi)) fail(pair.lo_name, p.*(pair.lo), std::string("exceeds ") + pair.hi_name);
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::tracker::detector

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Cholesky>
 
-namespace mvskel::fusion {
+namespace mvskel::tracker::fusion {
 
 class CentroidFilter {
  public:
@@ -67,4 +67,4 @@ class CentroidFilter {
   double stamp_s_ = 0.0;
 };
 
-}  // namespace mvskel::fusion
+}  // namespace mvskel::tracker::fusion

@@ -1,10 +1,10 @@
-#include "mvskel/tracker/chi_square.hpp"
+#include "mvskel/tracker/fusion/chi_square.hpp"
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-namespace mvskel {
+namespace mvskel::tracker::fusion {
 namespace {
 
 constexpr double kEps = 1e-16;
@@ -73,4 +73,4 @@ double chi_square_quantile(double p, int dof) {
   return 0.5 * (lo + hi);
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::tracker::fusion

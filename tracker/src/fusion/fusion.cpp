@@ -1,6 +1,6 @@
 // The fusion node: stamp-ordered buffering, association (Algorithm 1), per-joint filtering, life
 // cycle. docs/fusion.md gives the equations; comments here say why a step is as it is.
-#include "mvskel/tracker/fusion.hpp"
+#include "mvskel/tracker/fusion/fusion.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,22 +9,17 @@
 #include <tuple>
 #include <utility>
 
-#include "centroid_filter.hpp"
-#include "left_right.hpp"
-#include "measurement.hpp"
+#include "fusion/centroid_filter.hpp"
+#include "fusion/left_right.hpp"
+#include "fusion/measurement.hpp"
 #include "mvskel/core/error.hpp"
-#include "mvskel/tracker/baselines.hpp"
-#include "mvskel/tracker/chi_square.hpp"
-#include "mvskel/tracker/hungarian.hpp"
-#include "mvskel/tracker/ukf.hpp"
+#include "mvskel/core/hungarian.hpp"
+#include "mvskel/tracker/fusion/chi_square.hpp"
+#include "mvskel/tracker/fusion/moving_average.hpp"
+#include "mvskel/tracker/fusion/ukf.hpp"
 
-namespace mvskel {
+namespace mvskel::tracker::fusion {
 
-using fusion::CentroidFilter;
-using fusion::JointPrediction;
-using fusion::kLimbChains;
-using fusion::LimbChain;
-using fusion::WorldSkeleton;
 
 namespace {
 
@@ -35,15 +30,15 @@ struct Track {
   int detections = 0;
   bool validated = false;
   CentroidFilter centroid;
-  JointArray<JointUkf> ukf;
-  JointArray<double> joint_seen_s{};
-  JointArray<int> gated_run{};  // consecutive observations refused by the outlier gate, per joint
+  core::JointArray<JointUkf> ukf;
+  core::JointArray<double> joint_seen_s{};
+  core::JointArray<int> gated_run{};  // consecutive observations refused by the outlier gate, per joint
   std::array<int, kLimbChains.size()> mirrored_run{};  // consecutive detections with the chain mirrored
-  std::vector<JointArray<MovingAverage>> maf;  // one set per MAF window, allocated with the slot
+  std::vector<core::JointArray<MovingAverage>> maf;  // one set per MAF window, allocated with the slot
 };
 
 // Buffer order: capture stamp, then camera, then frame; equal keys keep arrival order.
-bool before(const Detection& a, const Detection& b) {
+bool before(const core::Detection& a, const core::Detection& b) {
   if (a.stamp_s != b.stamp_s) return a.stamp_s < b.stamp_s;
   if (a.camera_index != b.camera_index) return a.camera_index < b.camera_index;
   return a.frame_index < b.frame_index;
@@ -55,13 +50,13 @@ constexpr std::size_t kReservedSkeletons = 16;
 constexpr std::size_t kReservedPending = 64;  // buffered detections: window x rate x cameras
 
 struct Fusion::Impl {
-  CameraRig rig;
+  core::CameraRig rig;
   FusionSettings s;
   double gate = 0.0;
   double joint_gate = std::numeric_limits<double>::infinity();  // per-joint outlier gate on d^2 (3 dof)
   // Left/right check: chi-square gate on a chain's summed d^2 over n compared joints (3n dof).
   std::array<double, 2 * std::tuple_size_v<decltype(LimbChain::right)> + 1> left_right_gate{};
-  JointArray<JointPrediction> predictions{};  // scratch of the check
+  core::JointArray<JointPrediction> predictions{};  // scratch of the check
   double max_output_var_m2 = 0.0;  // joint_filter.max_output_sigma_m squared
   FusionHooks hooks;
   FusionStats stats;
@@ -70,7 +65,7 @@ struct Fusion::Impl {
   std::vector<Track> slots;      // fixed pool of max_tracks
   std::vector<int> alive;        // slot indices in creation order (= id order)
 
-  std::vector<Detection> pool;   // buffered detections, reused
+  std::vector<core::Detection> pool;   // buffered detections, reused
   std::vector<int> free_pool;
   std::vector<int> queue;        // pool indices in apply order
   double newest_s = -std::numeric_limits<double>::infinity();
@@ -85,9 +80,9 @@ struct Fusion::Impl {
   std::vector<Association> associations;
   std::vector<std::uint64_t> created, removed;
   std::vector<Eigen::Vector2d> occupied_xy;
-  HungarianSolver hungarian;
+  core::HungarianSolver hungarian;
 
-  Impl(CameraRig r, FusionSettings settings) : rig(std::move(r)), s(std::move(settings)) {
+  Impl(core::CameraRig r, FusionSettings settings) : rig(std::move(r)), s(std::move(settings)) {
     gate = chi_square_quantile(s.association.gate_probability, 2);
     if (s.joint_filter.outlier_gate_probability > 0.0)
       joint_gate = chi_square_quantile(s.joint_filter.outlier_gate_probability, 3);
@@ -100,7 +95,7 @@ struct Fusion::Impl {
     for (Track& t : slots) {
       t.ukf.fill(JointUkf(s.joint_filter.ukf));
       for (int k : s.maf_windows) {
-        JointArray<MovingAverage> set;
+        core::JointArray<MovingAverage> set;
         set.fill(MovingAverage(k));
         t.maf.push_back(std::move(set));
       }
@@ -133,11 +128,11 @@ struct Fusion::Impl {
     return t.validated ? s.life_cycle.timeout_validated_s : s.life_cycle.timeout_unvalidated_s;
   }
 
-  bool push(const Detection& d) {
+  bool push(const core::Detection& d) {
     if (d.camera_index < 0 || d.camera_index >= static_cast<int>(rig.cameras.size()))
-      throw InputError("detection camera_index " + std::to_string(d.camera_index) + " is not in the rig (" +
+      throw core::InputError("detection camera_index " + std::to_string(d.camera_index) + " is not in the rig (" +
                        std::to_string(rig.cameras.size()) + " cameras)");
-    if (!std::isfinite(d.stamp_s)) throw InputError("detection stamp_s is not finite");
+    if (!std::isfinite(d.stamp_s)) throw core::InputError("detection stamp_s is not finite");
     ++stats.detections_received;
     if (d.stamp_s < newest_s - s.late_window_s) {
       ++stats.detections_dropped_late;
@@ -174,7 +169,7 @@ struct Fusion::Impl {
     queue.erase(queue.begin(), queue.begin() + static_cast<std::ptrdiff_t>(n));
   }
 
-  void apply(const Detection& d) {
+  void apply(const core::Detection& d) {
     const double t = d.stamp_s;
     if (hooks.before_apply) hooks.before_apply(t);
     ++stats.detections_applied;
@@ -185,7 +180,7 @@ struct Fusion::Impl {
 
     const int ns = static_cast<int>(d.skeletons.size());
     if (world.size() < static_cast<std::size_t>(ns)) world.resize(static_cast<std::size_t>(ns));
-    const Isometry3& T = rig.cameras[static_cast<std::size_t>(d.camera_index)].T_world_colour;
+    const core::Isometry3& T = rig.cameras[static_cast<std::size_t>(d.camera_index)].T_world_colour;
     for (int j = 0; j < ns; ++j) {
       fusion::to_world(d.skeletons[j], T, s.joint_filter.noise, s.association.centroid_sigma_m, world[j]);
       if (!world[j].has_centroid) ++stats.skeletons_unusable;
@@ -236,8 +231,8 @@ struct Fusion::Impl {
     const std::size_t nt = alive.size();
     pred_x.resize(nt);
     pred_P.resize(nt);
-    cost.assign(nt * static_cast<std::size_t>(ns), kForbidden);
-    d2.assign(nt * static_cast<std::size_t>(ns), kForbidden);
+    cost.assign(nt * static_cast<std::size_t>(ns), core::kForbidden);
+    d2.assign(nt * static_cast<std::size_t>(ns), core::kForbidden);
     row_to_col.assign(nt, -1);
     for (std::size_t r = 0; r < nt; ++r) {
       const Track& tr = slots[static_cast<std::size_t>(alive[r])];
@@ -267,8 +262,8 @@ struct Fusion::Impl {
     const auto& jf = s.joint_filter;
     for (const LimbChain& chain : kLimbChains)
       for (const auto& side : {chain.right, chain.left})
-        for (Joint j : side) {
-          const int i = index(j);
+        for (core::Joint j : side) {
+          const int i = core::index(j);
           JointUkf& f = tr.ukf[i];
           JointPrediction& pred = predictions[i];
           pred.usable = joint_running(tr, i, t);
@@ -298,7 +293,7 @@ struct Fusion::Impl {
       }
       // The detections keep disagreeing with the track: the track's labels are the wrong ones.
       for (std::size_t k = 0; k < chain.right.size(); ++k) {
-        const int r = index(chain.right[k]), l = index(chain.left[k]);
+        const int r = core::index(chain.right[k]), l = core::index(chain.left[k]);
         std::swap(tr.ukf[r], tr.ukf[l]);
         std::swap(tr.joint_seen_s[r], tr.joint_seen_s[l]);
         std::swap(tr.gated_run[r], tr.gated_run[l]);
@@ -314,7 +309,7 @@ struct Fusion::Impl {
     tr.centroid.update(w.centroid_xy_m, w.centroid_R_m2);
     const auto& jf = s.joint_filter;
     if (jf.left_right_gate_probability > 0.0) check_left_right(tr, w, t);
-    for (int i = 0; i < kNumJoints; ++i) {
+    for (int i = 0; i < core::kNumJoints; ++i) {
       const fusion::WorldJoint& z = w.joints[i];
       if (!z.valid) continue;
       JointUkf& f = tr.ukf[i];
@@ -398,7 +393,7 @@ struct Fusion::Impl {
     }
   }
 
-  void estimate(const Track& tr, double t, TrackEstimate& e) const {
+  void estimate(const Track& tr, double t, core::TrackEstimate& e) const {
     e.id = tr.id;
     e.stamp_s = t;
     e.created_s = tr.created_s;
@@ -411,8 +406,8 @@ struct Fusion::Impl {
     e.centroid_xy_m = cx.head<2>();
     e.centroid_v_xy_mps = cx.tail<2>();
     const double ref2 = s.confidence.sigma_ref_m * s.confidence.sigma_ref_m;
-    for (int i = 0; i < kNumJoints; ++i) {
-      JointEstimate& je = e.joints[i];
+    for (int i = 0; i < core::kNumJoints; ++i) {
+      core::JointEstimate& je = e.joints[i];
       const double unseen = t - tr.joint_seen_s[i];
       je.present = joint_running(tr, i, t);
       JointUkf::State x;
@@ -423,7 +418,7 @@ struct Fusion::Impl {
         je.present = P.topLeftCorner<3, 3>().trace() / 3.0 <= max_output_var_m2;
       }
       if (!je.present) {
-        je = JointEstimate{};
+        je = core::JointEstimate{};
         continue;
       }
       je.p_world_m = x.head<3>();
@@ -435,10 +430,10 @@ struct Fusion::Impl {
     }
     e.baselines.resize(tr.maf.size());
     for (std::size_t b = 0; b < tr.maf.size(); ++b) {
-      BaselineEstimate& be = e.baselines[b];
+      core::BaselineEstimate& be = e.baselines[b];
       be.window = s.maf_windows[b];
-      for (int i = 0; i < kNumJoints; ++i) {
-        BaselineJoint& bj = be.joints[i];
+      for (int i = 0; i < core::kNumJoints; ++i) {
+        core::BaselineJoint& bj = be.joints[i];
         const MovingAverage& m = tr.maf[b][i];
         bj.present = e.joints[i].present && m.count() > 0;
         bj.samples = bj.present ? m.count() : 0;
@@ -448,15 +443,15 @@ struct Fusion::Impl {
   }
 };
 
-Fusion::Fusion(CameraRig rig, FusionSettings settings)
+Fusion::Fusion(core::CameraRig rig, FusionSettings settings)
     : impl_(std::make_unique<Impl>(std::move(rig), std::move(settings))) {}
 Fusion::~Fusion() = default;
 
 void Fusion::set_hooks(FusionHooks hooks) { impl_->hooks = std::move(hooks); }
-bool Fusion::push(const Detection& d) { return impl_->push(d); }
+bool Fusion::push(const core::Detection& d) { return impl_->push(d); }
 void Fusion::flush() { impl_->drain(std::numeric_limits<double>::infinity()); }
 
-void Fusion::tracks_at(double t, std::vector<TrackEstimate>& out) const {
+void Fusion::tracks_at(double t, std::vector<core::TrackEstimate>& out) const {
   std::size_t n = 0;
   for (int slot : impl_->alive) {
     const Track& tr = impl_->slots[static_cast<std::size_t>(slot)];
@@ -467,8 +462,8 @@ void Fusion::tracks_at(double t, std::vector<TrackEstimate>& out) const {
   out.resize(n);
 }
 
-std::vector<TrackEstimate> Fusion::tracks_at(double t) const {
-  std::vector<TrackEstimate> out;
+std::vector<core::TrackEstimate> Fusion::tracks_at(double t) const {
+  std::vector<core::TrackEstimate> out;
   tracks_at(t, out);
   return out;
 }
@@ -483,12 +478,12 @@ std::size_t Fusion::reserved_bytes() const {
   const Impl& m = *impl_;
   std::size_t b = m.slots.capacity() * sizeof(Track);
   for (const Track& t : m.slots) {
-    b += t.maf.capacity() * sizeof(JointArray<MovingAverage>);
+    b += t.maf.capacity() * sizeof(core::JointArray<MovingAverage>);
     for (const auto& set : t.maf)
       for (const auto& a : set) b += static_cast<std::size_t>(a.window()) * sizeof(Eigen::Vector3d);
   }
-  b += m.pool.capacity() * sizeof(Detection);
-  for (const Detection& d : m.pool) b += d.skeletons.capacity() * sizeof(DetectedSkeleton) + d.camera_name.capacity();
+  b += m.pool.capacity() * sizeof(core::Detection);
+  for (const core::Detection& d : m.pool) b += d.skeletons.capacity() * sizeof(core::DetectedSkeleton) + d.camera_name.capacity();
   b += (m.free_pool.capacity() + m.queue.capacity() + m.alive.capacity() + m.row_to_col.capacity()) * sizeof(int);
   b += m.world.capacity() * sizeof(WorldSkeleton) + m.pred_x.capacity() * sizeof(Eigen::Vector4d) +
        m.pred_P.capacity() * sizeof(Eigen::Matrix4d) + (m.cost.capacity() + m.d2.capacity()) * sizeof(double) +
@@ -498,4 +493,4 @@ std::size_t Fusion::reserved_bytes() const {
   return b;
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::tracker::fusion

@@ -1,20 +1,20 @@
 // Strict reading of the `tracker:` section with core's YAML reader (messages name file:line:col,
 // the dotted key and the bad value). The ranges are the fusion node's: docs/fusion.md says why.
-#include "mvskel/tracker/fusion_settings.hpp"
+#include "mvskel/tracker/fusion/fusion_settings.hpp"
 
 #include "mvskel/core/joints.hpp"
-#include "mvskel/core/yaml_reader.hpp"
+#include "mvskel/core/yaml/reader.hpp"
 
-namespace mvskel {
+namespace mvskel::tracker::fusion {
 namespace {
 
-using yaml::MapReader;
-using yaml::Range;
+using core::yaml::MapReader;
+using core::yaml::Range;
 
 // Upper bound of the densities and variances that have no natural one: finite, far past use.
 constexpr double kBig = 1e9;
 
-void parse_association(const yaml::Value& v, AssociationSettings& o) {
+void parse_association(const core::yaml::Value& v, AssociationSettings& o) {
   MapReader a = v.as_map({"gate_probability", "max_distance_m", "log_det_term", "confidence_weight",
                           "centroid_sigma_m", "centroid_accel_psd_m2ps3", "centroid_velocity_variance_m2ps2"});
   // p < 1: the gate is chi_square_quantile(p, 2), infinite at 1.
@@ -29,7 +29,7 @@ void parse_association(const yaml::Value& v, AssociationSettings& o) {
       a.number_or("centroid_velocity_variance_m2ps2", o.centroid_velocity_variance_m2ps2, Range::left_open(0.0, kBig));
 }
 
-void parse_joint_filter(const yaml::Value& v, JointFilterSettings& o) {
+void parse_joint_filter(const core::yaml::Value& v, JointFilterSettings& o) {
   MapReader j = v.as_map({"accel_psd_m2ps3", "noise", "initial_velocity_variance_m2ps2", "reset_after_s",
                           "max_output_sigma_m", "outlier_gate_probability", "outlier_reset_after",
                           "left_right_gate_probability", "left_right_track_flip_after", "ukf"});
@@ -61,11 +61,11 @@ void parse_joint_filter(const yaml::Value& v, JointFilterSettings& o) {
   }
 }
 
-void parse_life_cycle(const yaml::Value& v, LifeCycleSettings& o) {
+void parse_life_cycle(const core::yaml::Value& v, LifeCycleSettings& o) {
   MapReader l = v.as_map({"min_confidence", "min_valid_joints", "validate_after", "timeout_validated_s",
                           "timeout_unvalidated_s", "duplicate_radius_m", "max_tracks"});
   o.min_confidence = l.number_or("min_confidence", o.min_confidence, Range::probability());
-  o.min_valid_joints = l.int_or("min_valid_joints", o.min_valid_joints, 1, kNumJoints);
+  o.min_valid_joints = l.int_or("min_valid_joints", o.min_valid_joints, 1, core::kNumJoints);
   o.validate_after = l.int_or("validate_after", o.validate_after, 1, 1000000);
   o.timeout_validated_s = l.number_or("timeout_validated_s", o.timeout_validated_s, Range::left_open(0.0, 3600.0));
   o.timeout_unvalidated_s =
@@ -78,7 +78,7 @@ void parse_life_cycle(const yaml::Value& v, LifeCycleSettings& o) {
 
 FusionSettings parse_fusion_settings(const YAML::Node& node, const std::string& file) {
   FusionSettings s;
-  MapReader top = yaml::Value(node, file, "tracker")
+  MapReader top = core::yaml::Value(node, file, "tracker")
                       .as_map_or_empty({"late_window_s", "association", "joint_filter", "life_cycle", "confidence",
                                         "maf_windows"});
   s.late_window_s = top.number_or("late_window_s", s.late_window_s, Range::closed(0.0, 10.0));
@@ -97,4 +97,4 @@ FusionSettings parse_fusion_settings(const YAML::Node& node, const std::string& 
   return s;
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::tracker::fusion

@@ -1,11 +1,11 @@
 // Left/right label check of a detected skeleton's limb chains (left_right.hpp).
-#include "left_right.hpp"
+#include "fusion/left_right.hpp"
 
 #include <utility>
 
 #include <Eigen/Cholesky>
 
-namespace mvskel::fusion {
+namespace mvskel::tracker::fusion {
 namespace {
 
 double mahalanobis_sq(const JointPrediction& pred, const WorldJoint& z) {
@@ -16,10 +16,10 @@ double mahalanobis_sq(const JointPrediction& pred, const WorldJoint& z) {
 
 }  // namespace
 
-ChainFit fit_chain(const JointArray<JointPrediction>& track, const WorldSkeleton& observed, const LimbChain& chain) {
+ChainFit fit_chain(const core::JointArray<JointPrediction>& track, const WorldSkeleton& observed, const LimbChain& chain) {
   ChainFit fit;
   for (std::size_t k = 0; k < chain.right.size(); ++k) {
-    const int r = index(chain.right[k]), l = index(chain.left[k]);
+    const int r = core::index(chain.right[k]), l = core::index(chain.left[k]);
     if (!track[r].usable || !track[l].usable) continue;
     // Each observed side of the pair is compared with its own filter and with the mirror's.
     for (const auto& [own, other] : {std::pair{r, l}, std::pair{l, r}}) {
@@ -37,7 +37,7 @@ ChainFit fit_chain(const JointArray<JointPrediction>& track, const WorldSkeleton
 
 void mirror_chain(WorldSkeleton& skeleton, const LimbChain& chain) {
   for (std::size_t k = 0; k < chain.right.size(); ++k)
-    std::swap(skeleton.joints[index(chain.right[k])], skeleton.joints[index(chain.left[k])]);
+    std::swap(skeleton.joints[core::index(chain.right[k])], skeleton.joints[core::index(chain.left[k])]);
 }
 
-}  // namespace mvskel::fusion
+}  // namespace mvskel::tracker::fusion

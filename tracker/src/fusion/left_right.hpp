@@ -11,19 +11,19 @@
 
 #include <Eigen/Core>
 
-#include "measurement.hpp"
+#include "fusion/measurement.hpp"
 #include "mvskel/core/joints.hpp"
 
-namespace mvskel::fusion {
+namespace mvskel::tracker::fusion {
 
 // A right chain and its left mirror, joint by joint.
 struct LimbChain {
-  std::array<Joint, 3> right, left;
+  std::array<core::Joint, 3> right, left;
 };
 
 inline constexpr std::array<LimbChain, 2> kLimbChains{{
-    {{Joint::RShoulder, Joint::RElbow, Joint::RWrist}, {Joint::LShoulder, Joint::LElbow, Joint::LWrist}},
-    {{Joint::RHip, Joint::RKnee, Joint::RAnkle}, {Joint::LHip, Joint::LKnee, Joint::LAnkle}},
+    {{core::Joint::RShoulder, core::Joint::RElbow, core::Joint::RWrist}, {core::Joint::LShoulder, core::Joint::LElbow, core::Joint::LWrist}},
+    {{core::Joint::RHip, core::Joint::RKnee, core::Joint::RAnkle}, {core::Joint::LHip, core::Joint::LKnee, core::Joint::LAnkle}},
 }};
 
 // A track joint's position predicted to the detection's stamp, for the check; `usable` false for
@@ -44,9 +44,9 @@ struct ChainFit {
   int closer_mirrored = 0;  // of those joints, how many lie closer (in d^2) to the mirror's prediction
 };
 
-ChainFit fit_chain(const JointArray<JointPrediction>& track, const WorldSkeleton& observed, const LimbChain& chain);
+ChainFit fit_chain(const core::JointArray<JointPrediction>& track, const WorldSkeleton& observed, const LimbChain& chain);
 
 // Exchanges the chain's right and left joints of `skeleton` (the centroid is symmetric in them).
 void mirror_chain(WorldSkeleton& skeleton, const LimbChain& chain);
 
-}  // namespace mvskel::fusion
+}  // namespace mvskel::tracker::fusion

@@ -1,10 +1,10 @@
-#include "measurement.hpp"
+#include "fusion/measurement.hpp"
 
 #include <cmath>
 
-namespace mvskel::fusion {
+namespace mvskel::tracker::fusion {
 
-Eigen::Matrix3d joint_noise_world(const MeasurementNoise& noise, const Isometry3& T, const Eigen::Vector3d& p) {
+Eigen::Matrix3d joint_noise_world(const MeasurementNoise& noise, const core::Isometry3& T, const Eigen::Vector3d& p) {
   const double z = std::max(p.z(), 0.0);
   const double lat = noise.sigma_lateral_m + noise.lateral_per_m * z;
   const double dep = noise.sigma_depth_m + noise.depth_per_m2 * z * z;
@@ -17,12 +17,12 @@ Eigen::Matrix3d joint_noise_world(const MeasurementNoise& noise, const Isometry3
   return Rwc * C * Rwc.transpose();
 }
 
-void to_world(const DetectedSkeleton& s, const Isometry3& T, const MeasurementNoise& noise, double centroid_sigma_m,
+void to_world(const core::DetectedSkeleton& s, const core::Isometry3& T, const MeasurementNoise& noise, double centroid_sigma_m,
               WorldSkeleton& out) {
   out.confidence = s.confidence;
   out.valid_joints = 0;
-  for (int i = 0; i < kNumJoints; ++i) {
-    const DetectedJoint& j = s.joints[i];
+  for (int i = 0; i < core::kNumJoints; ++i) {
+    const core::DetectedJoint& j = s.joints[i];
     WorldJoint& w = out.joints[i];
     w.valid = j.valid && j.p_camera_m.allFinite() && j.p_camera_m.z() > 0.0;
     if (!w.valid) continue;
@@ -33,7 +33,7 @@ void to_world(const DetectedSkeleton& s, const Isometry3& T, const MeasurementNo
 
   out.has_centroid = false;
   const Eigen::Matrix2d extra = centroid_sigma_m * centroid_sigma_m * Eigen::Matrix2d::Identity();
-  const WorldJoint& chest = out.joints[index(Joint::Chest)];
+  const WorldJoint& chest = out.joints[core::index(core::Joint::Chest)];
   if (chest.valid) {
     out.has_centroid = true;
     out.centroid_xy_m = chest.p_world_m.head<2>();
@@ -45,7 +45,7 @@ void to_world(const DetectedSkeleton& s, const Isometry3& T, const MeasurementNo
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
   Eigen::Matrix2d R = Eigen::Matrix2d::Zero();
   for (const auto& [joint, w] : kCentroidNeighbours) {
-    const WorldJoint& j = out.joints[index(joint)];
+    const WorldJoint& j = out.joints[core::index(joint)];
     if (!j.valid) continue;
     wsum += w;
     c += w * j.p_world_m.head<2>();
@@ -65,4 +65,4 @@ void to_world(const DetectedSkeleton& s, const Isometry3& T, const MeasurementNo
   out.centroid_R_m2 = R / (wsum * wsum) + extra;
 }
 
-}  // namespace mvskel::fusion
+}  // namespace mvskel::tracker::fusion

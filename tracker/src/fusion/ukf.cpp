@@ -1,4 +1,4 @@
-#include "mvskel/tracker/ukf.hpp"
+#include "mvskel/tracker/fusion/ukf.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
-namespace mvskel {
+namespace mvskel::tracker::fusion {
 namespace {
 
 constexpr int kN = 6;
@@ -125,4 +125,4 @@ double JointUkf::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R, doub
   return d2;
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::tracker::fusion

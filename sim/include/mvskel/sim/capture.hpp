@@ -7,8 +7,8 @@
 namespace mvskel::sim {
 
 struct SimulatedCapture {
-  RgbdFrame frame;
-  FrameTruth truth;
+  core::RgbdFrame frame;
+  core::FrameTruth truth;
   cv::Mat depth_instance;  // CV_16UC1 person id + 1 in the depth image (0 = room)
   cv::Mat depth_part;      // CV_8UC1 BodyPart in the depth image
 };

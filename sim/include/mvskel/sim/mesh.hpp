@@ -6,16 +6,9 @@
 
 #include <Eigen/Core>
 
-namespace mvskel::sim {
+#include "mvskel/core/ground_truth.hpp"
 
-// Body-part labels written into the part image (0 = not a person). One per limb segment, so the
-// simulated detector and the visibility test can tell self-occlusion from occlusion by others.
-enum class BodyPart : std::uint8_t {
-  None = 0, Head, Neck, Torso, Pelvis,
-  RUpperArm, RForearm, RHand, LUpperArm, LForearm, LHand,
-  RThigh, RShin, RFoot, LThigh, LShin, LFoot,
-  Count
-};
+namespace mvskel::sim {
 
 struct Rgb8 {
   std::uint8_t r = 0, g = 0, b = 0;
@@ -26,7 +19,7 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3f> positions_m;   // world frame once posed
   std::vector<Eigen::Vector3f> normals;       // unit, per vertex
   std::vector<Rgb8> colours;                  // per vertex albedo
-  std::vector<BodyPart> parts;                // per vertex (BodyPart::None for the room)
+  std::vector<core::BodyPart> parts;          // per vertex (BodyPart::None for the room)
   std::vector<std::uint32_t> indices;         // 3 per triangle, counter-clockwise seen from outside
 
   std::size_t triangle_count() const { return indices.size() / 3; }

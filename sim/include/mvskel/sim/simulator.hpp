@@ -12,7 +12,7 @@
 #include "mvskel/core/ground_truth.hpp"
 #include "mvskel/core/rig.hpp"
 #include "mvskel/sim/capture.hpp"
-#include "mvskel/sim/scene.hpp"
+#include "mvskel/sim/scene/scene.hpp"
 
 namespace mvskel::sim {
 
@@ -26,7 +26,7 @@ class Simulator {
  public:
   // Loads every person's clip and body and creates the GL context. Throws InputError for an
   // unknown camera name or bad scene content (missing asset, unmapped bone...).
-  explicit Simulator(const Scene& scene, SimulatorOptions options = {});
+  explicit Simulator(const scene::Scene& scene, SimulatorOptions options = {});
   ~Simulator();
   Simulator(Simulator&&) noexcept;
   Simulator& operator=(Simulator&&) noexcept;
@@ -39,10 +39,10 @@ class Simulator {
   bool next(SimulatedCapture& out);
 
   // Ground truth at any instant: every person's joints in the world frame.
-  std::vector<PersonPose> poses_at(double t_s) const;
+  std::vector<core::PersonPose> poses_at(double t_s) const;
 
-  const Scene& scene() const;
-  const CameraRig& true_rig() const;
+  const scene::Scene& scene() const;
+  const core::CameraRig& true_rig() const;
   double duration_s() const;
   std::string renderer_description() const;
 

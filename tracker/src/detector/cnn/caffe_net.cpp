@@ -4,7 +4,7 @@
 
 #include "mvskel/core/error.hpp"
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 namespace {
 
 // OpenPose's models are not redistributable with mvskel (OpenPose's academic licence) and no
@@ -15,9 +15,9 @@ constexpr const char* kWhere =
     "models/pose/coco/pose_deploy_linevec.prototxt + pose_iter_440000.caffemodel)";
 
 void check_file(const std::string& path, const std::string& field) {
-  if (path.empty()) throw InputError(field + ": required for the OpenPose backend; " + kWhere);
+  if (path.empty()) throw core::InputError(field + ": required for the OpenPose backend; " + kWhere);
   if (!std::filesystem::is_regular_file(path))
-    throw InputError(SourceMark{path, 0, 0}, "file not found (" + field + "); " + kWhere);
+    throw core::InputError(core::SourceMark{path, 0, 0}, "file not found (" + field + "); " + kWhere);
 }
 
 }  // namespace
@@ -28,10 +28,10 @@ CaffeNet::CaffeNet(const CaffeFiles& f) : prototxt_(f.prototxt) {
   try {
     net_ = cv::dnn::readNetFromCaffe(f.prototxt, f.caffemodel);
   } catch (const cv::Exception& e) {
-    throw InputError(SourceMark{f.prototxt, 0, 0}, "OpenCV DNN cannot import the Caffe model (with " + f.caffemodel +
+    throw core::InputError(core::SourceMark{f.prototxt, 0, 0}, "OpenCV DNN cannot import the Caffe model (with " + f.caffemodel +
                                                        "): " + e.what());
   }
-  if (net_.empty()) throw InputError(SourceMark{f.prototxt, 0, 0}, "OpenCV DNN imported an empty network");
+  if (net_.empty()) throw core::InputError(core::SourceMark{f.prototxt, 0, 0}, "OpenCV DNN imported an empty network");
   net_.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);
   net_.setPreferableTarget(cv::dnn::DNN_TARGET_CPU);
 }
@@ -42,4 +42,4 @@ const cv::Mat& CaffeNet::forward(const cv::Mat& blob) {
   return output_;
 }
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

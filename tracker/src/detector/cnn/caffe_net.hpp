@@ -6,7 +6,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/dnn.hpp>
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 
 struct CaffeFiles {
   std::string prototxt, prototxt_field;      // path; the settings field it came from (for errors)
@@ -27,4 +27,4 @@ class CaffeNet {
   cv::Mat output_;
 };
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

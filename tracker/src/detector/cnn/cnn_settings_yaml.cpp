@@ -2,10 +2,10 @@
 #include <filesystem>
 
 #include "mvskel/core/error.hpp"
-#include "mvskel/core/yaml_reader.hpp"
-#include "mvskel/tracker/cnn_backend.hpp"
+#include "mvskel/core/yaml/reader.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
 
-namespace mvskel {
+namespace mvskel::tracker::detector::cnn {
 namespace {
 
 const char* model_name(CnnModel m) {
@@ -14,7 +14,7 @@ const char* model_name(CnnModel m) {
 
 // A model file named in the scene: relative to the scene file's folder (as the scene's other
 // paths), and it must exist, so that the error points at the value that names it.
-std::string model_file(const yaml::Value& v, const std::string& scene_file) {
+std::string model_file(const core::yaml::Value& v, const std::string& scene_file) {
   const std::string text = v.as_string();
   if (text.empty()) v.fail("empty path");
   std::filesystem::path p(text);
@@ -28,10 +28,10 @@ std::string model_file(const yaml::Value& v, const std::string& scene_file) {
   return p.string();
 }
 
-OpenPoseSettings parse_openpose(const yaml::Value& value, const std::string& file) {
-  using yaml::Range;
+OpenPoseSettings parse_openpose(const core::yaml::Value& value, const std::string& file) {
+  using core::yaml::Range;
   OpenPoseSettings s;
-  yaml::MapReader m = value.as_map({"model", "prototxt", "caffemodel", "input_size", "upsample", "peak_threshold",
+  core::yaml::MapReader m = value.as_map({"model", "prototxt", "caffemodel", "input_size", "upsample", "peak_threshold",
                                     "paf_threshold", "paf_min_above", "min_parts", "min_person_score"});
   if (auto v = m.find("model"))
     s.model = v->as_enum<OpenPoseModel>({{"body_25", OpenPoseModel::Body25}, {"coco", OpenPoseModel::Coco18}});
@@ -67,12 +67,12 @@ CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file, 
   const bool absent = !node.IsDefined() || node.IsNull();
   if (absent) {
     if (s.model == CnnModel::OpenPose)
-      throw InputError(SourceMark{file, 0, 0}, "detector.cnn.openpose: required for the OpenPose backend "
+      throw core::InputError(core::SourceMark{file, 0, 0}, "detector.cnn.openpose: required for the OpenPose backend "
                                                "(prototxt and caffemodel: your copies of OpenPose's model files)");
     return s;
   }
-  using yaml::Range;
-  yaml::MapReader m = yaml::Value(node, file, "detector.cnn")
+  using core::yaml::Range;
+  core::yaml::MapReader m = core::yaml::Value(node, file, "detector.cnn")
                           .as_map({"model", "model_path", "num_threads", "keypoint_threshold", "person_threshold",
                                    "max_people", "tiling", "tile_overlap", "crop_margin", "duplicate_iou",
                                    "posenet_local_max_radius", "posenet_nms_radius_px", "openpose"});
@@ -115,4 +115,4 @@ CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file, 
   return s;
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::tracker::detector::cnn

@@ -5,7 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 
 cv::Mat letterbox(const cv::Mat& bgr, const cv::Rect& region, cv::Size input_size, InputWindow* window) {
   cv::Mat input(input_size, CV_8UC3, cv::Scalar::all(0));
@@ -52,4 +52,4 @@ cv::Rect square_crop(const cv::Rect2d& box, double margin) {
   return {int(std::lround(cx - 0.5 * side)), int(std::lround(cy - 0.5 * side)), s, s};
 }
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

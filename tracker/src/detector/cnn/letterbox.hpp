@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 
 // Where a region of the image landed in the network input: image pixel (u, v) (pixel centres at
 // integers, OpenCV's convention) appears at input continuous coordinate
@@ -32,4 +32,4 @@ std::vector<cv::Rect> tiles_2x1(cv::Size image, double overlap);
 // A square around `box` grown by `margin` of its larger side on each side.
 cv::Rect square_crop(const cv::Rect2d& box, double margin);
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

@@ -1,9 +1,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "mvskel/tracker/cnn_backend.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
 
-namespace mvskel {
+namespace mvskel::tracker::detector::cnn {
 
 std::string default_models_dir() {
   // The same rule as tools/models/fetch-models.sh, which writes the cache.
@@ -16,4 +16,4 @@ std::string default_model_path(CnnModel model) {
   return default_models_dir() + (model == CnnModel::PoseNet ? "/posenet.onnx" : "/movenet-multipose.onnx");
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::tracker::detector::cnn

@@ -6,9 +6,9 @@
 #include "detector/cnn/movenet_decode.hpp"
 #include "detector/cnn/onnx_net.hpp"
 #include "detector/cnn/regions.hpp"
-#include "mvskel/tracker/cnn_backend.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
 
-namespace mvskel {
+namespace mvskel::tracker::detector::cnn {
 
 using namespace cnn;
 
@@ -66,7 +66,7 @@ MoveNetBackend::~MoveNetBackend() = default;
 
 const CnnSettings& MoveNetBackend::settings() const { return impl_->settings; }
 
-std::vector<Skeleton2D> MoveNetBackend::detect(const RgbdFrame& frame, const FrameTruth*) {
+std::vector<Skeleton2D> MoveNetBackend::detect(const core::RgbdFrame& frame, const core::FrameTruth*) {
   check_colour(frame);
   const cv::Mat& bgr = frame.colour_bgr;
   return to_skeletons(detect_in_regions<kCocoKeypoints>(bgr.size(), impl_->settings,
@@ -79,4 +79,4 @@ std::unique_ptr<PoseBackend2D> make_cnn_backend(const CnnSettings& settings) {
   return std::make_unique<MoveNetBackend>(settings);
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::tracker::detector::cnn

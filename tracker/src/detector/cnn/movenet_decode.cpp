@@ -5,7 +5,7 @@
 #include <numeric>
 #include <stdexcept>
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 namespace {
 
 constexpr int kK = 17;
@@ -118,4 +118,4 @@ std::vector<MoveNetPerson> decode_movenet(const MoveNetHeads& h, const MoveNetDe
   return people;
 }
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

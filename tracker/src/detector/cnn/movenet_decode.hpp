@@ -17,7 +17,7 @@
 #include <array>
 #include <vector>
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 
 // Views of the network's NCHW outputs (batch 1), each plane grid_h x grid_w, row-major.
 struct MoveNetHeads {
@@ -51,4 +51,4 @@ struct MoveNetPerson {
 // drop the ones below their person threshold.
 std::vector<MoveNetPerson> decode_movenet(const MoveNetHeads& heads, const MoveNetDecodeParams& params);
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

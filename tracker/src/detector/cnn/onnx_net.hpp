@@ -6,7 +6,7 @@
 #include <opencv2/core/mat.hpp>
 #include <opencv2/dnn.hpp>
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 
 class OnnxNet {
  public:
@@ -27,4 +27,4 @@ class OnnxNet {
 // value = (pixel - mean) * scale.
 cv::Mat rgb_blob(const cv::Mat& bgr_input, double mean, double scale);
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

@@ -10,9 +10,9 @@
 #include "detector/cnn/openpose_decode.hpp"
 #include "detector/cnn/regions.hpp"
 #include "mvskel/core/error.hpp"
-#include "mvskel/tracker/cnn_backend.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
 
-namespace mvskel {
+namespace mvskel::tracker::detector::cnn {
 
 using namespace cnn;
 
@@ -35,7 +35,7 @@ struct OpenPoseBackend::Impl {
                                                 /*swapRB=*/false, /*crop=*/false, CV_32F);
     const cv::Mat& out = net.forward(blob);
     if (out.dims != 4 || out.size[0] != 1)
-      throw InputError(SourceMark{net.prototxt(), 0, 0}, "the network's output is not one NCHW blob");
+      throw core::InputError(core::SourceMark{net.prototxt(), 0, 0}, "the network's output is not one NCHW blob");
     const OpenPoseOutput view{out.size[1], out.size[2], out.size[3], out.ptr<float>()};
     std::vector<Person15> people;
     for (const OpenPosePerson& o : decode_openpose(view, op.model, op)) {
@@ -45,8 +45,8 @@ struct OpenPoseBackend::Impl {
       for (int part = 0; part < int(o.uv_in.size()); ++part) {
         const auto joint = openpose_to_paper(op.model, part);
         if (!joint || o.part_score[part] <= settings.keypoint_threshold) continue;
-        p.uv_px[index(*joint)] = to_image_px(window, o.uv_in[part]);
-        p.confidence[index(*joint)] = o.part_score[part];
+        p.uv_px[core::index(*joint)] = to_image_px(window, o.uv_in[part]);
+        p.confidence[core::index(*joint)] = o.part_score[part];
       }
       if (op.model == OpenPoseModel::Coco18) add_chest(p);
       people.push_back(p);
@@ -57,14 +57,14 @@ struct OpenPoseBackend::Impl {
 
   // COCO-18 has no chest: CHEST from the hips and shoulders (chest_2d), as for COCO-17.
   static void add_chest(Person15& p) {
-    JointArray<bool> valid{};
-    for (int j = 0; j < kNumJoints; ++j) valid[j] = p.confidence[j] > 0.0f;
-    const auto chest = chest_2d(p.uv_px, valid);
+    core::JointArray<bool> valid{};
+    for (int j = 0; j < core::kNumJoints; ++j) valid[j] = p.confidence[j] > 0.0f;
+    const auto chest = core::chest_2d(p.uv_px, valid);
     if (!chest) return;
     float c = 1.0f;
-    for (Joint j : {Joint::LHip, Joint::RHip, Joint::LShoulder, Joint::RShoulder}) c = std::min(c, p.confidence[index(j)]);
-    p.uv_px[index(Joint::Chest)] = *chest;
-    p.confidence[index(Joint::Chest)] = c;
+    for (core::Joint j : {core::Joint::LHip, core::Joint::RHip, core::Joint::LShoulder, core::Joint::RShoulder}) c = std::min(c, p.confidence[core::index(j)]);
+    p.uv_px[core::index(core::Joint::Chest)] = *chest;
+    p.confidence[core::index(core::Joint::Chest)] = c;
   }
 };
 
@@ -77,11 +77,11 @@ OpenPoseBackend::~OpenPoseBackend() = default;
 
 const CnnSettings& OpenPoseBackend::settings() const { return impl_->settings; }
 
-std::vector<Skeleton2D> OpenPoseBackend::detect(const RgbdFrame& frame, const FrameTruth*) {
+std::vector<Skeleton2D> OpenPoseBackend::detect(const core::RgbdFrame& frame, const core::FrameTruth*) {
   check_colour(frame);
   const cv::Mat& bgr = frame.colour_bgr;
-  return to_skeletons(detect_in_regions<kNumJoints>(bgr.size(), impl_->settings,
+  return to_skeletons(detect_in_regions<core::kNumJoints>(bgr.size(), impl_->settings,
                                                     [&](const cv::Rect& region) { return impl_->run(bgr, region); }));
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::tracker::detector::cnn

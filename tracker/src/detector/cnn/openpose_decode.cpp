@@ -10,7 +10,7 @@
 
 #include "mvskel/core/error.hpp"
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 namespace {
 
 // OpenPose keeps at most this many peaks per part (POSE_MAX_PEOPLE).
@@ -185,7 +185,7 @@ struct Group {
 std::vector<OpenPosePerson> decode_openpose(const OpenPoseOutput& out, OpenPoseModel model, const OpenPoseSettings& p) {
   const OpenPoseLayout& layout = openpose_layout(model);
   if (out.channels != layout.channels())
-    throw InputError("the OpenPose network outputs " + std::to_string(out.channels) + " channels, but " +
+    throw core::InputError("the OpenPose network outputs " + std::to_string(out.channels) + " channels, but " +
                      (model == OpenPoseModel::Body25 ? "body_25" : "coco") + " has " +
                      std::to_string(layout.channels()) + " (" + std::to_string(layout.parts + 1) + " heatmaps + " +
                      std::to_string(2 * layout.limbs.size()) + " PAF channels): is detector.cnn.openpose.model right?");
@@ -275,4 +275,4 @@ std::vector<OpenPosePerson> decode_openpose(const OpenPoseOutput& out, OpenPoseM
   return people;
 }
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

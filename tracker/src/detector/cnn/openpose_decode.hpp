@@ -27,9 +27,9 @@
 #include <Eigen/Core>
 
 #include "detector/cnn/openpose_layout.hpp"
-#include "mvskel/tracker/cnn_backend.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 
 // A view of the network's output blob: NCHW, batch 1, layout.channels() planes of grid_h x
 // grid_w floats, row-major.
@@ -53,4 +53,4 @@ struct OpenPosePerson {
 std::vector<OpenPosePerson> decode_openpose(const OpenPoseOutput& output, OpenPoseModel model,
                                             const OpenPoseSettings& params);
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

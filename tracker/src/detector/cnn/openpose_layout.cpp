@@ -1,6 +1,6 @@
 #include "detector/cnn/openpose_layout.hpp"
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 namespace {
 
 // Pairs of (A, B) and PAF (x, y) channel offsets written out per limb from OpenPose's tables.
@@ -35,10 +35,10 @@ const OpenPoseLayout& openpose_layout(OpenPoseModel model) {
   return model == OpenPoseModel::Coco18 ? kCoco18 : kBody25;
 }
 
-std::optional<Joint> openpose_to_paper(OpenPoseModel model, int part) {
-  if (model == OpenPoseModel::Body25) return body25_to_paper(part);
-  if (part >= 0 && part <= 13) return static_cast<Joint>(part);
+std::optional<core::Joint> openpose_to_paper(OpenPoseModel model, int part) {
+  if (model == OpenPoseModel::Body25) return core::body25_to_paper(part);
+  if (part >= 0 && part <= 13) return static_cast<core::Joint>(part);
   return std::nullopt;
 }
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

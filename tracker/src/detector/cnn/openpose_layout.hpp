@@ -10,9 +10,9 @@
 #include <Eigen/Core>
 
 #include "mvskel/core/joints.hpp"
-#include "mvskel/tracker/cnn_backend.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 
 struct OpenPoseLayout {
   int parts = 0;                                // heatmap channels 0 .. parts-1; `parts` is the background
@@ -28,6 +28,6 @@ const OpenPoseLayout& openpose_layout(OpenPoseModel model);
 // Where part `p` of the model goes in the 15-joint model (nullopt: dropped). BODY_25:
 // body25_to_paper (MidHip -> CHEST, the original's mapping). COCO-18: parts 0-13 are the 15-joint
 // model's first 14 joints in the same order (nose -> HEAD as in the original); eyes and ears dropped.
-std::optional<Joint> openpose_to_paper(OpenPoseModel model, int part);
+std::optional<core::Joint> openpose_to_paper(OpenPoseModel model, int part);
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

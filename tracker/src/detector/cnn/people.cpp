@@ -5,7 +5,7 @@
 
 #include "mvskel/core/joints.hpp"
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 
 template <int N>
 cv::Rect2d keypoint_box(const CnnPerson<N>& person) {
@@ -55,7 +55,7 @@ std::vector<CnnPerson<N>> merge_duplicates(std::vector<CnnPerson<N>> people, dou
 }
 
 Skeleton2D to_skeleton(const Person17& person) {
-  const KeypointSet<2> paper = coco17_to_paper15(person.uv_px, person.confidence);
+  const core::KeypointSet<2> paper = core::coco17_to_paper15(person.uv_px, person.confidence);
   Skeleton2D s;
   s.uv_px = paper.p;
   s.confidence = paper.confidence;
@@ -76,4 +76,4 @@ template cv::Rect2d keypoint_box(const Person15&);
 template std::vector<Person17> merge_duplicates(std::vector<Person17>, double);
 template std::vector<Person15> merge_duplicates(std::vector<Person15>, double);
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

@@ -9,9 +9,9 @@
 #include <Eigen/Core>
 #include <opencv2/core/types.hpp>
 
-#include "mvskel/tracker/pose_backend.hpp"
+#include "mvskel/tracker/detector/pose_backend.hpp"
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 
 inline constexpr int kCocoKeypoints = 17;
 
@@ -22,7 +22,7 @@ struct CnnPerson {
   float score = 0.0f;
 };
 using Person17 = CnnPerson<kCocoKeypoints>;  // COCO-17 keypoints
-using Person15 = CnnPerson<kNumJoints>;      // the 15-joint model
+using Person15 = CnnPerson<core::kNumJoints>;      // the 15-joint model
 
 // The axis-aligned box around the keypoints with confidence > 0; empty when fewer than two.
 template <int N>
@@ -37,4 +37,4 @@ Skeleton2D to_skeleton(const Person17& person);
 // Already in the 15-joint model: copied.
 Skeleton2D to_skeleton(const Person15& person);
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

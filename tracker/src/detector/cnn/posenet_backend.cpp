@@ -5,9 +5,9 @@
 #include "detector/cnn/onnx_net.hpp"
 #include "detector/cnn/posenet_decode.hpp"
 #include "detector/cnn/regions.hpp"
-#include "mvskel/tracker/cnn_backend.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
 
-namespace mvskel {
+namespace mvskel::tracker::detector::cnn {
 
 using namespace cnn;
 
@@ -64,11 +64,11 @@ PoseNetBackend::~PoseNetBackend() = default;
 
 const CnnSettings& PoseNetBackend::settings() const { return impl_->settings; }
 
-std::vector<Skeleton2D> PoseNetBackend::detect(const RgbdFrame& frame, const FrameTruth*) {
+std::vector<Skeleton2D> PoseNetBackend::detect(const core::RgbdFrame& frame, const core::FrameTruth*) {
   check_colour(frame);
   const cv::Mat& bgr = frame.colour_bgr;
   return to_skeletons(detect_in_regions<kCocoKeypoints>(bgr.size(), impl_->settings,
                                         [&](const cv::Rect& region) { return impl_->run(bgr, region); }));
 }
 
-}  // namespace mvskel
+}  // namespace mvskel::tracker::detector::cnn

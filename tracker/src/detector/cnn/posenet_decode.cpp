@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 namespace {
 
 // PoseNet's part tree over COCO-17 indices (parent, child), in the order of its displacement
@@ -133,4 +133,4 @@ std::vector<Person17> decode_posenet(const PoseNetHeads& heads, const PoseNetDec
   return Decoder(heads, params).run();
 }
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

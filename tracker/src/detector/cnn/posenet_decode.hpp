@@ -13,7 +13,7 @@
 
 #include "detector/cnn/people.hpp"
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 
 // Views of the network's NCHW outputs (batch 1), planes grid_h x grid_w.
 struct PoseNetHeads {
@@ -37,4 +37,4 @@ struct PoseNetDecodeParams {
 // confidence = the part score (not thresholded here), in decoding order.
 std::vector<Person17> decode_posenet(const PoseNetHeads& heads, const PoseNetDecodeParams& params);
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

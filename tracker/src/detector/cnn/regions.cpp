@@ -5,13 +5,13 @@
 #include "detector/cnn/letterbox.hpp"
 #include "mvskel/core/error.hpp"
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 
-void check_colour(const RgbdFrame& frame) {
+void check_colour(const core::RgbdFrame& frame) {
   const std::string where = "camera '" + frame.camera_name + "' frame " + std::to_string(frame.frame_index);
-  if (frame.colour_bgr.empty()) throw InputError(where + ": the colour image is empty");
+  if (frame.colour_bgr.empty()) throw core::InputError(where + ": the colour image is empty");
   if (frame.colour_bgr.type() != CV_8UC3)
-    throw InputError(where + ": the colour image must be CV_8UC3 (BGR), got type " +
+    throw core::InputError(where + ": the colour image must be CV_8UC3 (BGR), got type " +
                      std::to_string(frame.colour_bgr.type()));
 }
 
@@ -56,8 +56,8 @@ std::vector<Skeleton2D> to_skeletons(const std::vector<CnnPerson<N>>& people) {
 }
 
 template std::vector<Person17> detect_in_regions(cv::Size, const CnnSettings&, const RunRegion<kCocoKeypoints>&);
-template std::vector<Person15> detect_in_regions(cv::Size, const CnnSettings&, const RunRegion<kNumJoints>&);
+template std::vector<Person15> detect_in_regions(cv::Size, const CnnSettings&, const RunRegion<core::kNumJoints>&);
 template std::vector<Skeleton2D> to_skeletons(const std::vector<Person17>&);
 template std::vector<Skeleton2D> to_skeletons(const std::vector<Person15>&);
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

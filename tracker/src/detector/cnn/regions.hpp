@@ -7,12 +7,12 @@
 
 #include "detector/cnn/people.hpp"
 #include "mvskel/core/frame.hpp"
-#include "mvskel/tracker/cnn_backend.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
 
-namespace mvskel::cnn {
+namespace mvskel::tracker::detector::cnn {
 
 // Throws InputError when the frame's colour image is empty or not CV_8UC3.
-void check_colour(const RgbdFrame& frame);
+void check_colour(const core::RgbdFrame& frame);
 
 // Runs the network on one region of the image; returns people in image pixels, already filtered
 // by the person threshold.
@@ -28,4 +28,4 @@ std::vector<CnnPerson<N>> detect_in_regions(cv::Size image, const CnnSettings& s
 template <int N>
 std::vector<Skeleton2D> to_skeletons(const std::vector<CnnPerson<N>>& people);
 
-}  // namespace mvskel::cnn
+}  // namespace mvskel::tracker::detector::cnn

@@ -1,0 +1,13 @@
+# mvskel_eval: scoring against exact ground truth, which the paper's system never sees. Metrics
+# (include/mvskel/eval/metrics/: the paper's reprojection error, MPJPE, PA-MPJPE, PCK, CLEAR MOT,
+# IDF1) and reports (include/mvskel/eval/report/: JSON, CSV, Markdown, plots, Table I). It links
+# core only: it scores the plain track and ground-truth types, whoever produced them.
+file(GLOB_RECURSE MVSKEL_EVAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(mvskel_eval STATIC ${MVSKEL_EVAL_SOURCES})
+add_library(mvskel::eval ALIAS mvskel_eval)
+target_include_directories(mvskel_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(mvskel_eval
+  PUBLIC mvskel_core
+  PRIVATE mvskel_warnings opencv_imgproc opencv_imgcodecs)
+mvskel_use_pch(mvskel_eval)

@@ -1,0 +1,67 @@
+#pragma once
+// The end-to-end run (issue 7's main job): simulator -> one detector per camera -> fusion (the
+// paper's UKF, with MAF_30 / MAF_40 on the very same associations) -> evaluation against ground
+// truth sampled at exactly the instant each output refers to. In one process, streaming: nothing
+// touches the disk unless a report folder is asked for.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "mvskel/eval/metrics/mot.hpp"
+#include "mvskel/eval/metrics/pose_metrics.hpp"
+#include "mvskel/sim/scene/scene.hpp"
+#include "mvskel/tracker/fusion/fusion.hpp"
+
+namespace mvskel::pipeline {
+
+struct BenchOptions {
+  std::optional<double> duration_s;   // override the scene's
+  std::vector<std::string> cameras;   // subset by name (the reference camera C0 stays scene camera 0)
+  std::string backend;                // override the scene's detector backend ("simulated", "movenet", "posenet")
+  double mot_gate_m = 0.5;            // centroid gate for GT-to-track matching (docs/metrics.md)
+  bool keep_samples = true;           // per-joint samples for the plots
+};
+
+// Wall-clock compute time per stage (the only wall-clock figures: they never feed results).
+struct StageTimes {
+  eval::metrics::RunningStats simulate_ms;  // render + sensor model + registration, per capture
+  eval::metrics::RunningStats detect_ms;    // 2D backend + lifting, per capture
+  eval::metrics::RunningStats fuse_ms;      // Fusion::push (incl. the updates it triggers), per detection
+};
+
+struct BenchResult {
+  std::string scene_name;
+  int cameras_used = 0;
+  std::size_t captures = 0;
+  std::size_t detections = 0;
+  std::string backend;
+  eval::metrics::PoseEvaluation pose;                       // methods: UKF, MAF_30, MAF_40, raw
+  std::unique_ptr<eval::metrics::MotAccumulator> tracking;  // the fused tracks (MAF shares their ids)
+  std::vector<double> stamp_of_frame;              // MOT frame -> stamp
+  tracker::fusion::FusionStats fusion_stats;
+  StageTimes times;
+  eval::metrics::RunningStats buffering_latency_s;  // capture stamp -> applied (scene time: the late window)
+  eval::metrics::RunningStats latency_ms;           // capture -> fused output: buffering + detect + fuse compute
+  nlohmann::json info;
+};
+
+using ProgressCallback = std::function<void(std::size_t done, std::size_t total)>;
+
+BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& options, const ProgressCallback& progress = {});
+
+// JSON (every figure), CSV tables, Markdown report with PNG plots, into `dir` (atomically, file by
+// file). Returns the report's path.
+std::filesystem::path write_bench_report(const std::filesystem::path& dir, const BenchResult& result);
+
+// A terminal summary: per method MPJPE, reprojection error on C0, PCK, coverage; MOTA, IDF1, id
+// switches; latency and stage times.
+std::string bench_summary(const BenchResult& result);
+
+}  // namespace mvskel::pipeline

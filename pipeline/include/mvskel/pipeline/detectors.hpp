@@ -1,0 +1,18 @@
+#pragma once
+// One Detector per camera from the scene's `detector:` settings: the simulated backend, or a CNN
+// (MoveNet / PoseNet through OpenCV DNN) behind the same interface.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mvskel/core/rig.hpp"
+#include "mvskel/tracker/detector/detector.hpp"
+#include "mvskel/tracker/detector/detector_settings.hpp"
+
+namespace mvskel::pipeline {
+
+std::vector<std::unique_ptr<tracker::detector::Detector>> make_detectors(const tracker::detector::DetectorSettings& settings, const core::CameraRig& rig,
+                                                      std::uint64_t scene_seed, const std::string& scene_file);
+
+}  // namespace mvskel::pipeline

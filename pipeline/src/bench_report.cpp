@@ -1,0 +1,75 @@
+// Writing and printing a bench run's results.
+#include <cstdio>
+#include <sstream>
+
+#include "mvskel/eval/report/run_report.hpp"
+#include "mvskel/pipeline/bench.hpp"
+
+namespace mvskel::pipeline {
+namespace {
+
+nlohmann::json stats_json(const eval::metrics::RunningStats& s) { return eval::report::to_json(s); }
+
+std::string fixed(double v, int decimals = 1) { return eval::report::format_fixed(v, decimals); }
+
+}  // namespace
+
+std::filesystem::path write_bench_report(const std::filesystem::path& dir, const BenchResult& r) {
+  eval::report::RunReport report;
+  report.title = "mvskel bench: " + r.scene_name;
+  for (const auto& [method, acc] : r.pose.methods()) report.pose[method] = acc.summary();
+  const eval::metrics::MotSummary mot = r.tracking->summary();
+  // The baselines ride on the UKF's associations, so their tracking figures are the UKF's.
+  report.tracking[eval::metrics::kMethodUkf] = mot;
+  report.info = r.info;
+  report.info["fusion"] = {{"detections_received", r.fusion_stats.detections_received},
+                           {"detections_applied", r.fusion_stats.detections_applied},
+                           {"detections_dropped_late", r.fusion_stats.detections_dropped_late},
+                           {"tracks_created", r.fusion_stats.tracks_created},
+                           {"tracks_removed", r.fusion_stats.tracks_removed},
+                           {"max_tracks_alive", r.fusion_stats.max_tracks_alive},
+                           {"joints_gated_out", r.fusion_stats.joints_gated_out},
+                           {"joints_reset_by_gate", r.fusion_stats.joints_reset_by_gate},
+                           {"chains_mirrored", r.fusion_stats.chains_mirrored},
+                           {"track_chains_flipped", r.fusion_stats.track_chains_flipped}};
+  report.info["latency"] = {{"buffering_s", stats_json(r.buffering_latency_s)},
+                            {"capture_to_fused_ms", stats_json(r.latency_ms)}};
+  report.info["compute_ms_per_capture"] = {{"simulate", stats_json(r.times.simulate_ms)},
+                                           {"detect", stats_json(r.times.detect_ms)},
+                                           {"fuse", stats_json(r.times.fuse_ms)}};
+
+  const std::map<std::string, const eval::metrics::MotAccumulator*> tracking = {{eval::metrics::kMethodUkf, r.tracking.get()}};
+  eval::report::write_standard_figures(dir, r.pose, tracking, r.stamp_of_frame, report);
+  std::map<std::string, std::vector<eval::metrics::PoseSample>> samples;
+  for (const auto& [method, acc] : r.pose.methods()) samples[method] = acc.samples();
+  eval::report::write_file_atomically(dir / "samples.csv", eval::report::samples_csv(samples));
+  eval::report::write_run_report(dir, report);
+  return dir / "report.md";
+}
+
+std::string bench_summary(const BenchResult& r) {
+  std::ostringstream out;
+  out << "scene " << r.scene_name << ": " << r.cameras_used << " cameras, " << r.captures << " captures, backend "
+      << r.backend << "\n";
+  out << "method   MPJPE mm   PA-MPJPE mm   reproj C0 px   PCK@100   coverage\n";
+  for (const auto& [method, acc] : r.pose.methods()) {
+    const eval::metrics::PoseSummary& s = acc.summary();
+    char line[160];
+    std::snprintf(line, sizeof line, "%-8s %8s   %11s   %12s   %7s   %8s\n", method.c_str(),
+                  fixed(s.overall.error_mm.mean()).c_str(), fixed(s.overall.pa_error_mm.mean()).c_str(),
+                  fixed(s.overall.reprojection_px.mean()).c_str(), fixed(100 * s.overall.pck(1)).c_str(),
+                  fixed(100 * s.overall.coverage()).c_str());
+    out << line;
+  }
+  const eval::metrics::MotSummary m = r.tracking->summary();
+  out << "tracking: MOTA " << fixed(m.mota, 3) << ", MOTP " << fixed(m.motp, 3) << " m, IDF1 " << fixed(m.idf1, 3)
+      << ", id switches " << m.switches << ", fragmentations " << m.fragmentations << ", tracks created "
+      << r.fusion_stats.tracks_created << "\n";
+  out << "latency capture->fused: " << fixed(r.latency_ms.mean()) << " ms mean (buffering "
+      << fixed(1000 * r.buffering_latency_s.mean()) << " ms); compute per capture: simulate "
+      << fixed(r.times.simulate_ms.mean()) << " ms, detect " << fixed(r.times.detect_ms.mean(), 2) << " ms, fuse "
+      << fixed(r.times.fuse_ms.mean(), 3) << " ms\n";
+  return out.str();
+}
+
+}  // namespace mvskel::pipeline

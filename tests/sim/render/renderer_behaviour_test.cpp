@@ -1,0 +1,232 @@
+// The renderer's behaviour around the pixels: determinism, several contexts, empty input,
+// changed meshes, and clear errors for bad input.
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "mvskel/core/error.hpp"
+#include "mvskel/core/rig.hpp"
+#include "mvskel/sim/render/renderer.hpp"
+#include "mvskel/sim/render/room_meshes.hpp"
+#include "test_meshes.hpp"
+
+namespace mvskel::sim::render {
+namespace {
+
+using ::testing::HasSubstr;
+
+bool identical(const cv::Mat& a, const cv::Mat& b) {
+  if (a.size() != b.size() || a.type() != b.type()) return false;
+  const std::size_t row_bytes = a.cols * a.elemSize();
+  for (int r = 0; r < a.rows; ++r)
+    if (std::memcmp(a.ptr(r), b.ptr(r), row_bytes) != 0) return false;
+  return true;
+}
+
+core::RigCamera corner_camera() {
+  core::RigCamera cam;
+  cam.name = "kinect_a";
+  cam.calib = core::kinect_v2_preset(core::ColourResolution::QHD540p);
+  cam.T_world_colour = core::look_at({2.6, 2.6, 2.2}, {-0.3, -0.3, 0.0});
+  return cam;
+}
+
+scene::Room furnished_room() {
+  scene::Room room;
+  room.furniture.push_back({{-1.5, 1.0}, {0.8, 0.5, 0.75}, 20.0, {120, 100, 80}});
+  return room;
+}
+
+TriangleMesh person_box(const Eigen::Vector3d& centre, Rgb8 colour, core::BodyPart part) {
+  TriangleMesh mesh;
+  test::TestBox box;
+  box.centre_m = centre;
+  box.half_m = {0.2, 0.15, 0.85};
+  box.colour = colour;
+  box.part = part;
+  test::add_box(mesh, box);
+  return mesh;
+}
+
+TEST(Renderer, RendersAreByteIdenticalAcrossCallsAndContexts) {
+  const core::RigCamera cam = corner_camera();
+  const auto room = build_room_meshes(furnished_room());
+  const TriangleMesh a = person_box({0.3, 0.2, 0.85}, {40, 90, 170}, core::BodyPart::Torso);
+  const TriangleMesh b = person_box({-0.6, -0.4, 0.85}, {170, 60, 40}, core::BodyPart::Pelvis);
+  const PersonMeshRef people[] = {{0, &a}, {1, &b}};
+  Renderer first;
+  first.set_scene_meshes(room);
+  const ColourView c1 = first.render_colour(cam, people);
+  const DepthView d1 = first.render_depth(cam, people);
+  const ColourView c2 = first.render_colour(cam, people);
+  const DepthView d2 = first.render_depth(cam, people);
+  EXPECT_TRUE(identical(c1.bgr, c2.bgr));
+  EXPECT_TRUE(identical(c1.depth_m, c2.depth_m));
+  EXPECT_TRUE(identical(d1.depth_m, d2.depth_m));
+  EXPECT_TRUE(identical(d1.instance, d2.instance));
+  // A second context, alive at the same time, draws the same bytes.
+  Renderer second;
+  second.set_scene_meshes(room);
+  const ColourView c3 = second.render_colour(cam, people);
+  const DepthView d3 = second.render_depth(cam, people);
+  EXPECT_TRUE(identical(c1.bgr, c3.bgr));
+  EXPECT_TRUE(identical(c1.instance, c3.instance));
+  EXPECT_TRUE(identical(d1.depth_m, d3.depth_m));
+  EXPECT_TRUE(identical(d1.cos_incidence, d3.cos_incidence));
+  EXPECT_TRUE(identical(d1.albedo, d3.albedo));
+  EXPECT_TRUE(identical(d1.part, d3.part));
+  // Interleaving the two contexts changes nothing either.
+  EXPECT_TRUE(identical(first.render_colour(cam, people).bgr, c1.bgr));
+  // The image is not trivially constant: people, furniture, floor tiles and walls differ.
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(c1.bgr, mean, stddev);
+  EXPECT_GT(stddev[0] + stddev[1] + stddev[2], 30.0);
+  EXPECT_GT(cv::countNonZero(c1.instance == 1), 2000);
+  EXPECT_GT(cv::countNonZero(c1.instance == 2), 2000);
+}
+
+TEST(Renderer, AContextCanBeCreatedAgainAfterOneIsDestroyed) {
+  const core::RigCamera cam = corner_camera();
+  const auto room = build_room_meshes(scene::Room{});
+  cv::Mat depth;
+  {
+    Renderer r;
+    r.set_scene_meshes(room);
+    depth = r.render_depth(cam, {}).depth_m;
+  }
+  Renderer again;
+  again.set_scene_meshes(room);
+  EXPECT_TRUE(identical(again.render_depth(cam, {}).depth_m, depth));
+  EXPECT_THAT(again.context_description(), HasSubstr("OpenGL"));
+}
+
+TEST(Renderer, ZeroPeopleRenderTheRoomWithEmptyLabels) {
+  Renderer r;
+  r.set_scene_meshes(build_room_meshes(furnished_room()));
+  const DepthView d = r.render_depth(corner_camera(), {});
+  const ColourView c = r.render_colour(corner_camera(), {});
+  EXPECT_EQ(cv::countNonZero(d.instance), 0);
+  EXPECT_EQ(cv::countNonZero(d.part), 0);
+  EXPECT_EQ(cv::countNonZero(c.instance), 0);
+  // Looking down from a corner into a closed room, every depth pixel sees floor, wall or furniture.
+  EXPECT_EQ(cv::countNonZero(d.depth_m > 0), d.depth_m.rows * d.depth_m.cols);
+  EXPECT_EQ(cv::countNonZero(c.depth_m > 0), c.depth_m.rows * c.depth_m.cols);
+  double z_min, z_max;
+  cv::minMaxLoc(d.depth_m, &z_min, &z_max);
+  EXPECT_GT(z_min, 0.5);
+  EXPECT_LT(z_max, 9.0);  // the far corner of a 6 m room is ~8.2 m away
+  // No scene at all: nothing is hit.
+  Renderer empty;
+  EXPECT_EQ(cv::countNonZero(empty.render_depth(corner_camera(), {}).depth_m), 0);
+}
+
+TEST(Renderer, ChangedColoursAndPartsOfAPersonAreReuploaded) {
+  Renderer r;
+  const core::RigCamera cam = corner_camera();
+  TriangleMesh person = person_box({0.0, 0.0, 0.85}, {255, 255, 255}, core::BodyPart::Torso);
+  const PersonMeshRef people[] = {{7, &person}};
+  DepthView before = r.render_depth(cam, people);
+  const cv::Mat mask = before.instance == 8;
+  ASSERT_GT(cv::countNonZero(mask), 1000);
+  EXPECT_NEAR(cv::mean(before.albedo, mask)[0], 1.0, 1e-4);
+  EXPECT_EQ(cv::mean(before.part, mask)[0], static_cast<double>(core::BodyPart::Torso));
+  for (auto& c : person.colours) c = {0, 0, 0};
+  for (auto& p : person.parts) p = core::BodyPart::Head;
+  // Moving it too: positions are uploaded every call.
+  for (auto& p : person.positions_m) p.x() += 0.5f;
+  DepthView after = r.render_depth(cam, people);
+  const cv::Mat mask_after = after.instance == 8;
+  ASSERT_GT(cv::countNonZero(mask_after), 1000);
+  EXPECT_FALSE(identical(mask, mask_after));
+  EXPECT_NEAR(cv::mean(after.albedo, mask_after)[0], 0.0, 1e-4);
+  EXPECT_EQ(cv::mean(after.part, mask_after)[0], static_cast<double>(core::BodyPart::Head));
+}
+
+TEST(Renderer, ColourIsBgrAndTheBackgroundIsTheOptionsColour) {
+  Renderer r(RendererOptions{.background = {10, 20, 30}});
+  const core::RigCamera cam = corner_camera();
+  const TriangleMesh red = person_box({0.0, 0.0, 0.85}, {230, 20, 20}, core::BodyPart::Torso);
+  const PersonMeshRef people[] = {{0, &red}};
+  const ColourView c = r.render_colour(cam, people);
+  const cv::Mat person = c.instance == 1;
+  ASSERT_GT(cv::countNonZero(person), 1000);
+  const cv::Scalar mean = cv::mean(c.bgr, person);
+  EXPECT_GT(mean[2], 3 * mean[0]);  // red lands in OpenCV's third channel
+  EXPECT_GT(mean[2], 3 * mean[1]);
+  const cv::Mat nothing = c.depth_m == 0;
+  ASSERT_GT(cv::countNonZero(nothing), 100000);
+  const cv::Scalar background = cv::mean(c.bgr, nothing);
+  EXPECT_EQ(background, cv::Scalar(30, 20, 10, 0));
+}
+
+TEST(Renderer, OutputBuffersAreReusedWhenTheSizeMatches) {
+  Renderer r;
+  r.set_scene_meshes(build_room_meshes(scene::Room{}));
+  const core::RigCamera cam = corner_camera();
+  DepthView view;
+  r.render_depth(cam.calib.depth, cam.T_world_depth(), {}, view);
+  const void* data = view.depth_m.data;
+  r.render_depth(cam.calib.depth, cam.T_world_depth(), {}, view);
+  EXPECT_EQ(view.depth_m.data, data);
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "no InputError";
+}
+
+TEST(Renderer, BadInputGivesAClearError) {
+  Renderer r;
+  core::RigCamera cam = corner_camera();
+  cam.calib.depth.width_px = 0;
+  EXPECT_THAT(error_of([&] { r.render_depth(cam, {}); }), HasSubstr("camera 'kinect_a': depth camera: image size 0x424"));
+  cam = corner_camera();
+  cam.calib.colour.fx_px = 0;
+  EXPECT_THAT(error_of([&] { r.render_colour(cam, {}); }), HasSubstr("focal lengths"));
+
+  cam = corner_camera();
+  TriangleMesh person = person_box({0, 0, 0.85}, {1, 2, 3}, core::BodyPart::Torso);
+  TriangleMesh broken = person;
+  broken.normals.pop_back();
+  EXPECT_THAT(error_of([&] { const PersonMeshRef p[] = {{2, &broken}}; r.render_depth(cam, p); }),
+              HasSubstr("person 2 mesh: normals has 23 entries but positions_m has 24"));
+  broken = person;
+  broken.indices[5] = 24;
+  EXPECT_THAT(error_of([&] { const PersonMeshRef p[] = {{2, &broken}}; r.render_depth(cam, p); }),
+              HasSubstr("indices[5] = 24 is out of range"));
+  EXPECT_THAT(error_of([&] { const PersonMeshRef p[] = {{-1, &person}}; r.render_depth(cam, p); }),
+              HasSubstr("person id -1"));
+  EXPECT_THAT(error_of([&] { const PersonMeshRef p[] = {{4, &person}, {4, &person}}; r.render_depth(cam, p); }),
+              HasSubstr("appears twice"));
+  EXPECT_THAT(error_of([&] { const PersonMeshRef p[] = {{4, nullptr}}; r.render_depth(cam, p); }),
+              HasSubstr("no mesh"));
+  broken = person;
+  broken.indices.pop_back();
+  EXPECT_THAT(error_of([&] { r.set_scene_meshes({&broken, 1}); }), HasSubstr("scene mesh 0 mesh: indices has 35"));
+  EXPECT_THAT(error_of([] { Renderer bad(RendererOptions{.near_m = 0.0}); }), HasSubstr("near_m"));
+  core::Isometry3 nan_pose = core::Isometry3::Identity();
+  nan_pose.translation().x() = std::nan("");
+  EXPECT_THAT(error_of([&] { DepthView v; r.render_depth(cam.calib.depth, nan_pose, {}, v); }), HasSubstr("not finite"));
+  // A lens whose model folds over inside the image cannot be rendered.
+  core::PinholeCamera folded = core::kinect_v2_preset().depth;
+  folded.distortion = {-2.0, 0, 0, 0, 0};
+  EXPECT_THAT(error_of([&] { DepthView v; r.render_depth(folded, core::Isometry3::Identity(), {}, v); }),
+              HasSubstr("cannot be inverted"));
+  // After the errors the renderer still works.
+  const PersonMeshRef ok[] = {{2, &person}};
+  EXPECT_GT(cv::countNonZero(r.render_depth(cam, ok).instance == 3), 1000);
+}
+
+}  // namespace
+}  // namespace mvskel::sim::render

@@ -1,0 +1,41 @@
+#pragma once
+// The `detector:` section of a scene file (docs/detector.md), parsed strictly: an unknown key, a
+// wrong type or a value out of range is an InputError at file:line:col.
+//
+//   detector:
+//     backend: simulated          # simulated | cnn | movenet | posenet | openpose
+//     seed: 7                     # optional; default: the scene's seed
+//     simulated:
+//       preset: openpose_like     # perfect | openpose_like | harsh, then field overrides
+//       miss_visible: 0.05
+//       joint_sigma_factor: {r_wrist: 2.5}
+//     cnn: { ... }                # kept as YAML for the CNN backend's own parser
+//     lifting:
+//       epsilon_px_at_1080p: 7
+//       window: disc              # disc | square
+//       inward_offsets: true
+//       inward_offset_m: {head: 0.09, chest: 0.12}
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "mvskel/tracker/detector/lifter.hpp"
+#include "mvskel/tracker/detector/simulated_backend.hpp"
+
+namespace mvskel::tracker::detector {
+
+struct DetectorSettings {
+  std::string backend = "simulated";  // cnn: the model named by cnn.model; movenet/posenet/openpose: that model
+  std::optional<std::uint64_t> seed;  // the simulated backend's seed; unset = the scene's seed
+  SimulatedBackendParams simulated = *simulated_backend_preset("openpose_like");
+  YAML::Node cnn;                     // the `cnn:` subsection, unparsed (null when absent)
+  LifterSettings lifting;
+};
+
+// `node` is the `detector:` section (a null node gives the defaults); `file` names the source in
+// error messages.
+DetectorSettings parse_detector_settings(const YAML::Node& node, const std::string& file);
+
+}  // namespace mvskel::tracker::detector

@@ -1,0 +1,97 @@
+#pragma once
+// The central fusion node (section III-C, Algorithm 1): detections from N cameras in any order ->
+// tracks with per-joint UKF states. See docs/fusion.md for the algorithm and its parameters.
+//
+// Asynchrony: detections are buffered and applied in capture-stamp order (ties: camera index,
+// then frame index), each once the newest stamp seen is more than late_window_s past it. A
+// detection older than that on arrival is dropped and counted. Hence any arrival order within the
+// window gives exactly the result of the sorted order.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "mvskel/core/detection.hpp"
+#include "mvskel/core/rig.hpp"
+#include "mvskel/core/track.hpp"
+#include "mvskel/tracker/fusion/fusion_settings.hpp"
+
+namespace mvskel::tracker::fusion {
+
+struct FusionStats {
+  std::uint64_t detections_received = 0;
+  std::uint64_t detections_applied = 0;
+  std::uint64_t detections_dropped_late = 0;
+  std::uint64_t skeletons_received = 0;    // in applied detections
+  std::uint64_t skeletons_associated = 0;  // to an existing track
+  std::uint64_t skeletons_unusable = 0;    // no valid joint to place a centroid
+  std::uint64_t skeletons_rejected = 0;    // unassociated, failed the confidence / joint check
+  std::uint64_t skeletons_duplicate = 0;   // unassociated, too close to an existing track
+  std::uint64_t tracks_created = 0;
+  std::uint64_t tracks_removed = 0;
+  std::uint64_t tracks_refused_full = 0;   // max_tracks reached
+  std::uint64_t joints_gated_out = 0;      // observations refused by the per-joint outlier gate
+  std::uint64_t joints_reset_by_gate = 0;  // filters re-initialised after outlier_reset_after refusals
+  std::uint64_t chains_mirrored = 0;       // limb chains of detections relabelled left <-> right
+  std::uint64_t track_chains_flipped = 0;  // limb chains of tracks relabelled after repeated mirrors
+  std::size_t max_tracks_alive = 0;
+};
+
+// One association made while applying a detection.
+struct Association {
+  int skeleton_index = -1;
+  std::uint64_t track_id = 0;
+  double cost = 0.0;              // the assignment cost (d^2 [+ ln det S] [+ confidence term])
+  double mahalanobis_sq = 0.0;    // d^2, compared with the gate
+};
+
+// Passed to the listener after each applied detection.
+struct FusionUpdate {
+  const core::Detection* detection = nullptr;
+  std::span<const Association> associations;
+  std::span<const std::uint64_t> created_track_ids;
+  std::span<const std::uint64_t> removed_track_ids;  // timed out at this stamp
+};
+
+struct FusionHooks {
+  // Called before applying a detection with stamp next_stamp_s: the state then holds everything
+  // with a stamp before it (so tracks_at(t) for t < next_stamp_s is final).
+  std::function<void(double next_stamp_s)> before_apply;
+  std::function<void(const FusionUpdate&)> after_apply;
+};
+
+class Fusion {
+ public:
+  // rig: the camera->world transforms (T_world_colour) indexed by Detection::camera_index.
+  Fusion(core::CameraRig rig, FusionSettings settings);
+  ~Fusion();
+  Fusion(const Fusion&) = delete;
+  Fusion& operator=(const Fusion&) = delete;
+
+  void set_hooks(FusionHooks hooks);
+
+  // Takes a detection (copied). Returns false when it was dropped as too late. Throws InputError
+  // if its camera_index is not in the rig or its stamp is not finite.
+  bool push(const core::Detection& detection);
+  // Applies everything still buffered (end of a stream).
+  void flush();
+
+  // Tracks alive at stamp_s, predicted to it; does not change the state. Tracks that would have
+  // timed out by stamp_s are left out. `out` is reused (no allocation once it has grown).
+  void tracks_at(double stamp_s, std::vector<core::TrackEstimate>& out) const;
+  std::vector<core::TrackEstimate> tracks_at(double stamp_s) const;
+
+  const FusionStats& stats() const;
+  const FusionSettings& settings() const;
+  double gate() const;                 // chi_square_quantile(gate_probability, 2)
+  std::size_t tracks_alive() const;
+  std::size_t buffered() const;        // detections waiting for the window
+  std::size_t reserved_bytes() const;  // heap held by the node's pools and buffers (benchmarks)
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mvskel::tracker::fusion

@@ -1,0 +1,108 @@
+#pragma once
+// Parameters of the fusion node (docs/fusion.md explains each and where its default comes from),
+// and the strict parser for a scene's `tracker:` section.
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "mvskel/tracker/fusion/ukf.hpp"
+
+namespace mvskel::tracker::fusion {
+
+// Measurement noise of a lifted joint, in the camera frame: sigma_lateral across the viewing ray
+// and sigma_depth along it, each growing with the depth z: sigma_lateral(z) = sigma_lateral_m +
+// lateral_per_m * z, sigma_depth(z) = sigma_depth_m + depth_per_m2 * z^2 (Kinect ToF depth noise
+// grows ~z^2, shared/notes/kinect-v2.md; a pixel error grows ~z across the ray). The covariance
+// diag(lat^2, lat^2, depth^2) is aligned with the ray and rotated into the world frame.
+struct MeasurementNoise {
+  // The original used an isotropic 30 (2 * 0.06)^2 / 12 = 0.036 m^2 (sigma 19 cm). (2*0.06)^2/12
+  // is the variance of a uniform error of +-6 cm, sigma 3.46 cm; the factor 30 (the frame rate)
+  // has no place in a variance, so the default is the uniform term alone.
+  double sigma_lateral_m = 0.0346;
+  double sigma_depth_m = 0.0346;
+  double lateral_per_m = 0.0;
+  double depth_per_m2 = 0.0;
+};
+
+struct AssociationSettings {
+  double gate_probability = 0.999;     // the gate is chi_square_quantile(p, 2): 13.8155
+  // A second, Euclidean gate on the ground plane: a track unseen for a while has a wide covariance
+  // and would pass the chi-square gate for a detection anywhere in the room.
+  double max_distance_m = 1.5;
+  bool log_det_term = true;            // cost = d^2 + ln det S (the negative log-likelihood)
+  double confidence_weight = 0.0;      // + w (1 - skeleton confidence), the original's extra term
+  double centroid_sigma_m = 0.10;      // spread of the centroid about the body axis (posture)
+  double centroid_accel_psd_m2ps3 = 2.0;  // white-acceleration density of walking people
+  double centroid_velocity_variance_m2ps2 = 1.0;  // at track creation
+};
+
+struct JointFilterSettings {
+  // The original: acceleration variance 100 per step of dt = 1/30 (discrete white noise). As a
+  // continuous density that keeps its per-step velocity variance at 30 Hz: 100 / 30 m^2/s^3.
+  double accel_psd_m2ps3 = 100.0 / 30.0;
+  MeasurementNoise noise;
+  double initial_velocity_variance_m2ps2 = 1.0;
+  // A joint unseen for longer is no longer output, and its next observation restarts its filter
+  // (a constant-velocity extrapolation over seconds is meaningless).
+  double reset_after_s = 1.0;
+  // ... and sooner once its predicted position is this uncertain (per-axis sigma, sqrt(trace(P_p)/3)):
+  // unseen, a constant-velocity joint drifts by its velocity error; at the default accel_psd and
+  // 30 Hz updates the bound is reached some 0.2 s after the last observation. Beyond the paper,
+  // which outputs every joint of a live track; a large value (1e9) leaves reset_after_s to decide.
+  double max_output_sigma_m = 0.15;
+  // Per-joint outlier gate (beyond the paper): an observation whose innovation has a squared
+  // Mahalanobis distance above chi_square_quantile(outlier_gate_probability, 3) is not applied
+  // (counted in FusionStats::joints_gated_out). 0 switches the gate off (the paper applies every
+  // valid joint). After outlier_reset_after consecutive gated observations of a joint its filter
+  // re-initialises at the observation: the filter, not the detector, has lost that joint.
+  // On by default: docs/fusion.md section 4 gives the measured effect.
+  double outlier_gate_probability = 0.999;
+  int outlier_reset_after = 5;
+  // Left/right check of the limb chains (beyond the paper; docs/fusion.md section 4): before the
+  // update, an arm or leg chain whose labels fail the chi-square test at this probability against
+  // the track's prediction (3 dof per joint compared) while its mirror passes it is mirrored
+  // (FusionStats::chains_mirrored). After left_right_track_flip_after consecutive mirrored
+  // detections of a chain, the track's own chain is taken to be the mirrored one (it started from
+  // a mislabelled view): its filters are exchanged and the detections applied as labelled
+  // (FusionStats::track_chains_flipped). 0, the default, switches the check off as in the paper:
+  // measured, it gains little over the outlier gate, which already refuses a mirrored chain, and
+  // loses a little on the simulated OpenPose-like detector (docs/fusion.md section 4); 0.999 on.
+  double left_right_gate_probability = 0.0;
+  int left_right_track_flip_after = 5;
+  UkfParams ukf;
+};
+
+struct LifeCycleSettings {
+  double min_confidence = 0.3;     // a skeleton below this never starts a track
+  int min_valid_joints = 8;        // nor one with fewer valid joints (the original's detector rule)
+  int validate_after = 3;          // detections (the original)
+  double timeout_validated_s = 8.0;    // unseen this long: removed (the original)
+  double timeout_unvalidated_s = 2.4;  // never validated (the original)
+  double duplicate_radius_m = 0.35;    // no new track this close (ground plane) to an existing one
+  int max_tracks = 64;                 // bound on the track set; more new tracks are refused
+};
+
+struct ConfidenceSettings {
+  // Output joint confidence = exp(-unseen / recency_tau_s) * s^2 / (s^2 + trace(P_p)/3), s =
+  // sigma_ref_m: 1 for a joint just seen with a tight filter, falling as it ages or spreads.
+  double recency_tau_s = 0.5;
+  double sigma_ref_m = 0.05;
+};
+
+struct FusionSettings {
+  // Detections are buffered and applied in stamp order once the newest stamp seen is
+  // late_window_s past them; anything older than that on arrival is dropped (and counted).
+  double late_window_s = 0.15;
+  AssociationSettings association;
+  JointFilterSettings joint_filter;
+  LifeCycleSettings life_cycle;
+  ConfidenceSettings confidence;
+  std::vector<int> maf_windows{30, 40};  // MAF_k baselines carried on the same associations
+};
+
+// Parses a `tracker:` section (the node itself, not its parent). Every key is optional; an unknown
+// key, a wrong type or a value out of range is an InputError at file:line:col of the node.
+FusionSettings parse_fusion_settings(const YAML::Node& node, const std::string& file);
+
+}  // namespace mvskel::tracker::fusion
