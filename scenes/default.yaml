@@ -2,7 +2,7 @@
 # and two people performing CMU motion-capture clips. docs/scene-format.md describes every key.
 # The people are the textured assimp test human (body kind `human`), not the faceless mannequin:
 # on the mannequins MoveNet labels 3-6 of 24 people seen from behind as facing the camera, on the
-# human 0-1 of 23 (tests/cnn/rendered_frames_test.cpp, docs/cnn-backend.md).
+# human 0-1 of 23 (tests/pipeline/rendered_frames_test.cpp, docs/cnn-backend.md).
 duration_s: 10
 seed: 1
 

@@ -5,6 +5,7 @@
 
 #include "mvskel/core/error.hpp"
 #include "mvskel/pipeline/detectors.hpp"
+#include "mvskel/pipeline/scene_settings.hpp"
 #include "mvskel/sim/simulator.hpp"
 #include "mvskel/tracker/detector/detector.hpp"
 #include "mvskel/tracker/fusion/fusion_settings.hpp"
@@ -71,8 +72,8 @@ BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& option
   // evaluator projects onto C0 with the true one, as the paper's annotators clicked true pixels.
   const core::CameraRig tracker_rig = scene.tracker_rig();
   const std::string file = scene.path.string();
-  tracker::fusion::FusionSettings fusion_settings = scene.tracker ? tracker::fusion::parse_fusion_settings(scene.tracker, file) : tracker::fusion::FusionSettings{};
-  tracker::detector::DetectorSettings detector_settings = scene.detector ? tracker::detector::parse_detector_settings(scene.detector, file) : tracker::detector::DetectorSettings{};
+  tracker::fusion::FusionSettings fusion_settings = pipeline::fusion_settings(scene);
+  tracker::detector::DetectorSettings detector_settings = pipeline::detector_settings(scene);
   if (!options.backend.empty()) detector_settings.backend = options.backend;
 
   BenchResult r;
@@ -84,7 +85,11 @@ BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& option
   r.pose = eval::metrics::PoseEvaluation(simulator.true_rig(), 0, eval_opts);
   r.tracking = std::make_unique<eval::metrics::MotAccumulator>();
 
-  std::vector<std::unique_ptr<tracker::detector::Detector>> detectors = make_detectors(detector_settings, tracker_rig, scene.seed, file);
+  // The simulated backend reads each capture's ground truth from this slot, posted just before
+  // its frame is detected; nothing else in the detector sees the truth.
+  tracker::detector::TruthSlot truth;
+  std::vector<std::unique_ptr<tracker::detector::Detector>> detectors =
+      make_detectors(detector_settings, tracker_rig, scene.seed, file, truth.source());
 
   tracker::fusion::Fusion fusion(tracker_rig, fusion_settings);
   std::vector<core::TrackEstimate> tracks;
@@ -127,7 +132,8 @@ BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& option
 
     const auto ci = static_cast<std::size_t>(capture.frame.camera_index);
     t0 = Clock::now();
-    const core::Detection detection = detectors.at(ci)->detect(capture.frame, &capture.truth);
+    truth.post(&capture.truth);
+    const core::Detection detection = detectors.at(ci)->detect(capture.frame);
     const double detect_ms = ms_since(t0);
     r.times.detect_ms.add(detect_ms);
     ++r.detections;

@@ -1,9 +1,14 @@
-// Writing and printing a bench run's results.
+#include "mvskel/pipeline/bench_report.hpp"
+
 #include <cstdio>
 #include <sstream>
 
+#include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/eval/report/figures.hpp"
+#include "mvskel/eval/report/number_format.hpp"
+#include "mvskel/eval/report/report_csv.hpp"
+#include "mvskel/eval/report/report_json.hpp"
 #include "mvskel/eval/report/run_report.hpp"
-#include "mvskel/pipeline/bench.hpp"
 
 namespace mvskel::pipeline {
 namespace {
@@ -42,7 +47,7 @@ std::filesystem::path write_bench_report(const std::filesystem::path& dir, const
   eval::report::write_standard_figures(dir, r.pose, tracking, r.stamp_of_frame, report);
   std::map<std::string, std::vector<eval::metrics::PoseSample>> samples;
   for (const auto& [method, acc] : r.pose.methods()) samples[method] = acc.samples();
-  eval::report::write_file_atomically(dir / "samples.csv", eval::report::samples_csv(samples));
+  core::io::write_file_atomic(dir / "samples.csv", eval::report::samples_csv(samples));
   eval::report::write_run_report(dir, report);
   return dir / "report.md";
 }

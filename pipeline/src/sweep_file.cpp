@@ -1,11 +1,13 @@
 // Reading a sweep file (docs/sweep.md) and expanding its grid.
+#include "mvskel/pipeline/sweep_file.hpp"
+
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "mvskel/core/io/read_file.hpp"
 #include "mvskel/core/yaml/reader.hpp"
-#include "mvskel/pipeline/sweep.hpp"
+#include "mvskel/eval/metrics/pose_accumulator.hpp"
 #include "sweep_path.hpp"
 
 namespace mvskel::pipeline {
@@ -70,6 +72,17 @@ std::string hash_hex(std::string_view text) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(text)));
   return buf;
+}
+
+const std::vector<std::string>& sweep_metric_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const char* figure : {"_mpjpe_mm", "_reproj_c0_px", "_pck100", "_coverage"})
+      for (const std::string m : eval::metrics::kMethods) n.push_back(m + figure);
+    for (const char* k : {"mota", "idf1", "id_switches", "captures"}) n.emplace_back(k);
+    return n;
+  }();
+  return names;
 }
 
 SweepSpec load_sweep(const std::filesystem::path& file) {

@@ -1,8 +1,10 @@
 // One grid point's scene: the base scene's YAML with the point's values applied, loaded strictly.
+#include "mvskel/pipeline/sweep_point.hpp"
+
 #include <optional>
 
 #include "mvskel/core/yaml/reader.hpp"
-#include "mvskel/pipeline/sweep.hpp"
+#include "mvskel/pipeline/scene_settings.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "mvskel/tracker/detector/detector_settings.hpp"
 #include "mvskel/tracker/fusion/fusion_settings.hpp"
@@ -78,8 +80,8 @@ std::string value_text(const YAML::Node& value) {
 sim::scene::Scene load_patched(const std::string& text, const std::string& label, const SweepSpec& spec) {
   sim::scene::Scene scene = sim::scene::parse_scene(text, label, spec.base_scene.parent_path());
   // The scene loader keeps detector/tracker as YAML nodes: check them here too, before any run.
-  if (scene.detector) tracker::detector::parse_detector_settings(scene.detector, label);
-  if (scene.tracker) tracker::fusion::parse_fusion_settings(scene.tracker, label);
+  detector_settings(scene);
+  fusion_settings(scene);
   // Keep the base scene's name in results (bench names runs by the scene file's stem).
   scene.path = spec.base_scene;
   return scene;

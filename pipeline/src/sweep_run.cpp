@@ -1,14 +1,15 @@
 // One sweep run: the point's scene through run_bench, its key figures as a result record.
+#include "mvskel/pipeline/sweep_run.hpp"
+
 #include <chrono>
 #include <cmath>
 
 #include "mvskel/pipeline/bench.hpp"
-#include "mvskel/pipeline/sweep.hpp"
+#include "mvskel/pipeline/sweep_point.hpp"
 
 namespace mvskel::pipeline {
 namespace {
 
-const std::vector<std::string> kMethods = {eval::metrics::kMethodUkf, eval::metrics::kMethodMaf30, eval::metrics::kMethodMaf40, eval::metrics::kMethodRaw};
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -21,17 +22,6 @@ double pck100(const eval::metrics::PoseSummary& s) {
 
 }  // namespace
 
-const std::vector<std::string>& sweep_metric_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> n;
-    for (const char* figure : {"_mpjpe_mm", "_reproj_c0_px", "_pck100", "_coverage"})
-      for (const std::string& m : kMethods) n.push_back(m + figure);
-    for (const char* k : {"mota", "idf1", "id_switches", "captures"}) n.emplace_back(k);
-    return n;
-  }();
-  return names;
-}
-
 nlohmann::json run_sweep_point(const SweepSpec& spec, const SweepPoint& point) {
   const auto start = std::chrono::steady_clock::now();
   const sim::scene::Scene scene = load_point_scene(spec, point);
@@ -40,7 +30,7 @@ nlohmann::json run_sweep_point(const SweepSpec& spec, const SweepPoint& point) {
   const BenchResult r = run_bench(scene, options);
 
   nlohmann::json figures = nlohmann::json::object();
-  for (const std::string& m : kMethods) {
+  for (const std::string m : eval::metrics::kMethods) {
     const eval::metrics::PoseAccumulator* acc = r.pose.find(m);
     const eval::metrics::PoseSummary s = acc ? acc->summary() : eval::metrics::PoseSummary{};
     const double nan = std::nan("");

@@ -1,13 +1,16 @@
 // results.csv, wall_times.csv and the PNG plots of a sweep, from its result records.
+#include "mvskel/pipeline/sweep_table.hpp"
+
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <optional>
 
+#include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/eval/report/plot.hpp"
+#include "mvskel/eval/report/report_csv.hpp"
 #include "mvskel/eval/report/run_report.hpp"
-#include "mvskel/pipeline/sweep.hpp"
 
 namespace mvskel::pipeline {
 namespace {
@@ -141,7 +144,7 @@ std::vector<std::filesystem::path> write_sweep_plots(const std::filesystem::path
       }
       style.y_label = metric;
       const std::filesystem::path file = dir / ("plot_" + file_safe(metric) + "_vs_" + file_safe(x_axis.name) + ".png");
-      eval::report::write_png(file, eval::report::line_plot(series, style));
+      core::io::write_png(file, eval::report::line_plot(series, style), eval::report::kPlotPngCompression);
       written.push_back(file);
     }
   }

@@ -1,4 +1,4 @@
-// MoveNet on the simulator's own frames (issue 5's check): a few captures of the default scene
+// MoveNet on the simulator's own frames: a few captures of the default scene
 // (four Kinect v2 at QHD, two people with the textured `human` body) rendered in-process, each
 // skeleton matched to a GT person by 2D centroid, and the keypoint errors against the GT
 // projections of the visible joints.
@@ -13,7 +13,7 @@
 //   Tiles2x1     23/23 people, median 6.2 px, p90 12.9 px, 97 % within 20 px; 0 mirrored
 //   PersonCrops  23/23 people, median 4.7 px, p90 11.3 px, 98 % within 20 px; 0 mirrored
 // A mirrored person is one seen from behind that MoveNet labels as if facing the camera; on the
-// faceless mannequin body that was 3-6 of 24 people, and the p90 was 28-47 px (docs/cnn-backend.md).
+// faceless mannequin body 3-6 of 24 people are, and the p90 is 28-47 px (docs/cnn-backend.md).
 // No single view tells which way a person faces; downstream, the fusion's per-joint outlier gate
 // refuses such chains and its optional left/right check relabels them (docs/fusion.md, section 4).
 // The bounds below are these figures with margin. Skips without the `make models` cache.
@@ -155,10 +155,10 @@ TEST_P(CnnOnRenderedFrames, FindsThePeopleWithVisibleKeypointsNearTheGroundTruth
   if (!tracker::detector::cnn::test::model_cache_has("movenet-multipose.onnx")) GTEST_SKIP() << tracker::detector::cnn::test::missing_model_message("movenet-multipose.onnx");
   tracker::detector::cnn::CnnSettings settings;
   settings.tiling = GetParam().tiling;
-  tracker::detector::cnn::MoveNetBackend backend(settings);
+  const auto backend = tracker::detector::cnn::make_cnn_backend(settings);  // MoveNet, the default model
   Figures f;
   const int captures = static_cast<int>(g_captures->size());
-  for (const sim::SimulatedCapture& c : *g_captures) score_capture(backend.detect(c.frame, nullptr), c.truth, f);
+  for (const sim::SimulatedCapture& c : *g_captures) score_capture(backend->detect(c.frame), c.truth, f);
   ASSERT_GT(f.gt_people, 0) << "the scene shows nobody";
   const double found_share = double(f.found) / f.gt_people;
   const double keypoint_share = double(f.visible_found) / std::max(1, f.visible_joints);

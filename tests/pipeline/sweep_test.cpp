@@ -17,7 +17,10 @@
 #include <set>
 #include <sstream>
 
-#include "mvskel/pipeline/sweep.hpp"
+#include "mvskel/pipeline/sweep_file.hpp"
+#include "mvskel/pipeline/sweep_point.hpp"
+#include "mvskel/pipeline/sweep_run.hpp"
+#include "mvskel/pipeline/sweep_table.hpp"
 #include "support/cli_run.hpp"
 
 namespace mvskel::pipeline {

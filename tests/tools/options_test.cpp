@@ -24,7 +24,7 @@ TEST(Options, ANumberOutOfRangeNamesTheOptionAndTheValue) {
            {"paper-table --duration 0", "--duration: must be > 0, got 0"},
        }) {
     const test::CommandResult r = run(args);
-    EXPECT_NE(r.exit_code, 0) << args;
+    EXPECT_EQ(r.exit_code, 2) << args;  // bad input, as the docs promise
     EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
   }
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mvskel/pipeline/bench.hpp"
+#include "mvskel/pipeline/bench_report.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "number_checks.hpp"
 #include "progress.hpp"

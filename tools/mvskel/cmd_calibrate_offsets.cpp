@@ -10,6 +10,7 @@
 
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/pipeline/scene_settings.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "mvskel/sim/sensor/sensor_presets.hpp"
 #include "mvskel/sim/simulator.hpp"
@@ -62,7 +63,7 @@ int run_calibrate(const CalibrateArgs& a) {
   // The scene's lifting settings (window, epsilon...) so the offsets fit the lifter that will use
   // them, but the perfect 2D backend and no offsets: the samples measure the body, not the 2D
   // detector's errors nor the current offsets.
-  tracker::detector::DetectorSettings settings = scene.detector ? tracker::detector::parse_detector_settings(scene.detector, a.scene) : tracker::detector::DetectorSettings{};
+  tracker::detector::DetectorSettings settings = pipeline::detector_settings(scene);
   settings.backend = "simulated";
   settings.simulated = *tracker::detector::simulated_backend_preset("perfect");
   settings.lifting.inward_offsets = false;
@@ -72,16 +73,18 @@ int run_calibrate(const CalibrateArgs& a) {
   sim::Simulator simulator(scene, options);
   // The true rig: the truth is in the true colour camera frame, and a calibration error would
   // bias the offsets by the tracker's intrinsics error.
+  tracker::detector::TruthSlot truth;
   std::vector<tracker::detector::Detector> detectors;
   for (const core::RigCamera& cam : simulator.true_rig().cameras)
-    detectors.push_back(tracker::detector::make_simulated_detector(settings, cam.calib.colour, scene.seed));
+    detectors.push_back(tracker::detector::make_simulated_detector(settings, cam.calib.colour, scene.seed, truth.source()));
 
   tracker::detector::JointOffsetAccumulator accumulator(a.max_abs_offset_m);
   cli::ProgressBar bar("calibrate-offsets", simulator.capture_count());
   sim::SimulatedCapture capture;
   std::size_t captures = 0, skeletons = 0, matched = 0;
   while (simulator.next(capture)) {
-    const core::Detection d = detectors[static_cast<std::size_t>(capture.frame.camera_index)].detect(capture.frame, &capture.truth);
+    truth.post(&capture.truth);
+    const core::Detection d = detectors[static_cast<std::size_t>(capture.frame.camera_index)].detect(capture.frame);
     skeletons += d.skeletons.size();
     matched += static_cast<std::size_t>(accumulator.add(d, capture.truth));
     ++captures;

@@ -19,6 +19,7 @@
 #include "subcommand.hpp"
 // The coverage computation is private to mvskel_sim (sim/src/scene/); tools/CMakeLists.txt does
 // not put sim/src on the include path, so it is reached relative to this file.
+#include "mvskel/pipeline/scene_settings.hpp"
 #include "mvskel/sim/scene/coverage.hpp"
 
 namespace mvskel::cli {
@@ -113,8 +114,8 @@ const cli::Registration reg{{"check", "Validate a scene file and print a summary
       const Scene scene = sim::scene::load_scene(*file);
       // The sections the loader keeps as YAML for the tracker's parsers, and the people as the
       // simulator builds them (a bad rig map or body asset is otherwise found at render time).
-      if (scene.tracker) tracker::fusion::parse_fusion_settings(scene.tracker, scene.path.string());
-      if (scene.detector) tracker::detector::parse_detector_settings(scene.detector, scene.path.string());
+      pipeline::fusion_settings(scene);
+      pipeline::detector_settings(scene);
       for (const auto& person : scene.people) sim::humans::make_human(person);
       print_summary(scene, std::cout);
       return 0;

@@ -16,9 +16,11 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "mvskel/core/error.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/core/io/iai_kinect2.hpp"
 #include "mvskel/core/io/jsonl.hpp"
 #include "mvskel/pipeline/detectors.hpp"
+#include "mvskel/pipeline/scene_settings.hpp"
 #include "mvskel/sim/io/recorder.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "mvskel/tracker/detector/detector_settings.hpp"
@@ -112,7 +114,7 @@ int run_detect(const DetectArgs& a) {
   if (!a.scene.empty()) {
     const sim::scene::Scene scene = sim::scene::load_scene(a.scene);
     rig = scene.tracker_rig();
-    if (scene.detector) settings = tracker::detector::parse_detector_settings(scene.detector, a.scene);
+    settings = pipeline::detector_settings(scene);
     seed = scene.seed;
     if (rig.cameras.size() != names.size())
       throw core::InputError({a.scene, 0, 0}, "has " + std::to_string(rig.cameras.size()) + " cameras but the folder " +
@@ -135,7 +137,10 @@ int run_detect(const DetectArgs& a) {
   }
   if (!a.backend.empty()) settings.backend = a.backend;
   const bool simulated = settings.backend == "simulated";
-  std::vector<std::unique_ptr<tracker::detector::Detector>> detectors = pipeline::make_detectors(settings, rig, seed, settings_file);
+  // The simulated backend reads each capture's ground truth (ground_truth.jsonl) from this slot.
+  tracker::detector::TruthSlot truth_slot;
+  std::vector<std::unique_ptr<tracker::detector::Detector>> detectors =
+      pipeline::make_detectors(settings, rig, seed, settings_file, truth_slot.source());
   std::optional<sim::io::RecordedTruthReader> truth_reader;
   if (simulated) truth_reader.emplace(dir);
 
@@ -147,8 +152,8 @@ int run_detect(const DetectArgs& a) {
     const core::RgbdFrame frame = sim::io::load_recorded_frame(e);
     std::optional<core::FrameTruth> truth;
     if (truth_reader) truth = truth_reader->next(e);
-    const core::Detection d =
-        detectors[static_cast<std::size_t>(e.camera_index)]->detect(frame, truth ? &*truth : nullptr);
+    truth_slot.post(truth ? &*truth : nullptr);
+    const core::Detection d = detectors[static_cast<std::size_t>(e.camera_index)]->detect(frame);
     skeletons += d.skeletons.size();
     out.write_line(core::io::format_detection_line(d));
     bar.update(++done);

@@ -4,11 +4,11 @@
 #include <limits>
 #include <optional>
 
-#include <yaml-cpp/yaml.h>
-
 #include "mvskel/core/error.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/core/io/jsonl.hpp"
 #include "mvskel/core/io/rig_file.hpp"
+#include "mvskel/pipeline/scene_settings.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "mvskel/tracker/fusion/fusion.hpp"
 #include "number_checks.hpp"
@@ -23,21 +23,6 @@ struct Options {
   bool validated_only = false;
 };
 
-tracker::fusion::FusionSettings load_settings(const std::string& file) {
-  if (file.empty()) return {};
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::ParserException& e) {
-    throw core::InputError({file, e.mark.line + 1, e.mark.column + 1}, e.msg);
-  } catch (const YAML::Exception& e) {
-    throw core::InputError({file, 0, 0}, e.what());
-  }
-  if (!root.IsMap() || !root["tracker"])
-    throw core::InputError({file, 0, 0}, "no 'tracker:' section (give a scene file or a file with one)");
-  return tracker::fusion::parse_fusion_settings(root["tracker"], file);
-}
-
 int run(const Options& o) {
   // --scene: the rig the tracker is handed (with any injected calibration error) and the scene's
   // `tracker:` section; --rig and --settings, when also given, take precedence over it.
@@ -47,8 +32,8 @@ int run(const Options& o) {
   const core::CameraRig rig = o.rig.empty() ? scene->tracker_rig() : core::io::read_rig_file(o.rig);
   const std::string rig_source = o.rig.empty() ? o.scene : o.rig;
   tracker::fusion::FusionSettings settings;
-  if (!o.settings.empty()) settings = load_settings(o.settings);
-  else if (scene && scene->tracker) settings = tracker::fusion::parse_fusion_settings(scene->tracker, o.scene);
+  if (!o.settings.empty()) settings = pipeline::load_fusion_settings(o.settings);
+  else if (scene) settings = pipeline::fusion_settings(*scene);
   tracker::fusion::Fusion fusion(rig, settings);
   core::io::AtomicLineWriter out(o.output);
   std::vector<core::TrackEstimate> tracks;

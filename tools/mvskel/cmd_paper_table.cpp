@@ -9,6 +9,7 @@
 #include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/eval/report/table_i.hpp"
 #include "mvskel/pipeline/bench.hpp"
+#include "mvskel/pipeline/bench_report.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "number_checks.hpp"
 #include "progress.hpp"

@@ -1,6 +1,5 @@
 // `mvskel pose scene.yaml --at 3.5`: the ground-truth joints of every person at a scene time, and
 // optionally a preview image of the posed bodies with the joints overlaid.
-// (Kept as cmd_pose.cpp.pending until the scene loader lands: rename to cmd_pose.cpp then.)
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,7 +8,9 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "mvskel/core/error.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/sim/humans/human.hpp"
+#include "mvskel/sim/humans/preview.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "subcommand.hpp"
 
@@ -23,13 +24,6 @@ Eigen::Vector3d parse_xyz(const std::string& text, const std::string& option) {
   if (!(in >> v.x() >> c1 >> v.y() >> c2 >> v.z()) || c1 != ',' || c2 != ',' || !in.eof())
     throw core::InputError(option + " must be x,y,z in metres (got '" + text + "')");
   return v;
-}
-
-// Atomic write: a temporary file in the same folder, then rename.
-void write_png(const std::filesystem::path& out, const cv::Mat& image) {
-  const std::filesystem::path tmp = out.parent_path() / (out.filename().string() + ".tmp.png");
-  if (!cv::imwrite(tmp.string(), image)) throw core::InputError("cannot write image '" + out.string() + "'");
-  std::filesystem::rename(tmp, out);
 }
 
 struct Options {
@@ -71,7 +65,7 @@ const cli::Registration reg{{"pose", "Print the ground-truth joints of every per
         }
       }
       if (!o->image.empty()) {
-        write_png(o->image, sim::humans::preview_image(people, o->at_s, parse_xyz(o->camera_at, "--camera-at"),
+        core::io::write_png(o->image, sim::humans::preview_image(people, o->at_s, parse_xyz(o->camera_at, "--camera-at"),
                                                        parse_xyz(o->look_at, "--look-at"), 960, 720));
         std::printf("# preview written to %s\n", o->image.c_str());
       }

@@ -69,9 +69,7 @@ int run(const std::string& scene_file, const std::string& out, int width_px) {
                                      tile.width, tile.height)));
   cv::Mat scaled;
   cv::resize(sheet, scaled, cv::Size(width_px, width_px * sheet.rows / sheet.cols), 0, 0, cv::INTER_AREA);
-  core::io::write_via_temp(out, [&](const std::filesystem::path& tmp) {
-    if (!cv::imwrite(tmp.string(), scaled, {cv::IMWRITE_JPEG_QUALITY, 90})) throw std::runtime_error("cannot write " + out);
-  });
+  core::io::write_jpeg(out, scaled, 90);
   std::cout << "wrote " << out << " (" << tiles.size() << " cameras)\n";
   return 0;
 }

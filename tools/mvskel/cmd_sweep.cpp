@@ -22,7 +22,10 @@
 
 #include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/core/io/read_file.hpp"
-#include "mvskel/pipeline/sweep.hpp"
+#include "mvskel/pipeline/sweep_file.hpp"
+#include "mvskel/pipeline/sweep_point.hpp"
+#include "mvskel/pipeline/sweep_run.hpp"
+#include "mvskel/pipeline/sweep_table.hpp"
 #include "number_checks.hpp"
 #include "subcommand.hpp"
 

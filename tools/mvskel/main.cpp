@@ -34,7 +34,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // A bad command line is bad input: exit 2 like every other (CLI11's own codes, 105 for a
+    // failed check, are its internals); --help and --version exit 0.
+    return app.exit(e) == 0 ? 0 : 2;
   }
   try {
     for (auto& [sub, action] : actions)

@@ -1,10 +1,7 @@
 #include "mvskel/core/io/iai_kinect2.hpp"
 
-#include <fstream>
 #include <string>
 #include <system_error>
-
-#include <unistd.h>
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -13,6 +10,7 @@
 #include <opencv2/core/persistence.hpp>
 
 #include "mvskel/core/error.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/core/transform.hpp"
 
 namespace mvskel::core::io {
@@ -121,27 +119,6 @@ cv::Mat to_cv(const Eigen::MatrixXd& m) {
   return out;
 }
 
-void write_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
-      std::error_code ignore;
-      std::filesystem::remove(tmp, ignore);
-      throw InputError({path.string()}, "cannot write the calibration file");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignore;
-    std::filesystem::remove(tmp, ignore);
-    throw InputError({path.string()}, "cannot rename the temporary file into place: " + ec.message());
-  }
-}
-
 // The text of one FileStorage YAML file built by `fill`.
 template <class Fill>
 std::string file_storage_text(Fill&& fill) {
@@ -219,8 +196,8 @@ void write_iai_kinect2(const std::filesystem::path& dir, const KinectCalibration
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError({dir.string()}, "cannot create the calibration directory: " + ec.message());
 
-  write_atomically(dir / "calib_color.yaml", camera_text(calib.colour));
-  write_atomically(dir / "calib_ir.yaml", camera_text(calib.depth));
+  write_file_atomic(dir / "calib_color.yaml", camera_text(calib.colour));
+  write_file_atomic(dir / "calib_ir.yaml", camera_text(calib.depth));
 
   const Eigen::Matrix3d R = calib.T_colour_depth.linear();
   const Eigen::Vector3d t = calib.T_colour_depth.translation();
@@ -228,13 +205,13 @@ void write_iai_kinect2(const std::filesystem::path& dir, const KinectCalibration
   const Eigen::Matrix3d E = skew(t) * R;
   Eigen::Matrix3d F = calib.colour.K().inverse().transpose() * E * calib.depth.K().inverse();
   if (std::abs(F(2, 2)) > 1e-300) F /= F(2, 2);
-  write_atomically(dir / "calib_pose.yaml", file_storage_text([&](cv::FileStorage& fs) {
+  write_file_atomic(dir / "calib_pose.yaml", file_storage_text([&](cv::FileStorage& fs) {
                      fs << "rotation" << to_cv(R);
                      fs << "translation" << to_cv(t);
                      fs << "essential" << to_cv(E);
                      fs << "fundamental" << to_cv(F);
                    }));
-  write_atomically(dir / "calib_depth.yaml", file_storage_text([&](cv::FileStorage& fs) {
+  write_file_atomic(dir / "calib_depth.yaml", file_storage_text([&](cv::FileStorage& fs) {
                      fs << "depthShift" << calib.depth_shift_m * 1000.0;
                    }));
 }

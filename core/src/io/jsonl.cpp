@@ -332,40 +332,6 @@ std::vector<TrackFrame> read_tracks(const std::filesystem::path& file) {
   return out;
 }
 
-struct AtomicLineWriter::Impl {
-  std::filesystem::path file, temp;
-  std::ofstream out;
-  bool committed = false;
-};
-
-AtomicLineWriter::AtomicLineWriter(const std::filesystem::path& file) : impl_(new Impl) {
-  impl_->file = file;
-  impl_->temp = atomic_temp_path(file);  // unique: two writers of one target cannot collide
-  impl_->out.open(impl_->temp, std::ios::binary | std::ios::trunc);
-  if (!impl_->out) {
-    delete impl_;
-    throw InputError(SourceMark{file.string(), 0, 0}, "cannot open for writing");
-  }
-}
-
-AtomicLineWriter::~AtomicLineWriter() {
-  if (!impl_->committed) {
-    impl_->out.close();
-    std::error_code ec;
-    std::filesystem::remove(impl_->temp, ec);
-  }
-  delete impl_;
-}
-
-void AtomicLineWriter::write_line(const std::string& line) { impl_->out << line << '\n'; }
-
-void AtomicLineWriter::commit() {
-  impl_->out.close();
-  if (!impl_->out) throw InputError(SourceMark{impl_->file.string(), 0, 0}, "write failed");
-  std::filesystem::rename(impl_->temp, impl_->file);
-  impl_->committed = true;
-}
-
 void write_detections(const std::filesystem::path& file, const std::vector<Detection>& detections) {
   AtomicLineWriter w(file);
   for (const Detection& d : detections) w.write_line(format_detection_line(d));

@@ -1,7 +1,7 @@
 // Accumulation of pose metrics over a run, one accumulator per method (docs/metrics.md).
 #include <cmath>
 
-#include "mvskel/eval/metrics/pose_metrics.hpp"
+#include "mvskel/eval/metrics/pose_accumulator.hpp"
 
 namespace mvskel::eval::metrics {
 

@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mvskel/eval/metrics/pose_metrics.hpp"
+#include "mvskel/eval/metrics/running_stats.hpp"
 
 namespace mvskel::eval::metrics {
 

@@ -1,8 +1,7 @@
-// Series builders from pose samples (plot.hpp).
+#include "mvskel/eval/report/plot_series.hpp"
+
 #include <cmath>
 #include <map>
-
-#include "mvskel/eval/report/plot.hpp"
 
 namespace mvskel::eval::report {
 

@@ -1,8 +1,9 @@
-// CSV tables (report.hpp).
+#include "mvskel/eval/report/number_format.hpp"
+#include "mvskel/eval/report/report_csv.hpp"
+
 #include <cmath>
 #include <cstdio>
 
-#include "mvskel/eval/report/run_report.hpp"
 
 namespace mvskel::eval::report {
 
@@ -35,16 +36,6 @@ std::string csv_escape(std::string_view f) {
     s += c;
   }
   return s + "\"";
-}
-
-std::string format_fixed(double x, int decimals, std::string_view undefined) {
-  if (!std::isfinite(x)) return std::string(undefined);
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-  std::string s = buf;
-  // "-0.0" reads as a sign where there is none.
-  if (s.front() == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
-  return s;
 }
 
 std::string pose_joints_csv(const std::map<std::string, metrics::PoseSummary>& by_method) {

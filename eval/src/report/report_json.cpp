@@ -1,7 +1,10 @@
-// JSON report (report.hpp): every figure of the run; undefined values (NaN) become null.
+// Undefined values (NaN) become null.
+#include "mvskel/eval/report/report_json.hpp"
+
 #include <cmath>
 
-#include "mvskel/eval/report/run_report.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/eval/report/number_format.hpp"
 
 namespace mvskel::eval::report {
 
@@ -84,7 +87,7 @@ nlohmann::json to_json(const RunReport& r) {
 }
 
 void write_json(const std::filesystem::path& path, const nlohmann::json& j) {
-  write_file_atomically(path, j.dump(2) + "\n");
+  core::io::write_file_atomic(path, j.dump(2) + "\n");
 }
 
 }  // namespace mvskel::eval::report

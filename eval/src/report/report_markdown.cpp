@@ -1,8 +1,9 @@
-// Markdown report (report.hpp) and the folder writer.
+#include "mvskel/eval/report/report_markdown.hpp"
+
 #include <algorithm>
 #include <cstdio>
 
-#include "mvskel/eval/report/run_report.hpp"
+#include "mvskel/eval/report/number_format.hpp"
 #include "mvskel/eval/report/table_i.hpp"
 
 namespace mvskel::eval::report {
@@ -106,14 +107,6 @@ std::string markdown_report(const RunReport& r) {
     for (const auto& [caption, file] : r.figures) s += "![" + caption + "](" + file + ")\n\n*" + caption + "*\n\n";
   }
   return s;
-}
-
-void write_run_report(const std::filesystem::path& dir, const RunReport& r) {
-  std::filesystem::create_directories(dir);
-  write_json(dir / "report.json", to_json(r));
-  write_file_atomically(dir / "pose_joints.csv", pose_joints_csv(r.pose));
-  write_file_atomically(dir / "tracking.csv", tracking_csv(r.tracking));
-  write_file_atomically(dir / "report.md", markdown_report(r));
 }
 
 }  // namespace mvskel::eval::report

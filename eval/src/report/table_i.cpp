@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mvskel/eval/report/number_format.hpp"
 #include "mvskel/eval/report/run_report.hpp"
 
 namespace mvskel::eval::report {

@@ -8,6 +8,7 @@
 
 #include "mvskel/core/transform.hpp"
 #include "mvskel/sim/humans/human.hpp"
+#include "mvskel/sim/humans/preview.hpp"
 
 namespace mvskel::sim::humans {
 namespace {

@@ -80,21 +80,6 @@ cv::Mat mm16_to_depth(const cv::Mat& depth_mm) {
   return out;
 }
 
-void write_png(const fs::path& path, const cv::Mat& image) {
-  // Compression level fixed so output bytes do not depend on OpenCV's defaults changing.
-  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 3};
-  core::io::write_via_temp(path, [&](const fs::path& tmp) {
-    if (!cv::imwrite(tmp.string(), image, params)) throw std::runtime_error("cannot write " + path.string());
-  });
-}
-
-void write_jpeg(const fs::path& path, const cv::Mat& bgr, int quality) {
-  const std::vector<int> params = {cv::IMWRITE_JPEG_QUALITY, quality};
-  core::io::write_via_temp(path, [&](const fs::path& tmp) {
-    if (!cv::imwrite(tmp.string(), bgr, params)) throw std::runtime_error("cannot write " + path.string());
-  });
-}
-
 cv::Mat read_image(const fs::path& path, int flags) {
   if (!fs::exists(path)) throw core::InputError({path.string(), 0, 0}, "image file not found");
   cv::Mat img = cv::imread(path.string(), flags);

@@ -25,7 +25,7 @@ void append_line(std::ofstream& out, const nlohmann::json& j, const fs::path& pa
   const std::string line = j.dump() + "\n";
   out.write(line.data(), static_cast<std::streamsize>(line.size()));
   out.flush();
-  if (!out) throw std::runtime_error("cannot append to " + path.string());
+  if (!out) throw core::InputError({path.string()}, "cannot append to the file (disk full, or no permission?)");
 }
 
 }  // namespace
@@ -38,7 +38,7 @@ Recorder::Recorder(fs::path dir, std::vector<std::string> cameras, nlohmann::jso
   fs::remove(dir_ / "manifest.json");
   frames_index_.open(dir_ / "frames.jsonl", std::ios::trunc);
   truth_lines_.open(dir_ / "ground_truth.jsonl", std::ios::trunc);
-  if (!frames_index_ || !truth_lines_) throw std::runtime_error("cannot create output files in " + dir_.string());
+  if (!frames_index_ || !truth_lines_) throw core::InputError({dir_.string()}, "cannot create the index files in this folder");
 }
 
 void Recorder::write(const SimulatedCapture& c) {
@@ -50,8 +50,8 @@ void Recorder::write(const SimulatedCapture& c) {
   nlohmann::json files;
 
   const fs::path colour = cam / "colour" / (stem + (options_.jpeg_colour ? ".jpg" : ".png"));
-  if (options_.jpeg_colour) write_jpeg(dir_ / colour, f.colour_bgr);
-  else write_png(dir_ / colour, f.colour_bgr);
+  if (options_.jpeg_colour) core::io::write_jpeg(dir_ / colour, f.colour_bgr);
+  else core::io::write_png(dir_ / colour, f.colour_bgr);
   files["colour"] = colour.string();
 
   const fs::path depth = cam / "depth" / (stem + ".exr");
@@ -59,7 +59,7 @@ void Recorder::write(const SimulatedCapture& c) {
   files["depth"] = depth.string();
   if (options_.depth_png) {
     const fs::path mm = cam / "depth_mm" / (stem + ".png");
-    write_png(dir_ / mm, depth_to_mm16(f.depth_m));
+    core::io::write_png(dir_ / mm, depth_to_mm16(f.depth_m));
     files["depth_mm"] = mm.string();
   }
   if (options_.registered && !f.registered_depth_m.empty()) {
@@ -71,7 +71,7 @@ void Recorder::write(const SimulatedCapture& c) {
     const auto label = [&](const char* name, const cv::Mat& img) {
       if (img.empty()) return;
       const fs::path p = cam / "labels" / (stem + "_" + name + ".png");
-      write_png(dir_ / p, img);
+      core::io::write_png(dir_ / p, img);
       files[name] = p.string();
     };
     label("colour_instance", c.truth.instance_colour);

@@ -1,6 +1,6 @@
 // The rigs a scene hands out: the true one for rendering, and the one the tracker is given, which
-// differs by the scene's calibration-error injection (issue: "the tracker may be handed a
-// perturbed extrinsic/intrinsic while rendering uses the true one").
+// differs by the scene's calibration-error injection, so that the tracker can be studied with a
+// network whose calibration is off while the images stay exact.
 #include <numbers>
 
 #include "mvskel/core/random.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // Fast, portable random numbers for per-pixel noise. A frame has ~217 k depth pixels and a 1 ms
-// budget (issue 4), i.e. ~4 ns per pixel for every effect together: a Box-Muller normal (log, sqrt,
+// budget (docs/noise-model.md), i.e. ~4 ns per pixel for every effect together: a Box-Muller normal (log, sqrt,
 // sin, cos) per pixel does not fit. Two tools:
 //  - counter-based random bits, a hash of (frame key, index): the SplitMix64 output function
 //    (Steele, Lea, Flood 2014) applied to key + index * golden gamma. Frame keys come from

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "mvskel/core/error.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/core/io/jsonl.hpp"
 #include "mvskel/core/io/rig_file.hpp"
 #include "support/synthetic.hpp"

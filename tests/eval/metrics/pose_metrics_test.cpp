@@ -6,7 +6,9 @@
 #include <Eigen/Geometry>
 
 #include "mvskel/core/random.hpp"
+#include "mvskel/eval/metrics/pose_accumulator.hpp"
 #include "mvskel/eval/metrics/pose_metrics.hpp"
+#include "mvskel/eval/metrics/running_stats.hpp"
 
 namespace mvskel::eval::metrics {
 namespace {

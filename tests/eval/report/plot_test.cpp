@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/core/io/read_file.hpp"
 #include "mvskel/eval/report/plot.hpp"
 #include "mvskel/eval/report/run_report.hpp"
@@ -100,23 +101,23 @@ TEST(Plots, HaveTheRequestedSizeAndDrawTheData) {
   const cv::Mat wide = bar_chart(many, three, style);
   EXPECT_EQ(wide.size(), cv::Size(800, 450));
   EXPECT_GT(count_colour(wide, series_colour(2)), 1000);
-  write_png(out_dir() / "bar12.png", wide);
-  write_png(out_dir() / "line.png", line);
-  write_png(out_dir() / "scatter.png", scatter);
-  write_png(out_dir() / "bar.png", bar);
+  core::io::write_png(out_dir() / "bar12.png", wide, kPlotPngCompression);
+  core::io::write_png(out_dir() / "line.png", line, kPlotPngCompression);
+  core::io::write_png(out_dir() / "scatter.png", scatter, kPlotPngCompression);
+  core::io::write_png(out_dir() / "bar.png", bar, kPlotPngCompression);
 }
 
 TEST(Plots, SameDataGivesByteIdenticalPng) {
   PlotStyle style;
   style.title = "determinism";
-  write_png(out_dir() / "a.png", line_plot(error_series(), style));
-  write_png(out_dir() / "b.png", line_plot(error_series(), style));
+  core::io::write_png(out_dir() / "a.png", line_plot(error_series(), style), kPlotPngCompression);
+  core::io::write_png(out_dir() / "b.png", line_plot(error_series(), style), kPlotPngCompression);
   const std::string a = slurp(out_dir() / "a.png"), b = slurp(out_dir() / "b.png");
   ASSERT_GT(a.size(), 1000u);
   EXPECT_EQ(a, b);
   auto changed = error_series();
   changed[0].y[50] += 30;
-  write_png(out_dir() / "c.png", line_plot(changed, style));
+  core::io::write_png(out_dir() / "c.png", line_plot(changed, style), kPlotPngCompression);
   EXPECT_NE(slurp(out_dir() / "c.png"), a);
   const cv::Mat back = cv::imread((out_dir() / "a.png").string(), cv::IMREAD_COLOR);
   EXPECT_EQ(cv::norm(back, line_plot(error_series(), style), cv::NORM_INF), 0.0);  // lossless
@@ -152,7 +153,7 @@ TEST(TrackSpans, FollowPairingsAndGaps) {
   EXPECT_EQ(img.size(), cv::Size(960, 540));
   EXPECT_GT(count_colour(img, series_colour(0)), 2000);  // GT 1's segments
   EXPECT_GT(count_colour(img, plotting::kGrey), 1000);   // the unpaired track
-  write_png(out_dir() / "tracks.png", img);
+  core::io::write_png(out_dir() / "tracks.png", img, kPlotPngCompression);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "mvskel/core/io/read_file.hpp"
 #include "mvskel/core/random.hpp"
+#include "mvskel/eval/report/figures.hpp"
 #include "mvskel/eval/report/run_report.hpp"
 
 namespace mvskel::eval::report {

@@ -1,4 +1,4 @@
-// Report writers: JSON figures, CSV layout, Markdown, atomic writes.
+// Report writers: JSON figures, CSV layout, Markdown.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,6 +7,10 @@
 
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/io/read_file.hpp"
+#include "mvskel/eval/report/number_format.hpp"
+#include "mvskel/eval/report/report_csv.hpp"
+#include "mvskel/eval/report/report_json.hpp"
+#include "mvskel/eval/report/report_markdown.hpp"
 #include "mvskel/eval/report/run_report.hpp"
 
 namespace mvskel::eval::report {
@@ -30,38 +34,6 @@ std::vector<std::string> names_in(const fs::path& d) {
   for (const auto& e : fs::directory_iterator(d)) n.push_back(e.path().filename().string());
   std::sort(n.begin(), n.end());
   return n;
-}
-
-TEST(AtomicWrite, WritesAndReplaces) {
-  const fs::path d = fresh_dir("atomic_ok");
-  write_file_atomically(d / "a.txt", "first");
-  write_file_atomically(d / "a.txt", "second");
-  EXPECT_EQ(slurp(d / "a.txt"), "second");
-  EXPECT_EQ(names_in(d), std::vector<std::string>{"a.txt"});
-}
-
-TEST(AtomicWrite, ThrowingWriterLeavesNoPartialFileAndKeepsTheOldOne) {
-  const fs::path d = fresh_dir("atomic_throw");
-  auto failing = [](std::ostream& out) {
-    out << "half of the content";
-    throw std::runtime_error("writer failed midway");
-  };
-  EXPECT_THROW(write_file_atomically(d / "new.json", failing), std::runtime_error);
-  EXPECT_TRUE(names_in(d).empty());  // neither the target nor a temp file
-  write_file_atomically(d / "old.json", "complete");
-  EXPECT_THROW(write_file_atomically(d / "old.json", failing), std::runtime_error);
-  EXPECT_EQ(slurp(d / "old.json"), "complete");
-  EXPECT_EQ(names_in(d), std::vector<std::string>{"old.json"});
-}
-
-TEST(AtomicWrite, MissingFolderIsAnInputErrorNamingTheFile) {
-  const fs::path p = fresh_dir("atomic_missing") / "no" / "such" / "x.csv";
-  try {
-    write_file_atomically(p, "x");
-    FAIL() << "no exception";
-  } catch (const core::InputError& e) {
-    EXPECT_EQ(e.where().file, p.string());
-  }
 }
 
 RunReport sample_report() {

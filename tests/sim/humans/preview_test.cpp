@@ -3,6 +3,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "humans_fixtures.hpp"
+#include "mvskel/sim/humans/preview.hpp"
 
 namespace mvskel::sim::humans {
 namespace {

@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "mvskel/core/error.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/sim/io/image_io.hpp"
 
 namespace mvskel::sim::io {
@@ -70,7 +71,7 @@ TEST(DepthMm16, RoundsClampsAndKeepsNoReturnAtZero) {
   EXPECT_EQ(mm.at<std::uint16_t>(3), 65535);
   EXPECT_EQ(mm.at<std::uint16_t>(4), 0);
   const fs::path dir = tmp_dir("png");
-  write_png(dir / "d.png", mm);
+  core::io::write_png(dir / "d.png", mm);
   const cv::Mat back = read_image(dir / "d.png", cv::IMREAD_UNCHANGED);
   EXPECT_EQ(back.type(), CV_16UC1);
   EXPECT_EQ(cv::norm(back, mm, cv::NORM_INF), 0.0);

@@ -1,7 +1,7 @@
 // A flat wall at z in {1, 2, 3, 4} m facing the camera, tilted by 0, 30 and 60 degrees: every
 // pixel that sees it carries the analytic plane's z to 1 mm and the analytic cos(incidence), in
 // the Kinect v2 depth camera (with its lens distortion) and in colour cameras with and without
-// distortion (issue 4, "Checks").
+// distortion.
 #include <cmath>
 #include <memory>
 #include <numbers>

@@ -1,4 +1,4 @@
-// Sensor model and registration speed (issue 4 targets: <= 1 ms per 512x424 depth frame on one
+// Sensor model and registration speed (targets: <= 1 ms per 512x424 depth frame on one
 // core; registration a few ms). Prints ms per frame; not a timed test.
 #include <benchmark/benchmark.h>
 

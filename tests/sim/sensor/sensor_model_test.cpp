@@ -1,4 +1,4 @@
-// The Kinect v2 sensor model, effect by effect, on analytic views (issue 4's checks).
+// The Kinect v2 sensor model, effect by effect, on analytic views.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -8,6 +8,7 @@
 #include "model_fixture.hpp"
 #include "mvskel/core/error.hpp"
 #include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
+#include "detector/cnn/network_backend.hpp"
 
 namespace mvskel::tracker::detector::cnn {
 namespace {
@@ -54,8 +55,8 @@ TEST_P(CnnBackendWithModel, BadFramesAreInputErrors) {
   CnnSettings s;
   s.model = GetParam();
   auto backend = make_cnn_backend(s);
-  EXPECT_THROW(backend->detect(frame_of(cv::Mat()), nullptr), core::InputError);
-  EXPECT_THROW(backend->detect(frame_of(cv::Mat(540, 960, CV_8UC1, cv::Scalar(0))), nullptr), core::InputError);
+  EXPECT_THROW(backend->detect(frame_of(cv::Mat())), core::InputError);
+  EXPECT_THROW(backend->detect(frame_of(cv::Mat(540, 960, CV_8UC1, cv::Scalar(0)))), core::InputError);
 }
 
 TEST_P(CnnBackendWithModel, AnEmptyRoomHasNobodyAndTheOutputIsRepeatable) {
@@ -67,9 +68,9 @@ TEST_P(CnnBackendWithModel, AnEmptyRoomHasNobodyAndTheOutputIsRepeatable) {
     s.model = GetParam();
     s.tiling = tiling;
     auto backend = make_cnn_backend(s);
-    const auto a = backend->detect(frame_of(room), nullptr);
+    const auto a = backend->detect(frame_of(room));
     EXPECT_TRUE(a.empty()) << a.size() << " people in an empty room (score " << (a.empty() ? 0 : a[0].score) << ")";
-    const auto b = backend->detect(frame_of(room), nullptr);
+    const auto b = backend->detect(frame_of(room));
     ASSERT_EQ(a.size(), b.size());
   }
 }

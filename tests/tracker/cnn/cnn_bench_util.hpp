@@ -28,8 +28,8 @@ inline void run_detect(benchmark::State& state, CnnModel model, CnnTiling tiling
   auto backend = make_cnn_backend(s);
   core::RgbdFrame frame;
   frame.colour_bgr = colour;
-  std::size_t people = backend->detect(frame, nullptr).size();  // warm-up: first inference allocates
-  for (auto _ : state) benchmark::DoNotOptimize(backend->detect(frame, nullptr));
+  std::size_t people = backend->detect(frame).size();  // warm-up: first inference allocates
+  for (auto _ : state) benchmark::DoNotOptimize(backend->detect(frame));
   state.counters["threads"] = cv::getNumThreads();
   state.counters["people"] = double(people);
 }

@@ -85,7 +85,7 @@ TEST_P(DrawnFigure, OnePersonWithLimbJointsNearTheDrawingAndLeftRightRight) {
   auto backend = make_cnn_backend(s);
   core::RgbdFrame frame;
   frame.colour_bgr = fig.bgr;
-  const auto people = backend->detect(frame, nullptr);
+  const auto people = backend->detect(frame);
   ASSERT_EQ(people.size(), 1u);
   const Skeleton2D& p = people[0];
   const double tolerance = 0.1 * fig.height_px;

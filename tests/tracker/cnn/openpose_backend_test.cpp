@@ -18,6 +18,7 @@
 #include "detector/cnn/openpose_layout.hpp"
 #include "mvskel/core/error.hpp"
 #include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
+#include "detector/cnn/network_backend.hpp"
 
 namespace mvskel::tracker::detector::cnn {
 namespace {
@@ -84,7 +85,7 @@ class OpenPoseBackendTest : public ::testing::Test {
 TEST_F(OpenPoseBackendTest, DrawnTorsoThroughACaffeNetworkOfBody25Layout) {
   OpenPoseBackend backend(settings());
   const cv::Point neck(900, 380), mid_hip(930, 720);
-  const std::vector<Skeleton2D> people = backend.detect(frame_with_torso(neck, mid_hip), nullptr);
+  const std::vector<Skeleton2D> people = backend.detect(frame_with_torso(neck, mid_hip));
   ASSERT_EQ(people.size(), 1u);
   const Skeleton2D& p = people[0];
   // One output cell (8 input px) is 1080 / 368 * 8 = 23.5 image px; half of it is the bound.
@@ -109,7 +110,7 @@ TEST_F(OpenPoseBackendTest, TheDefaultTwoPartMinimumOfThreeDropsTheTorso) {
   CnnSettings s = settings();
   s.openpose.min_parts = 3;
   OpenPoseBackend backend(s);
-  EXPECT_TRUE(backend.detect(frame_with_torso({900, 380}, {930, 720}), nullptr).empty());
+  EXPECT_TRUE(backend.detect(frame_with_torso({900, 380}, {930, 720})).empty());
 }
 
 TEST_F(OpenPoseBackendTest, ModelKindNotMatchingTheNetworkIsAnError) {
@@ -117,7 +118,7 @@ TEST_F(OpenPoseBackendTest, ModelKindNotMatchingTheNetworkIsAnError) {
   s.openpose.model = OpenPoseModel::Coco18;
   auto backend = make_cnn_backend(s);
   try {
-    backend->detect(frame_with_torso({900, 380}, {930, 720}), nullptr);
+    backend->detect(frame_with_torso({900, 380}, {930, 720}));
     FAIL() << "expected InputError";
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("outputs 78 channels, but coco has 57"), std::string::npos) << e.what();
@@ -148,9 +149,9 @@ TEST_F(OpenPoseBackendTest, MissingOrUnsetModelFilesNameTheFieldAndTheFile) {
 TEST_F(OpenPoseBackendTest, BadFramesAreInputErrors) {
   OpenPoseBackend backend(settings());
   core::RgbdFrame f;
-  EXPECT_THROW(backend.detect(f, nullptr), core::InputError);
+  EXPECT_THROW(backend.detect(f), core::InputError);
   f.colour_bgr = cv::Mat(540, 960, CV_8UC1, cv::Scalar(0));
-  EXPECT_THROW(backend.detect(f, nullptr), core::InputError);
+  EXPECT_THROW(backend.detect(f), core::InputError);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "mvskel/core/error.hpp"
-#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_settings.hpp"
 
 namespace mvskel::tracker::detector::cnn {
 namespace {

@@ -1,5 +1,5 @@
 // Per-frame cost of the single-view detector's parts: lifting 5 people (target < 0.2 ms per
-// frame, issue 5), the simulated 2D backend, and both together, at the Kinect's qHD (960x540,
+// frame), the simulated 2D backend, and both together, at the Kinect's qHD (960x540,
 // the default) and full HD colour resolutions.
 #include <benchmark/benchmark.h>
 
@@ -38,8 +38,9 @@ const World& five_people(int height_px) {
 
 void BM_Lift5People(benchmark::State& state) {
   const World& w = five_people(static_cast<int>(state.range(0)));
-  tracker::detector::SimulatedBackend backend(*tracker::detector::simulated_backend_preset(state.range(1) ? "openpose_like" : "perfect"), 1);
-  const auto skeletons = backend.detect(w.frame, &w.truth);
+  tracker::detector::TruthSlot backend_truth;
+  tracker::detector::SimulatedBackend backend(*tracker::detector::simulated_backend_preset(state.range(1) ? "openpose_like" : "perfect"), 1, backend_truth.source());
+  const auto skeletons = tracker::detector::test::detect(backend, backend_truth, w.frame, w.truth);
   const tracker::detector::Lifter lifter(w.scene.camera, tracker::detector::LifterSettings{});
   for (auto _ : state) {
     auto lifted = lifter.lift_all(skeletons, w.frame.registered_depth_m);
@@ -55,11 +56,12 @@ BENCHMARK(BM_Lift5People)->Args({540, 0})->Args({540, 1})->Args({1080, 0})->Args
 void BM_SimulatedBackend5People(benchmark::State& state) {
   World w = five_people(static_cast<int>(state.range(0)));
   const char* presets[] = {"perfect", "openpose_like", "harsh"};
-  tracker::detector::SimulatedBackend backend(*tracker::detector::simulated_backend_preset(presets[state.range(1)]), 1);
+  tracker::detector::TruthSlot backend_truth;
+  tracker::detector::SimulatedBackend backend(*tracker::detector::simulated_backend_preset(presets[state.range(1)]), 1, backend_truth.source());
   std::uint64_t frame = 0;
   for (auto _ : state) {
     w.frame.frame_index = w.truth.frame_index = frame++;  // fresh random draws each frame
-    auto out = backend.detect(w.frame, &w.truth);
+    auto out = tracker::detector::test::detect(backend, backend_truth, w.frame, w.truth);
     benchmark::DoNotOptimize(out.data());
   }
   state.SetLabel(presets[state.range(1)]);
@@ -69,11 +71,12 @@ BENCHMARK(BM_SimulatedBackend5People)->Args({540, 0})->Args({540, 1})->Args({540
 
 void BM_Detector5People(benchmark::State& state) {
   World w = five_people(static_cast<int>(state.range(0)));
-  tracker::detector::Detector detector = tracker::detector::make_simulated_detector(tracker::detector::DetectorSettings{}, w.scene.camera, 1);
+  tracker::detector::TruthSlot detector_truth;
+  tracker::detector::Detector detector = tracker::detector::make_simulated_detector(tracker::detector::DetectorSettings{}, w.scene.camera, 1, detector_truth.source());
   std::uint64_t frame = 0;
   for (auto _ : state) {
     w.frame.frame_index = w.truth.frame_index = frame++;
-    auto d = detector.detect(w.frame, &w.truth);
+    auto d = tracker::detector::test::detect(detector, detector_truth, w.frame, w.truth);
     benchmark::DoNotOptimize(d.skeletons.data());
   }
   state.SetLabel("openpose_like + lifting");

@@ -36,8 +36,9 @@ DetectorSettings perfect_settings() {
 
 TEST(Detector, StampsTheColourCaptureTimeAndNamesTheCamera) {
   World w = two_people();
-  Detector d = make_simulated_detector(perfect_settings(), w.scene.camera, 1);
-  const core::Detection det = d.detect(w.frame, &w.truth);
+  TruthSlot d_truth;
+  Detector d = make_simulated_detector(perfect_settings(), w.scene.camera, 1, d_truth.source());
+  const core::Detection det = test::detect(d, d_truth, w.frame, w.truth);
   EXPECT_EQ(det.stamp_s, 1.4125);
   EXPECT_EQ(det.camera_index, 1);
   EXPECT_EQ(det.camera_name, "kinect_b");
@@ -56,11 +57,12 @@ TEST(Detector, StampsTheColourCaptureTimeAndNamesTheCamera) {
 TEST(Detector, DefaultPresetOnTheRayCastWorldKeepsMostJointsNearTheSurface) {
   World w = two_people();
   DetectorSettings s;  // openpose_like
-  Detector d = make_simulated_detector(s, w.scene.camera, 3);
+  TruthSlot d_truth;
+  Detector d = make_simulated_detector(s, w.scene.camera, 3, d_truth.source());
   int frames_with_both = 0, valid = 0, near = 0;
   for (int f = 0; f < 30; ++f) {
     w.frame.frame_index = w.truth.frame_index = f;
-    const core::Detection det = d.detect(w.frame, &w.truth);
+    const core::Detection det = test::detect(d, d_truth, w.frame, w.truth);
     frames_with_both += det.skeletons.size() >= 2;
     for (const auto& sk : det.skeletons)
       for (const auto& j : sk.joints) {
@@ -77,9 +79,10 @@ TEST(Detector, DefaultPresetOnTheRayCastWorldKeepsMostJointsNearTheSurface) {
   EXPECT_GT(double(near) / valid, 0.9);
 }
 
-void expect_input_error(Detector& d, const core::RgbdFrame& f, const core::FrameTruth& t, const std::string& what) {
+void expect_input_error(Detector& d, TruthSlot& slot, const core::RgbdFrame& f, const core::FrameTruth& t,
+                        const std::string& what) {
   try {
-    d.detect(f, &t);
+    test::detect(d, slot, f, t);
     FAIL() << "accepted a frame with " << what;
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
@@ -89,32 +92,34 @@ void expect_input_error(Detector& d, const core::RgbdFrame& f, const core::Frame
 
 TEST(Detector, InvalidInputsGiveErrorsNamingTheProblem) {
   const World w = two_people();
-  Detector d = make_simulated_detector(perfect_settings(), w.scene.camera, 1);
+  TruthSlot d_truth;
+  Detector d = make_simulated_detector(perfect_settings(), w.scene.camera, 1, d_truth.source());
   core::RgbdFrame f = w.frame;
   f.colour_bgr = cv::Mat();
-  expect_input_error(d, f, w.truth, "colour image is empty");
+  expect_input_error(d, d_truth, f, w.truth, "colour image is empty");
   f = w.frame;
   f.colour_bgr = cv::Mat(540, 960, CV_8UC1, cv::Scalar(0));
-  expect_input_error(d, f, w.truth, "expected CV_8UC3");
+  expect_input_error(d, d_truth, f, w.truth, "expected CV_8UC3");
   f = w.frame;
   f.colour_bgr = cv::Mat(1080, 1920, CV_8UC3, cv::Scalar(0, 0, 0));
-  expect_input_error(d, f, w.truth, "colour camera's calibration is 960x540");
+  expect_input_error(d, d_truth, f, w.truth, "colour camera's calibration is 960x540");
   f = w.frame;
   f.registered_depth_m = cv::Mat();
-  expect_input_error(d, f, w.truth, "registered depth image is empty");
+  expect_input_error(d, d_truth, f, w.truth, "registered depth image is empty");
   f = w.frame;
   f.registered_depth_m = cv::Mat(424, 512, CV_32FC1, cv::Scalar(1));
-  expect_input_error(d, f, w.truth, "registered depth image is 512x424");
+  expect_input_error(d, d_truth, f, w.truth, "registered depth image is 512x424");
   f = w.frame;
   f.registered_depth_m = cv::Mat(540, 960, CV_16UC1, cv::Scalar(1000));
-  expect_input_error(d, f, w.truth, "expected CV_32FC1");
-  EXPECT_THROW(d.detect(w.frame, nullptr), core::InputError);  // the simulated backend needs truth
+  expect_input_error(d, d_truth, f, w.truth, "expected CV_32FC1");
+  d_truth.post(nullptr);
+  EXPECT_THROW(d.detect(w.frame), core::InputError);  // the simulated backend needs truth
 }
 
 TEST(Detector, OnlyTheSimulatedBackendIsBuiltHere) {
   DetectorSettings s;
   s.backend = "cnn";
-  EXPECT_THROW(make_simulated_detector(s, test::qhd_camera(false), 1), core::InputError);
+  EXPECT_THROW(make_simulated_detector(s, test::qhd_camera(false), 1, test::no_truth()), core::InputError);
   EXPECT_THROW(Detector(nullptr, test::qhd_camera(false), LifterSettings{}), core::InputError);
 }
 
@@ -123,8 +128,9 @@ TEST(Detector, SettingsSeedOverridesTheDefaultSeed) {
   DetectorSettings s;
   s.simulated = *simulated_backend_preset("harsh");
   s.seed = 5;
-  Detector a = make_simulated_detector(s, w.scene.camera, 1), b = make_simulated_detector(s, w.scene.camera, 2);
-  const core::Detection da = a.detect(w.frame, &w.truth), db = b.detect(w.frame, &w.truth);
+  Detector a = make_simulated_detector(s, w.scene.camera, 1, test::truth_of(w.truth));
+  Detector b = make_simulated_detector(s, w.scene.camera, 2, test::truth_of(w.truth));
+  const core::Detection da = a.detect(w.frame), db = b.detect(w.frame);
   ASSERT_EQ(da.skeletons.size(), db.skeletons.size());
   for (std::size_t i = 0; i < da.skeletons.size(); ++i)
     for (int j = 0; j < core::kNumJoints; ++j) EXPECT_EQ(da.skeletons[i].joints[j].uv_px, db.skeletons[i].joints[j].uv_px);

@@ -49,9 +49,10 @@ TEST(JointOffsets, EstimatedOffsetsBringLiftedJointsCloserToTheTrueJoints) {
   scene.render(frame, truth);
   DetectorSettings s;
   s.simulated = *simulated_backend_preset("perfect");
-  Detector surface = make_simulated_detector(s, scene.camera, 1);
+  TruthSlot surface_truth;
+  Detector surface = make_simulated_detector(s, scene.camera, 1, surface_truth.source());
   JointOffsetAccumulator acc;
-  const core::Detection det = surface.detect(frame, &truth);
+  const core::Detection det = test::detect(surface, surface_truth, frame, truth);
   EXPECT_EQ(acc.add(det, truth), 2);
   const JointOffsetEstimate e = acc.estimate();
   // Torso joints lie 0.15 m (the torso's radius) behind the surface, arms about 0.05 m.
@@ -59,8 +60,9 @@ TEST(JointOffsets, EstimatedOffsetsBringLiftedJointsCloserToTheTrueJoints) {
   EXPECT_NEAR(e.offset_m[core::index(core::Joint::RElbow)], 0.05, 0.01);
   s.lifting.inward_offsets = true;
   s.lifting.inward_offset_m = e.offset_m;
-  Detector inside = make_simulated_detector(s, scene.camera, 1);
-  const core::Detection moved = inside.detect(frame, &truth);
+  TruthSlot inside_truth;
+  Detector inside = make_simulated_detector(s, scene.camera, 1, inside_truth.source());
+  const core::Detection moved = test::detect(inside, inside_truth, frame, truth);
   double before = 0, after = 0;
   for (int p = 0; p < 2; ++p)
     for (int j = 0; j < core::kNumJoints; ++j) {

@@ -34,8 +34,9 @@ World make_world(bool distorted, std::vector<Eigen::Vector2d> people_xz) {
 }
 
 std::vector<Skeleton2D> perfect_2d(const World& w) {
-  SimulatedBackend backend(*simulated_backend_preset("perfect"), 1);
-  return backend.detect(w.frame, &w.truth);
+  TruthSlot backend_truth;
+  SimulatedBackend backend(*simulated_backend_preset("perfect"), 1, backend_truth.source());
+  return test::detect(backend, backend_truth, w.frame, w.truth);
 }
 
 TEST(Lifter, PerfectDetectorOnIdealDepthLiesOnTheRayCastSurfaceWithin1cm) {

@@ -14,6 +14,7 @@
 #include "mvskel/core/camera.hpp"
 #include "mvskel/core/frame.hpp"
 #include "mvskel/core/ground_truth.hpp"
+#include "mvskel/tracker/detector/simulated_backend.hpp"
 
 namespace mvskel::tracker::detector::test {
 
@@ -155,6 +156,24 @@ struct RaycastScene {
 
 // The Kinect v2 colour camera at 960x540 (iai_kinect2's qhd), optionally with a strong lens so
 // that skipping the undistortion shows.
+// A truth source that always gives `truth` (for a backend that sees one capture).
+inline TruthSource truth_of(const core::FrameTruth& truth) {
+  return [&truth](const core::RgbdFrame&) { return &truth; };
+}
+
+// A truth source that has nothing (for backends whose construction is under test).
+inline TruthSource no_truth() {
+  return [](const core::RgbdFrame&) -> const core::FrameTruth* { return nullptr; };
+}
+
+// One capture through a simulated backend or detector fed by `slot`: the capture's truth posted,
+// then its frame detected, as the bench's driver does for every capture.
+template <class D>
+auto detect(D& detector, TruthSlot& slot, const core::RgbdFrame& frame, const core::FrameTruth& truth) {
+  slot.post(&truth);
+  return detector.detect(frame);
+}
+
 inline core::PinholeCamera qhd_camera(bool distorted) {
   core::PinholeCamera c{960, 540, 1081.37 / 2, 1081.37 / 2, 479.5, 269.5, {}};
   if (distorted) c.distortion = {-0.25, 0.08, 0.001, -0.001, 0.0};

@@ -70,10 +70,11 @@ TEST(SimulatedBackend, PerfectPresetReportsExactlyTheVisibleJointsWithConfidence
   a.visibility[core::index(core::Joint::RAnkle)] = core::Visibility::SelfOccluded;
   b.visibility[core::index(core::Joint::Head)] = core::Visibility::OutOfView;
   auto s = synthetic(5, {a, b});
-  SimulatedBackend backend(*simulated_backend_preset("perfect"), 9);
+  TruthSlot backend_truth;
+  SimulatedBackend backend(*simulated_backend_preset("perfect"), 9, backend_truth.source());
   for (int rep = 0; rep < 20; ++rep) {
     s.frame.frame_index = s.truth.frame_index = rep;
-    const auto out = backend.detect(s.frame, &s.truth);
+    const auto out = test::detect(backend, backend_truth, s.frame, s.truth);
     ASSERT_EQ(out.size(), 2u);
     for (int p = 0; p < 2; ++p)
       for (int j = 0; j < core::kNumJoints; ++j) {
@@ -90,13 +91,14 @@ TEST(SimulatedBackend, PerfectPresetReportsExactlyTheVisibleJointsWithConfidence
 
 TEST(SimulatedBackend, JitterStandardDeviationScalesWithThePersonsImageSize) {
   const SimulatedBackendParams p = jitter_only();
-  SimulatedBackend backend(p, 3);
+  TruthSlot backend_truth;
+  SimulatedBackend backend(p, 3, backend_truth.source());
   for (double height : {200.0, 400.0, 800.0}) {
     double sum2_head = 0, sum2_wrist = 0;
     const int n = 3000;
     for (int f = 0; f < n; ++f) {
       const auto s = synthetic(f, {standing(0, 960, 100, height)});
-      const auto out = backend.detect(s.frame, &s.truth);
+      const auto out = test::detect(backend, backend_truth, s.frame, s.truth);
       ASSERT_EQ(out.size(), 1u);
       sum2_head += (out[0].uv_px[core::index(core::Joint::Head)] - s.truth.people[0].uv_colour_px[core::index(core::Joint::Head)]).squaredNorm();
       sum2_wrist += (out[0].uv_px[core::index(core::Joint::RWrist)] - s.truth.people[0].uv_colour_px[core::index(core::Joint::RWrist)]).squaredNorm();
@@ -127,7 +129,8 @@ TEST(SimulatedBackend, MissRatesMatchTheirParametersPerVisibility) {
   p.miss_out_of_view = 0.8;
   p.snap_to_occluder = 0;
   p.min_joints_in_view = 1;
-  SimulatedBackend backend(p, 4);
+  TruthSlot backend_truth;
+  SimulatedBackend backend(p, 4, backend_truth.source());
   core::PersonView v = standing(0, 960, 100, 600);
   const core::Visibility pattern[] = {core::Visibility::Visible, core::Visibility::SelfOccluded, core::Visibility::OccludedByOther,
                                 core::Visibility::OutOfView};
@@ -135,7 +138,7 @@ TEST(SimulatedBackend, MissRatesMatchTheirParametersPerVisibility) {
   int missed[4] = {0, 0, 0, 0}, total[4] = {0, 0, 0, 0};
   for (int f = 0; f < 3000; ++f) {
     const auto s = synthetic(f, {v});
-    const auto out = backend.detect(s.frame, &s.truth);
+    const auto out = test::detect(backend, backend_truth, s.frame, s.truth);
     ASSERT_EQ(out.size(), 1u);
     for (int j = 0; j < core::kNumJoints; ++j) {
       ++total[j % 4];
@@ -153,12 +156,13 @@ TEST(SimulatedBackend, LeftRightSwapsHappenAtTheirRatePerLimbPair) {
   p.jitter_sigma_fraction = 0;
   p.swap_arms_probability = 0.2;
   p.swap_legs_probability = 0.05;
-  SimulatedBackend backend(p, 5);
+  TruthSlot backend_truth;
+  SimulatedBackend backend(p, 5, backend_truth.source());
   int arms = 0, legs = 0;
   const int n = 4000;
   for (int f = 0; f < n; ++f) {
     const auto s = synthetic(f, {standing(0, 960, 100, 600)});
-    const auto out = backend.detect(s.frame, &s.truth);
+    const auto out = test::detect(backend, backend_truth, s.frame, s.truth);
     const core::PersonView& gt = s.truth.people[0];
     const bool arm = out[0].uv_px[core::index(core::Joint::RWrist)] == gt.uv_colour_px[core::index(core::Joint::LWrist)];
     // A swap takes the whole chain.
@@ -179,14 +183,15 @@ TEST(SimulatedBackend, ConfidenceFallsWithErrorAndWithOcclusion) {
   p.snap_to_occluder = 0;
   p.false_positives_per_frame = 0;
   p.min_reported_confidence = 0;
-  SimulatedBackend backend(p, 6);
+  TruthSlot backend_truth;
+  SimulatedBackend backend(p, 6, backend_truth.source());
   core::PersonView v = standing(0, 960, 100, 600);
   v.visibility[core::index(core::Joint::LKnee)] = core::Visibility::OccludedByOther;
   double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, occluded = 0, visible = 0;
   int n = 0;
   for (int f = 0; f < 2000; ++f) {
     const auto s = synthetic(f, {v});
-    const auto out = backend.detect(s.frame, &s.truth);
+    const auto out = test::detect(backend, backend_truth, s.frame, s.truth);
     const int j = core::index(core::Joint::RKnee);
     const double e = (out[0].uv_px[j] - v.uv_colour_px[j]).norm(), c = out[0].confidence[j];
     sx += e, sy += c, sxx += e * e, syy += c * c, sxy += e * c, ++n;
@@ -201,31 +206,33 @@ TEST(SimulatedBackend, ConfidenceFallsWithErrorAndWithOcclusion) {
 TEST(SimulatedBackend, SmallPeopleBelowTheMaskAreaAreMissed) {
   SimulatedBackendParams p = jitter_only();
   p.min_mask_area_px_at_1080p = 5000;
-  SimulatedBackend backend(p, 7);
+  TruthSlot backend_truth;
+  SimulatedBackend backend(p, 7, backend_truth.source());
   core::PersonView big = standing(0, 500, 100, 400), small = standing(1, 1500, 100, 400);
   big.mask_area_px = 5001;
   small.mask_area_px = 4999;
   auto s = synthetic(1, {big, small});
-  const auto out = backend.detect(s.frame, &s.truth);
+  const auto out = test::detect(backend, backend_truth, s.frame, s.truth);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_NEAR(out[0].uv_px[0].x(), 500, 30);
   // At 960x540 the threshold is a quarter of the area.
   big.mask_area_px = 1251;
   small.mask_area_px = 1249;
   auto half = synthetic(1, {big, small}, 960, 540);
-  EXPECT_EQ(backend.detect(half.frame, &half.truth).size(), 1u);
+  EXPECT_EQ(test::detect(backend, backend_truth, half.frame, half.truth).size(), 1u);
 }
 
 TEST(SimulatedBackend, FalsePositivePeopleAppearAtTheirRate) {
   SimulatedBackendParams p = jitter_only();
   p.false_positives_per_frame = 0.4;
   p.ghost_fraction = 0.5;
-  SimulatedBackend backend(p, 8);
+  TruthSlot backend_truth;
+  SimulatedBackend backend(p, 8, backend_truth.source());
   int extra = 0;
   const int n = 4000;
   for (int f = 0; f < n; ++f) {
     const auto s = synthetic(f, {standing(0, 960, 100, 600)});
-    const auto out = backend.detect(s.frame, &s.truth);
+    const auto out = test::detect(backend, backend_truth, s.frame, s.truth);
     extra += static_cast<int>(out.size()) - 1;
     for (const auto& sk : out)
       for (int j = 0; j < core::kNumJoints; ++j) {
@@ -256,12 +263,13 @@ TEST(SimulatedBackend, SnapsAnOccludedJointToTheOccludersNearestSimilarPart) {
   p.jitter_sigma_fraction = 0;
   p.snap_to_occluder = 0.5;
   p.miss_occluded = 1.0;  // not snapped: missed
-  SimulatedBackend backend(p, 10);
+  TruthSlot backend_truth;
+  SimulatedBackend backend(p, 10, backend_truth.source());
   int snapped = 0;
   const int n = 2000;
   for (int f = 0; f < n; ++f) {
     s.frame.frame_index = s.truth.frame_index = f;
-    const auto out = backend.detect(s.frame, &s.truth);
+    const auto out = test::detect(backend, backend_truth, s.frame, s.truth);
     if (out[0].confidence[w] == 0) continue;
     ++snapped;
     EXPECT_EQ(out[0].uv_px[w], Eigen::Vector2d(forearm.x, std::lround(gt.y()))) << "nearest forearm pixel";
@@ -273,7 +281,7 @@ TEST(SimulatedBackend, SnapsAnOccludedJointToTheOccludersNearestSimilarPart) {
 TEST(SimulatedBackend, SameSeedSameOutputAndStreamsDifferPerSeedCameraAndFrame) {
   const auto p = *simulated_backend_preset("harsh");
   const auto s = synthetic(7, {standing(0, 600, 100, 500), standing(1, 1300, 200, 400)});
-  const auto run = [&](std::uint64_t seed, const Synthetic& in) { return SimulatedBackend(p, seed).detect(in.frame, &in.truth); };
+  const auto run = [&](std::uint64_t seed, const Synthetic& in) { return SimulatedBackend(p, seed, test::truth_of(in.truth)).detect(in.frame); };
   const auto same = [](const std::vector<Skeleton2D>& a, const std::vector<Skeleton2D>& b) {
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size(); ++i)
@@ -293,8 +301,8 @@ TEST(SimulatedBackend, SameSeedSameOutputAndStreamsDifferPerSeedCameraAndFrame) 
   auto p_no_fp = p;
   p_no_fp.false_positives_per_frame = 0;
   p_no_fp.person_miss_probability = 0;
-  const auto both_out = SimulatedBackend(p_no_fp, 1).detect(s.frame, &s.truth);
-  const auto alone_out = SimulatedBackend(p_no_fp, 1).detect(alone.frame, &alone.truth);
+  const auto both_out = SimulatedBackend(p_no_fp, 1, test::truth_of(s.truth)).detect(s.frame);
+  const auto alone_out = SimulatedBackend(p_no_fp, 1, test::truth_of(alone.truth)).detect(alone.frame);
   ASSERT_EQ(both_out.size(), 2u);
   ASSERT_EQ(alone_out.size(), 1u);
   EXPECT_EQ(both_out[1].uv_px, alone_out[0].uv_px);
@@ -302,28 +310,30 @@ TEST(SimulatedBackend, SameSeedSameOutputAndStreamsDifferPerSeedCameraAndFrame) 
 
 TEST(SimulatedBackend, RefusesMissingOrMismatchedTruth) {
   auto s = synthetic(1, {standing(0, 600, 100, 500)});
-  SimulatedBackend backend(*simulated_backend_preset("openpose_like"), 1);
+  TruthSlot backend_truth;
+  SimulatedBackend backend(*simulated_backend_preset("openpose_like"), 1, backend_truth.source());
   try {
-    backend.detect(s.frame, nullptr);
+    backend.detect(s.frame);  // nothing posted
     FAIL() << "null truth accepted";
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no ground truth"), std::string::npos) << e.what();
   }
   s.truth.frame_index = 2;
-  EXPECT_THROW(backend.detect(s.frame, &s.truth), core::InputError);
+  EXPECT_THROW(test::detect(backend, backend_truth, s.frame, s.truth), core::InputError);
   s.truth.frame_index = 1;
   s.truth.instance_colour = cv::Mat(540, 960, CV_16UC1, cv::Scalar(0));
-  EXPECT_THROW(backend.detect(s.frame, &s.truth), core::InputError);
+  EXPECT_THROW(test::detect(backend, backend_truth, s.frame, s.truth), core::InputError);
 }
 
 TEST(SimulatedBackend, RefusesParametersOutOfRange) {
   auto p = *simulated_backend_preset("openpose_like");
   p.miss_visible = 1.2;
-  EXPECT_THROW(SimulatedBackend(p, 1), core::InputError);
+  EXPECT_THROW(SimulatedBackend(p, 1, test::no_truth()), core::InputError);
   p = *simulated_backend_preset("openpose_like");
   p.fp_confidence_min = 0.9;
   p.fp_confidence_max = 0.2;
-  EXPECT_THROW(SimulatedBackend(p, 1), core::InputError);
+  EXPECT_THROW(SimulatedBackend(p, 1, test::no_truth()), core::InputError);
+  EXPECT_THROW(SimulatedBackend(*simulated_backend_preset("openpose_like"), 1, nullptr), core::InputError);
   EXPECT_FALSE(simulated_backend_preset("openpose"));
   for (const auto& name : simulated_backend_preset_names()) EXPECT_NO_THROW(validate(*simulated_backend_preset(name)));
 }
@@ -342,8 +352,9 @@ TEST(SimulatedBackend, OnTheRayCastWorldPerfectReportsExactlyTheUnoccludedJoints
   int occluded = 0;
   for (auto v : truth.people[0].visibility) occluded += v == core::Visibility::OccludedByOther;
   EXPECT_GE(occluded, 5);
-  SimulatedBackend perfect(*simulated_backend_preset("perfect"), 1);
-  const auto out = perfect.detect(frame, &truth);
+  TruthSlot perfect_truth;
+  SimulatedBackend perfect(*simulated_backend_preset("perfect"), 1, perfect_truth.source());
+  const auto out = test::detect(perfect, perfect_truth, frame, truth);
   ASSERT_EQ(out.size(), 2u);
   for (int j = 0; j < core::kNumJoints; ++j)
     EXPECT_EQ(out[0].confidence[j] > 0, truth.people[0].visibility[j] == core::Visibility::Visible);

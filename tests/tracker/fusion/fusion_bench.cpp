@@ -1,4 +1,4 @@
-// Fusion node cost and memory. Targets (issue 6): p50 <= 50 us per detection message for 5 people
+// Fusion node cost and memory. Targets: p50 <= 50 us per detection message for 5 people
 // of 15 joints on one core, linear in people; memory flat over a one-hour simulated run.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>

@@ -43,7 +43,7 @@ Detector::Detector(std::unique_ptr<PoseBackend2D> backend, const core::PinholeCa
   if (!backend_) throw core::InputError("detector: no 2D pose backend given");
 }
 
-core::Detection Detector::detect(const core::RgbdFrame& frame, const core::FrameTruth* truth) {
+core::Detection Detector::detect(const core::RgbdFrame& frame) {
   check_detector_input(frame, lifter_.camera());
   core::Detection d;
   d.camera_index = frame.camera_index;
@@ -51,16 +51,16 @@ core::Detection Detector::detect(const core::RgbdFrame& frame, const core::Frame
   d.frame_index = frame.frame_index;
   // The skeletons were found in the colour image: its capture time, never the processing time.
   d.stamp_s = frame.colour_stamp_s;
-  d.skeletons = lifter_.lift_all(backend_->detect(frame, truth), frame.registered_depth_m);
+  d.skeletons = lifter_.lift_all(backend_->detect(frame), frame.registered_depth_m);
   return d;
 }
 
 Detector make_simulated_detector(const DetectorSettings& settings, const core::PinholeCamera& colour,
-                                 std::uint64_t default_seed) {
+                                 std::uint64_t default_seed, TruthSource truth) {
   if (settings.backend != "simulated")
     throw core::InputError("detector: make_simulated_detector was asked for backend '" + settings.backend +
                      "'; that backend is built by its own module and handed to the Detector constructor");
-  return Detector(std::make_unique<SimulatedBackend>(settings.simulated, settings.seed.value_or(default_seed)), colour,
+  return Detector(std::make_unique<SimulatedBackend>(settings.simulated, settings.seed.value_or(default_seed), std::move(truth)), colour,
                   settings.lifting);
 }
 

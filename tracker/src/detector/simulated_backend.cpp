@@ -267,12 +267,14 @@ void check_truth(const core::RgbdFrame& frame, const core::FrameTruth* truth, Im
 
 }  // namespace
 
-SimulatedBackend::SimulatedBackend(SimulatedBackendParams params, std::uint64_t seed)
-    : params_(std::move(params)), seed_(seed) {
+SimulatedBackend::SimulatedBackend(SimulatedBackendParams params, std::uint64_t seed, TruthSource truth)
+    : params_(std::move(params)), seed_(seed), truth_(std::move(truth)) {
   validate(params_);
+  if (!truth_) throw core::InputError("simulated 2D backend: no source of ground truth given");
 }
 
-std::vector<Skeleton2D> SimulatedBackend::detect(const core::RgbdFrame& frame, const core::FrameTruth* truth) {
+std::vector<Skeleton2D> SimulatedBackend::detect(const core::RgbdFrame& frame) {
+  const core::FrameTruth* truth = truth_(frame);
   ImageGeometry g;
   check_truth(frame, truth, g);
   const auto camera = static_cast<std::uint64_t>(frame.camera_index);

@@ -2,7 +2,7 @@
 // The fields of SimulatedBackendParams with their names and ranges, shared by validate() and the
 // settings parser so a field's name and limits are written once.
 #include "mvskel/core/joints.hpp"
-#include "mvskel/tracker/detector/simulated_backend.hpp"
+#include "mvskel/tracker/detector/simulated_params.hpp"
 
 namespace mvskel::tracker::detector::detail {
 

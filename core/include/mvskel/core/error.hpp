@@ -1,6 +1,14 @@
 #pragma once
-// Errors for bad input. Every error that a user can cause names the file, line, column and field,
-// so the CLI can print one line `scene.yaml:12:5: message` and exit non-zero.
+// The project's error rule, one for every library:
+//  - What a user can cause (a malformed or out-of-range input file, a bad command-line value, an
+//    output folder that cannot be written) is an InputError naming the file, line, column and
+//    field, and the value where there is one: the CLI prints that one line
+//    (`scene.yaml:12:5: cameras[0].clock.rate_hz: must be > 0, got 0`) and exits 2.
+//  - A broken precondition of a function, which only a bug in mvskel can cause, is a
+//    std::logic_error (std::invalid_argument for an argument).
+//  - A failure of the machine rather than of the input (no OpenGL context, a child process that
+//    cannot start) is a std::runtime_error.
+//  The CLI prints the last two as `mvskel: error: ...` and exits 1.
 #include <stdexcept>
 #include <string>
 

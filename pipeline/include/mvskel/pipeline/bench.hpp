@@ -1,5 +1,5 @@
 #pragma once
-// The end-to-end run (issue 7's main job): simulator -> one detector per camera -> fusion (the
+// The end-to-end run: simulator -> one detector per camera -> fusion (the
 // paper's UKF, with MAF_30 / MAF_40 on the very same associations) -> evaluation against ground
 // truth sampled at exactly the instant each output refers to. In one process, streaming: nothing
 // touches the disk unless a report folder is asked for.
@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mvskel/eval/metrics/mot.hpp"
-#include "mvskel/eval/metrics/pose_metrics.hpp"
+#include "mvskel/eval/metrics/pose_accumulator.hpp"
 #include "mvskel/sim/scene/scene.hpp"
 #include "mvskel/tracker/fusion/fusion.hpp"
 
@@ -55,13 +55,5 @@ struct BenchResult {
 using ProgressCallback = std::function<void(std::size_t done, std::size_t total)>;
 
 BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& options, const ProgressCallback& progress = {});
-
-// JSON (every figure), CSV tables, Markdown report with PNG plots, into `dir` (atomically, file by
-// file). Returns the report's path.
-std::filesystem::path write_bench_report(const std::filesystem::path& dir, const BenchResult& result);
-
-// A terminal summary: per method MPJPE, reprojection error on C0, PCK, coverage; MOTA, IDF1, id
-// switches; latency and stage times.
-std::string bench_summary(const BenchResult& result);
 
 }  // namespace mvskel::pipeline

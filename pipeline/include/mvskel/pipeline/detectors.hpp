@@ -9,10 +9,14 @@
 #include "mvskel/core/rig.hpp"
 #include "mvskel/tracker/detector/detector.hpp"
 #include "mvskel/tracker/detector/detector_settings.hpp"
+#include "mvskel/tracker/detector/simulated_backend.hpp"
 
 namespace mvskel::pipeline {
 
-std::vector<std::unique_ptr<tracker::detector::Detector>> make_detectors(const tracker::detector::DetectorSettings& settings, const core::CameraRig& rig,
-                                                      std::uint64_t scene_seed, const std::string& scene_file);
+// The simulated backend reads its ground truth from `truth` (the CNN backends ignore it);
+// `scene_file` resolves the CNN settings' relative model paths.
+std::vector<std::unique_ptr<tracker::detector::Detector>> make_detectors(
+    const tracker::detector::DetectorSettings& settings, const core::CameraRig& rig, std::uint64_t scene_seed,
+    const std::string& scene_file, const tracker::detector::TruthSource& truth);
 
 }  // namespace mvskel::pipeline

@@ -1,21 +1,22 @@
 // MoveNetBackend: letterbox -> OpenCV DNN (the ONNX cut at MoveNet's heads) -> decode_movenet ->
 // image pixels -> the 15-joint model.
+#include "detector/cnn/network_backend.hpp"
+
 #include <opencv2/core/utility.hpp>
 
 #include "detector/cnn/letterbox.hpp"
 #include "detector/cnn/movenet_decode.hpp"
 #include "detector/cnn/onnx_net.hpp"
 #include "detector/cnn/regions.hpp"
-#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
 
 namespace mvskel::tracker::detector::cnn {
-
-using namespace cnn;
 
 // The model's input: 256x256 RGB, values 0..255 (its graph maps them to [-1, 1] itself).
 static constexpr int kMoveNetInput = 256;
 
-struct MoveNetBackend::Impl {
+template <>
+struct NetworkBackend<CnnModel::MoveNetMultiPose>::Impl {
+  static constexpr int kKeypoints = kCocoKeypoints;
   CnnSettings settings;
   OnnxNet net;
   MoveNetDecodeParams params;
@@ -57,26 +58,6 @@ struct MoveNetBackend::Impl {
   }
 };
 
-MoveNetBackend::MoveNetBackend(CnnSettings settings) {
-  cv::setNumThreads(settings.num_threads);
-  impl_ = std::make_unique<Impl>(std::move(settings));
-}
-
-MoveNetBackend::~MoveNetBackend() = default;
-
-const CnnSettings& MoveNetBackend::settings() const { return impl_->settings; }
-
-std::vector<Skeleton2D> MoveNetBackend::detect(const core::RgbdFrame& frame, const core::FrameTruth*) {
-  check_colour(frame);
-  const cv::Mat& bgr = frame.colour_bgr;
-  return to_skeletons(detect_in_regions<kCocoKeypoints>(bgr.size(), impl_->settings,
-                                        [&](const cv::Rect& region) { return impl_->run(bgr, region); }));
-}
-
-std::unique_ptr<PoseBackend2D> make_cnn_backend(const CnnSettings& settings) {
-  if (settings.model == CnnModel::PoseNet) return std::make_unique<PoseNetBackend>(settings);
-  if (settings.model == CnnModel::OpenPose) return std::make_unique<OpenPoseBackend>(settings);
-  return std::make_unique<MoveNetBackend>(settings);
-}
+template class NetworkBackend<CnnModel::MoveNetMultiPose>;
 
 }  // namespace mvskel::tracker::detector::cnn

@@ -1,5 +1,7 @@
 // OpenPoseBackend: letterbox -> OpenCV DNN (OpenPose's Caffe model) -> decode_openpose -> image
 // pixels -> the 15-joint model.
+#include "detector/cnn/network_backend.hpp"
+
 #include <algorithm>
 
 #include <opencv2/core/utility.hpp>
@@ -10,13 +12,12 @@
 #include "detector/cnn/openpose_decode.hpp"
 #include "detector/cnn/regions.hpp"
 #include "mvskel/core/error.hpp"
-#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
 
 namespace mvskel::tracker::detector::cnn {
 
-using namespace cnn;
-
-struct OpenPoseBackend::Impl {
+template <>
+struct NetworkBackend<CnnModel::OpenPose>::Impl {
+  static constexpr int kKeypoints = core::kNumJoints;
   CnnSettings settings;
   CaffeNet net;
 
@@ -68,20 +69,6 @@ struct OpenPoseBackend::Impl {
   }
 };
 
-OpenPoseBackend::OpenPoseBackend(CnnSettings settings) {
-  cv::setNumThreads(settings.num_threads);
-  impl_ = std::make_unique<Impl>(std::move(settings));
-}
-
-OpenPoseBackend::~OpenPoseBackend() = default;
-
-const CnnSettings& OpenPoseBackend::settings() const { return impl_->settings; }
-
-std::vector<Skeleton2D> OpenPoseBackend::detect(const core::RgbdFrame& frame, const core::FrameTruth*) {
-  check_colour(frame);
-  const cv::Mat& bgr = frame.colour_bgr;
-  return to_skeletons(detect_in_regions<core::kNumJoints>(bgr.size(), impl_->settings,
-                                                    [&](const cv::Rect& region) { return impl_->run(bgr, region); }));
-}
+template class NetworkBackend<CnnModel::OpenPose>;
 
 }  // namespace mvskel::tracker::detector::cnn

@@ -27,7 +27,7 @@
 #include <Eigen/Core>
 
 #include "detector/cnn/openpose_layout.hpp"
-#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_settings.hpp"
 
 namespace mvskel::tracker::detector::cnn {
 

@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "mvskel/core/joints.hpp"
-#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_settings.hpp"
 
 namespace mvskel::tracker::detector::cnn {
 

@@ -1,21 +1,22 @@
 // PoseNetBackend: letterbox -> OpenCV DNN -> decode_posenet -> image pixels -> 15-joint model.
+#include "detector/cnn/network_backend.hpp"
+
 #include <opencv2/core/utility.hpp>
 
 #include "detector/cnn/letterbox.hpp"
 #include "detector/cnn/onnx_net.hpp"
 #include "detector/cnn/posenet_decode.hpp"
 #include "detector/cnn/regions.hpp"
-#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
 
 namespace mvskel::tracker::detector::cnn {
-
-using namespace cnn;
 
 // MobileNetV1 PoseNet as exported by posenet-python: 385x385 RGB in [-1, 1] (pixel/127.5 - 1),
 // output stride 16 (385 = 24 * 16 + 1: cell i sits on input pixel 16 i).
 static constexpr int kPoseNetInput = 385;
 
-struct PoseNetBackend::Impl {
+template <>
+struct NetworkBackend<CnnModel::PoseNet>::Impl {
+  static constexpr int kKeypoints = kCocoKeypoints;
   CnnSettings settings;
   OnnxNet net;
   PoseNetDecodeParams params;
@@ -55,20 +56,6 @@ struct PoseNetBackend::Impl {
   }
 };
 
-PoseNetBackend::PoseNetBackend(CnnSettings settings) {
-  cv::setNumThreads(settings.num_threads);
-  impl_ = std::make_unique<Impl>(std::move(settings));
-}
-
-PoseNetBackend::~PoseNetBackend() = default;
-
-const CnnSettings& PoseNetBackend::settings() const { return impl_->settings; }
-
-std::vector<Skeleton2D> PoseNetBackend::detect(const core::RgbdFrame& frame, const core::FrameTruth*) {
-  check_colour(frame);
-  const cv::Mat& bgr = frame.colour_bgr;
-  return to_skeletons(detect_in_regions<kCocoKeypoints>(bgr.size(), impl_->settings,
-                                        [&](const cv::Rect& region) { return impl_->run(bgr, region); }));
-}
+template class NetworkBackend<CnnModel::PoseNet>;
 
 }  // namespace mvskel::tracker::detector::cnn

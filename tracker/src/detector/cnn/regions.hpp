@@ -7,7 +7,7 @@
 
 #include "detector/cnn/people.hpp"
 #include "mvskel/core/frame.hpp"
-#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_settings.hpp"
 
 namespace mvskel::tracker::detector::cnn {
 

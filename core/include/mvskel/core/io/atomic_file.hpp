@@ -1,25 +1,63 @@
 #pragma once
-// Atomic output: a file is written to a temporary name in the same folder and renamed over the
-// target only once complete, so an interrupted run never leaves a half-written file behind.
+// The one way mvskel writes an output file: to a temporary name in the target's folder, renamed
+// over the target only once complete, so an interrupted or failing run never leaves a
+// half-written file where a reader expects a finished one, and the previous file stays until the
+// new one is whole. Every writer of the project (reports, plots, images, EXR depth, calibration
+// and rig files, JSON lines) goes through this header.
+//
+// Failures (a folder that cannot be created, a full disk, a file in the way) are an InputError
+// naming the target file: they are the user's to fix. The target's parent folders are created.
 #include <filesystem>
 #include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
 #include <string_view>
+
+#include <opencv2/core/mat.hpp>
 
 namespace mvskel::core::io {
 
-// Writes `bytes` to `path` atomically (creates the parent folder). Throws std::runtime_error
-// naming the path on failure; the target is untouched then.
+// Writes `bytes` to `path`.
 void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
 
-// The temporary name write_via_temp uses for `path`: hidden, unique per process and call, in the
-// target's folder (so the final rename stays on one file system), with the target's extension.
-// For writers that stream into the file over a long run (tracker/jsonl.hpp AtomicLineWriter).
-std::filesystem::path atomic_temp_path(const std::filesystem::path& path);
+// Runs `writer` on a binary stream to the temporary file. If the writer throws, the temporary is
+// removed, `path` is left as it was and the exception propagates.
+void write_file_atomic(const std::filesystem::path& path, const std::function<void(std::ostream&)>& writer);
 
 // Calls `write(tmp_path)` to produce the file under a temporary name, then renames it to `path`.
-// For writers that want a file name (cv::imwrite, OpenEXR). If `write` throws or leaves no file,
-// the temporary is removed and the exception propagates.
+// For writers that want a file name (OpenEXR). If `write` throws or leaves no file, the temporary
+// is removed and the exception propagates.
 void write_via_temp(const std::filesystem::path& path,
                     const std::function<void(const std::filesystem::path& tmp_path)>& write);
+
+// A file written line by line over a long run (detections, tracks) and renamed into place by
+// commit(); destroyed uncommitted (an error, an interrupt), its temporary is removed and `path` is
+// left as it was.
+class AtomicLineWriter {
+ public:
+  explicit AtomicLineWriter(const std::filesystem::path& path);
+  ~AtomicLineWriter();
+  AtomicLineWriter(const AtomicLineWriter&) = delete;
+  AtomicLineWriter& operator=(const AtomicLineWriter&) = delete;
+
+  void write_line(std::string_view line);  // appends line + '\n'
+  void commit();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Image files through OpenCV's encoders, with fixed settings so the same pixels give the same
+// bytes. PNG: 8- or 16-bit, 1 or 3 channels; `compression` is zlib's level 0-9 (higher: smaller
+// and slower). Empty images or ones the encoder refuses are an InputError naming the file.
+void write_png(const std::filesystem::path& path, const cv::Mat& image, int compression = 3);
+void write_jpeg(const std::filesystem::path& path, const cv::Mat& bgr, int quality = 95);
+
+// The temporary name the writers above use for `path`: hidden, unique per process and call, in
+// the target's folder (so the final rename stays on one file system), with the target's extension
+// (for encoders that choose the format by extension).
+std::filesystem::path atomic_temp_path(const std::filesystem::path& path);
 
 }  // namespace mvskel::core::io

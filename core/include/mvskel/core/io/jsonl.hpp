@@ -39,24 +39,8 @@ void for_each_detection(const std::filesystem::path& file,
 std::vector<Detection> read_detections(const std::filesystem::path& file);
 std::vector<TrackFrame> read_tracks(const std::filesystem::path& file);
 
-// Atomic writes: a temp file in the same folder, renamed over `file` when complete.
+// Atomic writes (atomic_file.hpp).
 void write_detections(const std::filesystem::path& file, const std::vector<Detection>& detections);
 void write_tracks(const std::filesystem::path& file, const std::vector<TrackFrame>& frames);
-
-// A file written line by line and renamed into place by commit(); destroyed uncommitted, the temp
-// file is removed and `file` is left as it was.
-class AtomicLineWriter {
- public:
-  explicit AtomicLineWriter(const std::filesystem::path& file);
-  ~AtomicLineWriter();
-  AtomicLineWriter(const AtomicLineWriter&) = delete;
-  AtomicLineWriter& operator=(const AtomicLineWriter&) = delete;
-  void write_line(const std::string& line);
-  void commit();
-
- private:
-  struct Impl;
-  Impl* impl_;
-};
 
 }  // namespace mvskel::core::io

@@ -2,7 +2,7 @@
 // Report plots drawn with OpenCV only (no plotting library): line plot, scatter, track ids over
 // time, grouped bar chart. Axes with "nice" ticks (1, 2, 5 x 10^k), labels, title and legend via
 // cv::putText. Output is a BGR CV_8UC3 image of exactly the requested size and a pure function
-// of the input (same data -> same pixels -> same PNG bytes through write_png).
+// of the input (same data -> same pixels -> same PNG bytes through core::io::write_png).
 #include <map>
 #include <optional>
 #include <string>
@@ -12,7 +12,7 @@
 #include <opencv2/core/types.hpp>
 
 #include "mvskel/eval/metrics/mot.hpp"
-#include "mvskel/eval/metrics/pose_metrics.hpp"
+#include "mvskel/eval/metrics/pose_accumulator.hpp"
 
 namespace mvskel::eval::report {
 
@@ -33,6 +33,10 @@ struct Series {
   std::vector<double> x;
   std::vector<double> y;
 };
+
+// zlib level of the plots' PNG files (core::io::write_png): flat colours compress well, and a plot
+// is encoded once.
+inline constexpr int kPlotPngCompression = 6;
 
 // The colour the plots give series i (a fixed ten-colour palette, BGR; repeats after ten).
 cv::Scalar series_colour(std::size_t i);
@@ -68,14 +72,6 @@ struct BarSeries {
 };
 cv::Mat bar_chart(const std::vector<std::string>& categories, const std::vector<BarSeries>& series,
                   const PlotStyle& style);
-
-// Series from pose samples. Error over time: one series per joint (in the order given), x the
-// stamp, y the mean over the persons matched at that stamp (position error in mm, or the
-// reprojection error in px where measurable). Error vs distance: one series per method, x the GT
-// joint's distance to the nearest camera centre (m), y the position error (mm).
-std::vector<Series> error_over_time(const std::vector<metrics::PoseSample>& samples, const std::vector<core::Joint>& joints,
-                                    bool reprojection = false);
-std::vector<Series> error_vs_camera_distance(const std::map<std::string, std::vector<metrics::PoseSample>>& by_method);
 
 // Tick positions covering [lo, hi] with about `target` steps of 1, 2 or 5 x 10^k (Heckbert 1990).
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "mvskel/core/joints.hpp"
-#include "mvskel/eval/metrics/pose_metrics.hpp"
+#include "mvskel/eval/metrics/pose_accumulator.hpp"
 
 namespace mvskel::eval::report {
 

@@ -14,8 +14,6 @@ cv::Mat read_depth_exr(const std::filesystem::path& path);                      
 // Metres -> millimetres rounded, clamped to 65535; 0, NaN and negative stay 0 (no return).
 cv::Mat depth_to_mm16(const cv::Mat& depth_m);
 cv::Mat mm16_to_depth(const cv::Mat& depth_mm);
-void write_png(const std::filesystem::path& path, const cv::Mat& image);  // 8/16-bit, 1 or 3 channels
-void write_jpeg(const std::filesystem::path& path, const cv::Mat& bgr, int quality = 95);
 cv::Mat read_image(const std::filesystem::path& path, int cv_imread_flags);
 
 }  // namespace mvskel::sim::io

@@ -8,10 +8,10 @@
 #include "mvskel/core/camera.hpp"
 #include "mvskel/core/detection.hpp"
 #include "mvskel/core/frame.hpp"
-#include "mvskel/core/ground_truth.hpp"
 #include "mvskel/tracker/detector/detector_settings.hpp"
 #include "mvskel/tracker/detector/lifter.hpp"
 #include "mvskel/tracker/detector/pose_backend.hpp"
+#include "mvskel/tracker/detector/simulated_backend.hpp"
 
 namespace mvskel::tracker::detector {
 
@@ -24,9 +24,10 @@ class Detector {
  public:
   Detector(std::unique_ptr<PoseBackend2D> backend, const core::PinholeCamera& colour, LifterSettings lifting);
 
-  // `truth_for_simulated_backend` is passed to the backend (null for real data; the simulated
-  // backend refuses null).
-  core::Detection detect(const core::RgbdFrame& frame, const core::FrameTruth* truth_for_simulated_backend);
+  // The frame's skeletons, lifted to the colour camera's frame and stamped with the colour capture
+  // time. InputError when the frame does not fit the camera (check_detector_input) or the backend
+  // refuses it.
+  core::Detection detect(const core::RgbdFrame& frame);
 
   const PoseBackend2D& backend() const { return *backend_; }
   const Lifter& lifter() const { return lifter_; }
@@ -37,10 +38,10 @@ class Detector {
 };
 
 // A Detector for settings whose backend is "simulated", seeded with settings.seed or else
-// `default_seed`. Other backends are built by their own module (the CNN backend from
-// settings.cnn) and handed to the Detector constructor; asking this function for one is an
-// InputError saying so.
+// `default_seed`, reading its ground truth from `truth`. Other backends are built by their own
+// module (the CNN backend from settings.cnn) and handed to the Detector constructor; asking this
+// function for one is an InputError saying so.
 Detector make_simulated_detector(const DetectorSettings& settings, const core::PinholeCamera& colour,
-                                 std::uint64_t default_seed);
+                                 std::uint64_t default_seed, TruthSource truth);
 
 }  // namespace mvskel::tracker::detector

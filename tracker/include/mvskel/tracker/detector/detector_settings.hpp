@@ -22,7 +22,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "mvskel/tracker/detector/lifter.hpp"
-#include "mvskel/tracker/detector/simulated_backend.hpp"
+#include "mvskel/tracker/detector/simulated_params.hpp"
 
 namespace mvskel::tracker::detector {
 

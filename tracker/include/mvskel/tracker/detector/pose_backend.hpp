@@ -8,7 +8,6 @@
 #include <Eigen/Core>
 
 #include "mvskel/core/frame.hpp"
-#include "mvskel/core/ground_truth.hpp"
 #include "mvskel/core/joints.hpp"
 
 namespace mvskel::tracker::detector {
@@ -24,8 +23,9 @@ class PoseBackend2D {
  public:
   virtual ~PoseBackend2D() = default;
   virtual std::string name() const = 0;
-  // `truth` is null for real data; only the simulated backend reads it (and refuses null).
-  virtual std::vector<Skeleton2D> detect(const core::RgbdFrame& frame, const core::FrameTruth* truth) = 0;
+  // The people in the frame's colour image. Throws InputError when the frame cannot be processed
+  // (an empty or wrongly typed colour image).
+  virtual std::vector<Skeleton2D> detect(const core::RgbdFrame& frame) = 0;
 };
 
 }  // namespace mvskel::tracker::detector

@@ -1,16 +1,14 @@
+#include "mvskel/tracker/detector/cnn/cnn_settings.hpp"
+
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/yaml/reader.hpp"
-#include "mvskel/tracker/detector/cnn/cnn_backend.hpp"
 
 namespace mvskel::tracker::detector::cnn {
 namespace {
-
-const char* model_name(CnnModel m) {
-  return m == CnnModel::PoseNet ? "posenet" : m == CnnModel::OpenPose ? "openpose" : "movenet";
-}
 
 // A model file named in the scene: relative to the scene file's folder (as the scene's other
 // paths), and it must exist, so that the error points at the value that names it.
@@ -80,7 +78,7 @@ CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file, 
     const CnnModel chosen = v->as_enum<CnnModel>(
         {{"movenet", CnnModel::MoveNetMultiPose}, {"posenet", CnnModel::PoseNet}, {"openpose", CnnModel::OpenPose}});
     if (backend_model && chosen != *backend_model)
-      v->fail(std::string("'") + model_name(chosen) + "' contradicts detector.backend: " + model_name(*backend_model) +
+      v->fail(std::string("'") + cnn_model_name(chosen) + "' contradicts detector.backend: " + cnn_model_name(*backend_model) +
               " (use backend: cnn to choose the model here)");
     s.model = chosen;
   }
@@ -93,7 +91,7 @@ CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file, 
     // (its own cap is POSE_MAX_PEOPLE, 96 candidates per part).
     s.max_people = static_cast<int>(v->as_integer(1, 96));
     if (s.model != CnnModel::OpenPose && s.max_people > 6)
-      v->fail("at most 6 for " + std::string(model_name(s.model)) + " (MoveNet MultiPose's maximum per inference)");
+      v->fail("at most 6 for " + std::string(cnn_model_name(s.model)) + " (MoveNet MultiPose's maximum per inference)");
   }
   if (auto v = m.find("tiling"))
     s.tiling = v->as_enum<CnnTiling>({{"full_frame", CnnTiling::FullFrame},
@@ -113,6 +111,21 @@ CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file, 
   }
   m.finish();
   return s;
+}
+
+const char* cnn_model_name(CnnModel m) {
+  return m == CnnModel::PoseNet ? "posenet" : m == CnnModel::OpenPose ? "openpose" : "movenet";
+}
+
+std::string default_models_dir() {
+  // The same rule as tools/models/fetch-models.sh, which writes the cache.
+  if (const char* dir = std::getenv("MVSKEL_MODELS_DIR"); dir && *dir) return dir;
+  const char* home = std::getenv("HOME");
+  return std::string(home && *home ? home : ".") + "/.cache/mvskel/models";
+}
+
+std::string default_model_path(CnnModel model) {
+  return default_models_dir() + (model == CnnModel::PoseNet ? "/posenet.onnx" : "/movenet-multipose.onnx");
 }
 
 }  // namespace mvskel::tracker::detector::cnn

@@ -1,7 +1,10 @@
-// The report's standard figures (report.hpp: write_standard_figures).
+#include "mvskel/eval/report/figures.hpp"
+
 #include <cctype>
+
+#include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/eval/report/plot.hpp"
-#include "mvskel/eval/report/run_report.hpp"
+#include "mvskel/eval/report/plot_series.hpp"
 #include "mvskel/eval/report/table_i.hpp"
 
 namespace mvskel::eval::report {
@@ -28,7 +31,7 @@ void write_standard_figures(const std::filesystem::path& dir, const metrics::Pos
     style.x_label = "time (s)";
     style.y_label = "error (mm)";
     const std::string file = "error_time_" + file_safe(method) + ".png";
-    write_png(dir / file, line_plot(error_over_time(acc.samples(), joints), style));
+    core::io::write_png(dir / file, line_plot(error_over_time(acc.samples(), joints), style), kPlotPngCompression);
     r.figures.emplace_back(style.title, file);
   }
   if (!samples.empty()) {
@@ -36,7 +39,7 @@ void write_standard_figures(const std::filesystem::path& dir, const metrics::Pos
     style.title = "Position error vs distance to the nearest camera";
     style.x_label = "distance (m)";
     style.y_label = "error (mm)";
-    write_png(dir / "error_distance.png", scatter_plot(error_vs_camera_distance(samples), style, 1));
+    core::io::write_png(dir / "error_distance.png", scatter_plot(error_vs_camera_distance(samples), style, 1), kPlotPngCompression);
     r.figures.emplace_back(style.title, "error_distance.png");
 
     std::vector<std::string> categories;
@@ -53,7 +56,7 @@ void write_standard_figures(const std::filesystem::path& dir, const metrics::Pos
     }
     style.title = "Position error per joint (mean, bars: one std)";  // Hershey fonts have no '±'
     style.x_label.clear();
-    write_png(dir / "error_joints.png", bar_chart(categories, bars, style));
+    core::io::write_png(dir / "error_joints.png", bar_chart(categories, bars, style), kPlotPngCompression);
     r.figures.emplace_back(style.title, "error_joints.png");
   }
   for (const auto& [method, acc] : tracking) {
@@ -62,7 +65,7 @@ void write_standard_figures(const std::filesystem::path& dir, const metrics::Pos
     style.title = method + ": track ids over time";
     style.x_label = "time (s)";
     const std::string file = "tracks_" + file_safe(method) + ".png";
-    write_png(dir / file, track_timeline(track_spans(acc->events(), stamp_of_frame), style));
+    core::io::write_png(dir / file, track_timeline(track_spans(acc->events(), stamp_of_frame), style), kPlotPngCompression);
     r.figures.emplace_back(style.title, file);
   }
 }

@@ -1,10 +1,11 @@
 // Presets and range checks of the simulated 2D backend (docs/detector.md has the table).
+#include "mvskel/tracker/detector/simulated_params.hpp"
+
 #include <cmath>
 #include <string>
 
 #include "detector/simulated_fields.hpp"
 #include "mvskel/core/error.hpp"
-#include "mvskel/tracker/detector/simulated_backend.hpp"
 
 namespace mvskel::tracker::detector {
 namespace {

@@ -9,7 +9,7 @@
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/io/iai_kinect2.hpp"
 #include "mvskel/core/io/read_file.hpp"
-#include "test_util.hpp"
+#include "core/test_util.hpp"
 
 namespace mvskel::core {
 namespace {

@@ -1,0 +1,18 @@
+#pragma once
+// A bench run's results for people: the report folder and the terminal summary.
+#include <filesystem>
+#include <string>
+
+#include "mvskel/pipeline/bench.hpp"
+
+namespace mvskel::pipeline {
+
+// JSON (every figure), CSV tables, Markdown report with PNG plots, into `dir` (atomically, file by
+// file). Returns the report's path.
+std::filesystem::path write_bench_report(const std::filesystem::path& dir, const BenchResult& result);
+
+// A terminal summary: per method MPJPE, reprojection error on C0, PCK, coverage; MOTA, IDF1, id
+// switches; latency and stage times.
+std::string bench_summary(const BenchResult& result);
+
+}  // namespace mvskel::pipeline

@@ -1,0 +1,138 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <opencv2/core.hpp>
+
+#include "mvskel/core/error.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/core/io/read_file.hpp"
+
+namespace mvskel::core {
+namespace fs = std::filesystem;
+
+namespace {
+std::string read_all(const fs::path& p) {
+  return io::read_file(p).value_or("");
+}
+fs::path fresh_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("mvskel_atomic_" + name);
+  fs::remove_all(d);
+  return d;
+}
+std::vector<std::string> names_in(const fs::path& d) {
+  std::vector<std::string> n;
+  for (const auto& e : fs::directory_iterator(d)) n.push_back(e.path().filename().string());
+  std::sort(n.begin(), n.end());
+  return n;
+}
+}  // namespace
+
+TEST(AtomicFile, WritesContentAndCreatesFolders) {
+  const fs::path dir = fresh_dir("write");
+  io::write_file_atomic(dir / "a" / "b.txt", "hello");
+  EXPECT_EQ(read_all(dir / "a" / "b.txt"), "hello");
+}
+
+TEST(AtomicFile, FailedWriterKeepsOldContentAndLeavesNoTemporary) {
+  const fs::path dir = fresh_dir("fail");
+  io::write_file_atomic(dir / "out.txt", "old");
+  EXPECT_THROW(io::write_via_temp(dir / "out.txt",
+                              [](const fs::path& tmp) {
+                                std::ofstream(tmp) << "half";
+                                throw std::runtime_error("interrupted");
+                              }),
+               std::runtime_error);
+  EXPECT_EQ(read_all(dir / "out.txt"), "old");
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 1);
+}
+
+TEST(AtomicFile, TemporaryKeepsTheExtension) {
+  const fs::path dir = fresh_dir("ext");
+  fs::path seen;
+  io::write_via_temp(dir / "img.png", [&](const fs::path& tmp) {
+    seen = tmp;
+    std::ofstream(tmp) << "x";
+  });
+  EXPECT_EQ(seen.extension(), ".png");
+  EXPECT_TRUE(fs::exists(dir / "img.png"));
+}
+
+TEST(AtomicFile, ReplacesAnEarlierFileWhole) {
+  const fs::path d = fresh_dir("replace");
+  io::write_file_atomic(d / "a.txt", "first");
+  io::write_file_atomic(d / "a.txt", "second");
+  EXPECT_EQ(read_all(d / "a.txt"), "second");
+  EXPECT_EQ(names_in(d), std::vector<std::string>{"a.txt"});
+}
+
+TEST(AtomicFile, ThrowingStreamWriterLeavesNoPartialFileAndKeepsTheOldOne) {
+  const fs::path d = fresh_dir("stream_throw");
+  auto failing = [](std::ostream& out) {
+    out << "half of the content";
+    throw std::runtime_error("writer failed midway");
+  };
+  EXPECT_THROW(io::write_file_atomic(d / "new.json", failing), std::runtime_error);
+  EXPECT_FALSE(fs::exists(d / "new.json"));
+  io::write_file_atomic(d / "old.json", "complete");
+  EXPECT_THROW(io::write_file_atomic(d / "old.json", failing), std::runtime_error);
+  EXPECT_EQ(read_all(d / "old.json"), "complete");
+  EXPECT_EQ(names_in(d), std::vector<std::string>{"old.json"});
+}
+
+TEST(AtomicFile, FolderThatCannotBeMadeIsAnInputErrorNamingTheFile) {
+  const fs::path d = fresh_dir("blocked");
+  io::write_file_atomic(d / "not_a_folder", "a file where a folder should be");
+  const fs::path target = d / "not_a_folder" / "x.csv";
+  try {
+    io::write_file_atomic(target, "x");
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, target.string());
+  }
+  try {
+    io::AtomicLineWriter w(target);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, target.string());
+  }
+}
+
+TEST(AtomicLineWriter, UncommittedWriterLeavesTheOldFileAndNoTemporary) {
+  const fs::path d = fresh_dir("lines");
+  {
+    io::AtomicLineWriter w(d / "t.jsonl");
+    w.write_line("one");
+    w.write_line("two");
+    w.commit();
+  }
+  EXPECT_EQ(read_all(d / "t.jsonl"), "one\ntwo\n");
+  {
+    io::AtomicLineWriter w(d / "t.jsonl");
+    w.write_line("partial");
+  }
+  EXPECT_EQ(read_all(d / "t.jsonl"), "one\ntwo\n");
+  EXPECT_EQ(names_in(d), std::vector<std::string>{"t.jsonl"});
+}
+
+TEST(ImageFile, SamePixelsGiveTheSameBytesAndEmptyImagesAreRefused) {
+  const fs::path d = fresh_dir("png");
+  cv::Mat img(20, 30, CV_16UC1);
+  cv::randu(img, 0, 5000);
+  io::write_png(d / "a.png", img);
+  io::write_png(d / "b.png", img.clone());
+  EXPECT_EQ(read_all(d / "a.png"), read_all(d / "b.png"));
+  EXPECT_NE(read_all(d / "a.png"), "");
+  EXPECT_THROW(io::write_png(d / "c.png", cv::Mat()), InputError);
+  EXPECT_FALSE(fs::exists(d / "c.png"));
+  cv::Mat bgr(8, 8, CV_8UC3, cv::Scalar(10, 200, 30));
+  io::write_jpeg(d / "d.jpg", bgr, 90);
+  EXPECT_EQ(read_all(d / "d.jpg").substr(0, 2), "\xff\xd8");
+}
+
+}  // namespace mvskel::core
