@@ -20,11 +20,23 @@ Eigen::Matrix<double, kN, kN> sqrt_cov(const Eigen::Matrix<double, kN, kN>& P) {
   Eigen::Matrix<double, kN, kN> loaded = P;
   loaded.diagonal().array() += 1e-12 * std::max(P.trace(), 1e-12);
   llt.compute(loaded);
-  if (llt.info() != Eigen::Success) throw std::runtime_error("JointUkf: covariance is not positive definite");
+  if (llt.info() != Eigen::Success) throw std::logic_error("JointUkf: covariance is not positive definite");
   return llt.matrixL();
 }
 
 void symmetrise(Eigen::Matrix<double, kN, kN>& P) { P = 0.5 * (P + P.transpose()).eval(); }
+
+// The 2n + 1 scaled sigma points of N(x, P): x, then x +- the columns of sqrt((n + lambda) P).
+Sigma sigma_points(const Eigen::Matrix<double, kN, 1>& x, const Eigen::Matrix<double, kN, kN>& P, double lambda) {
+  const Eigen::Matrix<double, kN, kN> L = std::sqrt(kN + lambda) * sqrt_cov(P);
+  Sigma X;
+  X.col(0) = x;
+  for (int i = 0; i < kN; ++i) {
+    X.col(1 + i) = x + L.col(i);
+    X.col(1 + kN + i) = x - L.col(i);
+  }
+  return X;
+}
 
 }  // namespace
 
@@ -67,13 +79,7 @@ void JointUkf::predicted(double stamp_s, double q, State& x, Covariance& P) cons
     return;
   }
   // Sigma points of the current state through the constant-velocity transition f(x) = (p + v dt, v).
-  const Eigen::Matrix<double, kN, kN> L = std::sqrt(kN + lambda_) * sqrt_cov(P_);
-  Sigma X;
-  X.col(0) = x_;
-  for (int i = 0; i < kN; ++i) {
-    X.col(1 + i) = x_ + L.col(i);
-    X.col(1 + kN + i) = x_ - L.col(i);
-  }
+  Sigma X = sigma_points(x_, P_, lambda_);
   X.topRows<3>() += dt * X.bottomRows<3>();
   x = X * wm_;
   // Weighted deviations as one fixed-size product D W D^T. lazyProduct: coefficient-based, which
@@ -96,13 +102,7 @@ void JointUkf::predict(double stamp_s, double q) {
 
 double JointUkf::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R, double max_mahalanobis_sq) {
   // Unscented measurement update with h(x) = p.
-  const Eigen::Matrix<double, kN, kN> L = std::sqrt(kN + lambda_) * sqrt_cov(P_);
-  Sigma X;
-  X.col(0) = x_;
-  for (int i = 0; i < kN; ++i) {
-    X.col(1 + i) = x_ + L.col(i);
-    X.col(1 + kN + i) = x_ - L.col(i);
-  }
+  const Sigma X = sigma_points(x_, P_, lambda_);
   const Eigen::Matrix<double, 3, 2 * kN + 1> Z = X.topRows<3>();
   const Eigen::Vector3d zm = Z * wm_;
   const Eigen::Matrix<double, 3, 2 * kN + 1> DZ = Z.colwise() - zm;
@@ -111,7 +111,7 @@ double JointUkf::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R, doub
   const Eigen::Matrix3d S = DZW.lazyProduct(DZ.transpose()) + R;
   const Eigen::Matrix<double, kN, 3> Pxz = DX.lazyProduct(DZW.transpose());
   const Eigen::LLT<Eigen::Matrix3d> S_llt(S);
-  if (S_llt.info() != Eigen::Success) throw std::runtime_error("JointUkf: innovation covariance is not positive definite");
+  if (S_llt.info() != Eigen::Success) throw std::logic_error("JointUkf: innovation covariance is not positive definite");
   // S is 3x3 and positive definite (checked above): its closed-form inverse is exact enough and
   // cheaper than triangular solves. K = Pxz S^-1; K S K^T = K Pxz^T.
   const Eigen::Matrix3d S_inv = S.inverse();

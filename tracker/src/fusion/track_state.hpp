@@ -1,0 +1,52 @@
+#pragma once
+// One track of the fusion node (section III-C: a track T_i is the set of its joint filters): the
+// association filter on its centroid, one UKF per joint, the MAF baselines fed with exactly the
+// observations the UKF gets, and the counters of its life cycle and of the per-joint checks.
+// Plain data; the parts of the fusion (track_pool, track_update, track_output) act on it.
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "fusion/centroid_filter.hpp"
+#include "fusion/left_right.hpp"
+#include "mvskel/core/joints.hpp"
+#include "mvskel/tracker/fusion/fusion_settings.hpp"
+#include "mvskel/tracker/fusion/moving_average.hpp"
+#include "mvskel/tracker/fusion/ukf.hpp"
+
+namespace mvskel::tracker::fusion {
+
+struct TrackState {
+  bool alive = false;
+  std::uint64_t id = 0;
+  double created_s = 0.0, last_seen_s = 0.0;
+  int detections = 0;
+  bool validated = false;
+  CentroidFilter centroid;
+  core::JointArray<JointUkf> ukf;
+  core::JointArray<double> joint_seen_s{};
+  core::JointArray<int> gated_run{};  // consecutive observations refused by the outlier gate, per joint
+  std::array<int, kLimbChains.size()> mirrored_run{};  // consecutive detections with the chain mirrored
+  std::vector<core::JointArray<MovingAverage>> maf;    // one set per MAF window, allocated with the slot
+};
+
+// A joint's filter is running at t: started, and last seen within reset_after_s. Otherwise its
+// next observation restarts it, and it is neither output nor compared by the left/right check.
+inline bool joint_running(const TrackState& track, int joint, double t, const JointFilterSettings& s) {
+  return track.ukf[joint].initialised() && t - track.joint_seen_s[joint] <= s.reset_after_s;
+}
+
+// The chi-square gates and bounds of the fusion, derived once from its settings.
+struct FusionGates {
+  double association = 0.0;  // centroid d^2: chi_square_quantile(gate_probability, 2)
+  // Per-joint outlier gate on d^2 (3 dof); infinity when the gate is off.
+  double joint = std::numeric_limits<double>::infinity();
+  // Left/right check: the gate on a chain's summed d^2 over n compared joints (3n dof), by n.
+  std::array<double, 2 * std::tuple_size_v<decltype(LimbChain::right)> + 1> left_right{};
+  double max_output_var_m2 = 0.0;  // joint_filter.max_output_sigma_m squared
+
+  static FusionGates of(const FusionSettings& s);
+};
+
+}  // namespace mvskel::tracker::fusion

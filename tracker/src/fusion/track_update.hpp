@@ -1,0 +1,37 @@
+#pragma once
+// A track's measurement update with one associated skeleton (section III-C): the centroid filter,
+// then, beyond the paper and off by default, the left/right check of the limb chains
+// (left_right.hpp, docs/fusion.md section 4), then every valid joint: a filter that is not
+// running restarts at the observation, a running one is predicted and updated unless the
+// per-joint outlier gate refuses the observation, and the MAF baselines get exactly what the UKF
+// gets.
+#include "fusion/measurement.hpp"
+#include "fusion/track_state.hpp"
+#include "mvskel/tracker/fusion/fusion.hpp"
+#include "mvskel/tracker/fusion/fusion_settings.hpp"
+
+namespace mvskel::tracker::fusion {
+
+class TrackUpdater {
+ public:
+  // Both must outlive the updater.
+  TrackUpdater(const FusionSettings& settings, const FusionGates& gates);
+
+  // The full update: centroid predicted to t and updated, then update_joints(). The check may
+  // mirror chains of `skeleton`.
+  void update(TrackState& track, WorldSkeleton& skeleton, double t, FusionStats& stats);
+  // The joints alone (a new track's first skeleton, whose centroid started the filter), the
+  // detection count and the validation rule.
+  void update_joints(TrackState& track, WorldSkeleton& skeleton, double t, FusionStats& stats);
+
+ private:
+  // Mirrors a chain of `skeleton` that fits the track only mirrored, or after repeated mirrors
+  // relabels the track's own chain instead.
+  void check_left_right(TrackState& track, WorldSkeleton& skeleton, double t, FusionStats& stats);
+
+  const FusionSettings& s_;
+  const FusionGates& gates_;
+  core::JointArray<JointPrediction> predictions_{};  // scratch of the check
+};
+
+}  // namespace mvskel::tracker::fusion
