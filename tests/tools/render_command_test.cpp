@@ -1,12 +1,10 @@
 // `mvskel render` end to end (the built binary): the same scene twice gives byte-identical folders,
 // and an interrupted run leaves only complete, listed frames and no manifest.
-#include <fcntl.h>
 #include <csignal>
 #include <fstream>
 #include <map>
 #include <thread>
 
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,11 +12,10 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "mvskel/pipeline/child_process.hpp"
 #include "mvskel/sim/io/image_io.hpp"
 #include "mvskel/sim/io/recorder.hpp"
 #include "sim/simulator/sim_test_util.hpp"
-
-extern char** environ;
 
 namespace mvskel::cli {
 namespace {
@@ -34,20 +31,9 @@ fs::path fresh_dir(const std::string& name) {
 
 // Starts `mvskel render ARGS...` with stdout and stderr into `log`.
 pid_t start_render(const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<std::string> argv_s{kBinary.string(), "render"};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return -1;
-  return pid;
+  std::vector<std::string> argv{kBinary.string(), "render"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return pipeline::spawn_logged(argv, log);
 }
 
 int wait_status(pid_t pid) {

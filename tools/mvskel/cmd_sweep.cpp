@@ -15,21 +15,18 @@
 #include <sstream>
 #include <thread>
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/core/io/read_file.hpp"
+#include "mvskel/pipeline/child_process.hpp"
 #include "mvskel/pipeline/sweep_file.hpp"
 #include "mvskel/pipeline/sweep_point.hpp"
 #include "mvskel/pipeline/sweep_run.hpp"
 #include "mvskel/pipeline/sweep_table.hpp"
 #include "number_checks.hpp"
 #include "subcommand.hpp"
-
-extern char** environ;
 
 namespace mvskel::cli {
 namespace {
@@ -107,20 +104,9 @@ std::string figure(const json& figures, const std::string& name, int decimals) {
 
 pid_t spawn_run(const fs::path& exe, const fs::path& sweep, const fs::path& out, std::size_t index,
                 const std::string& run_id, const fs::path& log) {
-  const std::vector<std::string> args = {exe.string(), "sweep-run", sweep.string(), "--index", std::to_string(index),
-                                         "--run-id", run_id, "--out", out.string()};
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot start " + exe.string() + ": " + std::strerror(rc));
-  return pid;
+  return pipeline::spawn_logged({exe.string(), "sweep-run", sweep.string(), "--index", std::to_string(index),
+                                 "--run-id", run_id, "--out", out.string()},
+                                log);
 }
 
 void write_tables(const fs::path& out, const pipeline::SweepSpec& spec,

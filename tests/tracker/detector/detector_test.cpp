@@ -8,24 +8,16 @@
 namespace mvskel::tracker::detector {
 namespace {
 
-struct World {
-  test::RaycastScene scene;
-  core::RgbdFrame frame;
-  core::FrameTruth truth;
-};
+using test::World;
 
 World two_people() {
-  World w;
-  w.scene.camera = test::qhd_camera(true);
-  w.scene.add_person(0, -0.5, 2.7);
-  w.scene.add_person(1, 0.7, 3.1);
-  w.frame.camera_index = 1;
-  w.frame.camera_name = "kinect_b";
-  w.frame.frame_index = 42;
-  w.frame.stamp_s = 1.400;         // depth capture
-  w.frame.colour_stamp_s = 1.4125; // colour capture (Kinect v2 does not trigger them together)
-  w.scene.render(w.frame, w.truth);
-  return w;
+  core::RgbdFrame frame;
+  frame.camera_index = 1;
+  frame.camera_name = "kinect_b";
+  frame.frame_index = 42;
+  frame.stamp_s = 1.400;         // depth capture
+  frame.colour_stamp_s = 1.4125; // colour capture (Kinect v2 does not trigger them together)
+  return test::rendered(test::people_at(true, {{-0.5, 2.7}, {0.7, 3.1}}), frame);
 }
 
 DetectorSettings perfect_settings() {

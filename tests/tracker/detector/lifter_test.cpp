@@ -16,21 +16,13 @@
 namespace mvskel::tracker::detector {
 namespace {
 
-struct World {
-  test::RaycastScene scene;
-  core::RgbdFrame frame;
-  core::FrameTruth truth;
-};
+using test::World;
 
-World make_world(bool distorted, std::vector<Eigen::Vector2d> people_xz) {
-  World w;
-  w.scene.camera = test::qhd_camera(distorted);
-  for (std::size_t i = 0; i < people_xz.size(); ++i)
-    w.scene.add_person(static_cast<int>(i), people_xz[i].x(), people_xz[i].y());
-  w.frame.camera_index = 0;
-  w.frame.frame_index = 3;
-  w.scene.render(w.frame, w.truth);
-  return w;
+World make_world(bool distorted, const std::vector<Eigen::Vector2d>& people_xz) {
+  core::RgbdFrame frame;
+  frame.camera_index = 0;
+  frame.frame_index = 3;
+  return test::rendered(test::people_at(distorted, people_xz), frame);
 }
 
 std::vector<Skeleton2D> perfect_2d(const World& w) {

@@ -180,4 +180,27 @@ inline core::PinholeCamera qhd_camera(bool distorted) {
   return c;
 }
 
+// People standing at (x, z) (metres, camera frame) in front of a QHD camera.
+inline RaycastScene people_at(bool distorted, const std::vector<Eigen::Vector2d>& people_xz) {
+  RaycastScene scene;
+  scene.camera = qhd_camera(distorted);
+  for (std::size_t i = 0; i < people_xz.size(); ++i)
+    scene.add_person(static_cast<int>(i), people_xz[i].x(), people_xz[i].y());
+  return scene;
+}
+
+// A scene rendered into `frame` (its camera index, name, frame index and stamps as given) and the
+// frame's truth.
+struct World {
+  RaycastScene scene;
+  core::RgbdFrame frame;
+  core::FrameTruth truth;
+};
+
+inline World rendered(RaycastScene scene, core::RgbdFrame frame) {
+  World w{std::move(scene), std::move(frame), {}};
+  w.scene.render(w.frame, w.truth);
+  return w;
+}
+
 }  // namespace mvskel::tracker::detector::test
