@@ -34,7 +34,8 @@ std::vector<eval::metrics::EstimatedPerson> raw_people(const core::Detection& d,
 }
 
 // Validated tracks as estimates: the UKF's joints, or one MAF_k baseline's.
-std::vector<eval::metrics::EstimatedPerson> track_people(const std::vector<core::TrackEstimate>& tracks, int maf_window) {
+std::vector<eval::metrics::EstimatedPerson> track_people(const std::vector<core::TrackEstimate>& tracks,
+                                                         int maf_window) {
   std::vector<eval::metrics::EstimatedPerson> out;
   for (const core::TrackEstimate& t : tracks) {
     if (!t.validated) continue;

@@ -43,7 +43,8 @@ std::filesystem::path write_bench_report(const std::filesystem::path& dir, const
                                            {"detect", stats_json(r.times.detect_ms)},
                                            {"fuse", stats_json(r.times.fuse_ms)}};
 
-  const std::map<std::string, const eval::metrics::MotAccumulator*> tracking = {{eval::metrics::kMethodUkf, r.tracking.get()}};
+  const std::map<std::string, const eval::metrics::MotAccumulator*> tracking = {
+      {eval::metrics::kMethodUkf, r.tracking.get()}};
   eval::report::write_standard_figures(dir, r.pose, tracking, r.stamp_of_frame, report);
   std::map<std::string, std::vector<eval::metrics::PoseSample>> samples;
   for (const auto& [method, acc] : r.pose.methods()) samples[method] = acc.samples();

@@ -17,7 +17,8 @@ std::vector<std::unique_ptr<detector::Detector>> make_detectors(const detector::
     if (settings.backend == "simulated") {
       // Each camera's simulated detector gets its own seed stream (camera index mixed in by the
       // backend itself per frame), so the cameras' errors are independent.
-      out.push_back(std::make_unique<detector::Detector>(detector::make_simulated_detector(settings, colour, scene_seed, truth)));
+      out.push_back(
+          std::make_unique<detector::Detector>(detector::make_simulated_detector(settings, colour, scene_seed, truth)));
     } else if (settings.backend == "cnn" || settings.backend == "movenet" || settings.backend == "posenet" ||
                settings.backend == "openpose") {
       std::optional<detector::cnn::CnnModel> named;  // the model the backend's name fixes (cnn: cnn.model chooses)
@@ -25,9 +26,11 @@ std::vector<std::unique_ptr<detector::Detector>> make_detectors(const detector::
       if (settings.backend == "posenet") named = detector::cnn::CnnModel::PoseNet;
       if (settings.backend == "openpose") named = detector::cnn::CnnModel::OpenPose;
       const detector::cnn::CnnSettings cnn = detector::cnn::parse_cnn_settings(settings.cnn, scene_file, named);
-      out.push_back(std::make_unique<detector::Detector>(detector::cnn::make_cnn_backend(cnn), colour, settings.lifting));
+      out.push_back(
+          std::make_unique<detector::Detector>(detector::cnn::make_cnn_backend(cnn), colour, settings.lifting));
     } else {
-      throw core::InputError("unknown detector backend '" + settings.backend + "' (simulated, cnn, movenet, posenet, openpose)");
+      throw core::InputError("unknown detector backend '" + settings.backend +
+                             "' (simulated, cnn, movenet, posenet, openpose)");
     }
   }
   return out;

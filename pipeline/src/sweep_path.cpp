@@ -36,7 +36,9 @@ struct Applier {
   const YAML::Node& value;
   const core::SourceMark& mark;
 
-  [[noreturn]] void fail(const std::string& message) const { throw core::InputError(mark, "path '" + path + "': " + message); }
+  [[noreturn]] void fail(const std::string& message) const {
+    throw core::InputError(mark, "path '" + path + "': " + message);
+  }
 
   // `node` is a mapping of the scene (or becomes one); applies steps[i..] below it.
   void into_map(YAML::Node node, std::size_t i) const {
@@ -134,7 +136,8 @@ void apply_param(YAML::Node root, const std::string& path, const YAML::Node& val
 
 void apply_camera_count(YAML::Node root, std::size_t count, const core::SourceMark& mark) {
   const YAML::Node cameras = root["cameras"];
-  if (!cameras || !cameras.IsSequence()) throw core::InputError(mark, "camera_count: the base scene has no list of cameras");
+  if (!cameras || !cameras.IsSequence())
+    throw core::InputError(mark, "camera_count: the base scene has no list of cameras");
   if (count < 1 || count > cameras.size())
     throw core::InputError(mark, "camera_count " + std::to_string(count) + ": the base scene has " +
                                std::to_string(cameras.size()) + " cameras");

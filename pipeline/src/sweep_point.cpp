@@ -46,7 +46,8 @@ void emit_exact(YAML::Emitter& out, const YAML::Node& n) {
 
 std::string patch(const SweepSpec& spec, const Selection& selection, int seed_index) {
   YAML::Node root = core::yaml::parse_document(spec.base_text, spec.base_scene.string());
-  if (!root.IsMap()) throw core::InputError(core::SourceMark{spec.base_scene.string(), 1, 1}, "a scene must be a mapping");
+  if (!root.IsMap())
+    throw core::InputError(core::SourceMark{spec.base_scene.string(), 1, 1}, "a scene must be a mapping");
   if (spec.duration.IsDefined() && !spec.duration.IsNull()) root["duration_s"] = YAML::Clone(spec.duration);
   if (spec.backend) root["detector"]["backend"] = *spec.backend;
   if (seed_index >= 0) root["seed"] = spec.seeds.at(static_cast<std::size_t>(seed_index));
@@ -154,7 +155,8 @@ void validate_sweep(const SweepSpec& spec, const std::vector<SweepPoint>& points
         // An unknown key is the path's fault (it names no field of the scene format), anything
         // else the value's.
         if (!axis.camera_count && e.message().find("unknown key") != std::string::npos)
-          throw core::InputError(axis.mark, "path '" + axis.path + "' is not a field of the scene format: " + e.message());
+          throw core::InputError(axis.mark,
+                                 "path '" + axis.path + "' is not a field of the scene format: " + e.message());
         const std::string what = axis.camera_count ? "camera_count" : "path '" + axis.path + "'";
         throw core::InputError(axis.value_marks[v], what + ", value " + value_text(axis.values[v]) +
                                                   ": the scene rejects it: " + e.message());

@@ -10,7 +10,6 @@
 namespace mvskel::pipeline {
 namespace {
 
-
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 // PCK at 100 mm (docs/metrics.md: the thresholds are a list; find 100 rather than assume its index).

@@ -55,7 +55,8 @@ struct Simulator::Impl {
       const scene::SceneCamera& cam = scene.cameras[i];
       sensors[i].emplace(cam.sensor, cam.calib.depth);
       registrations[i].emplace(cam.calib);
-      std::vector<sensor::Capture> captures = sensor::CameraClock(cam.clock, scene.seed, static_cast<int>(i)).schedule(duration_s);
+      std::vector<sensor::Capture> captures =
+          sensor::CameraClock(cam.clock, scene.seed, static_cast<int>(i)).schedule(duration_s);
       if (options.max_frames_per_camera >= 0 && captures.size() > static_cast<std::size_t>(options.max_frames_per_camera))
         captures.resize(static_cast<std::size_t>(options.max_frames_per_camera));
       per_camera.push_back(std::move(captures));

@@ -34,12 +34,24 @@ void BM_CnnDetectRendered(benchmark::State& state, cnn::CnnModel model, cnn::Cnn
   run_detect(state, model, tiling, rendered_frame());
 }
 
-BENCHMARK_CAPTURE(BM_CnnDetectRendered, movenet_full_rendered, cnn::CnnModel::MoveNetMultiPose, cnn::CnnTiling::FullFrame)
-    ->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_CnnDetectRendered, movenet_tiles2x1_rendered, cnn::CnnModel::MoveNetMultiPose, cnn::CnnTiling::Tiles2x1)
-    ->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK_CAPTURE(BM_CnnDetectRendered, movenet_person_crops_rendered, cnn::CnnModel::MoveNetMultiPose, cnn::CnnTiling::PersonCrops)
-    ->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK_CAPTURE(BM_CnnDetectRendered, movenet_full_rendered, cnn::CnnModel::MoveNetMultiPose,
+                  cnn::CnnTiling::FullFrame)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_CnnDetectRendered, movenet_tiles2x1_rendered, cnn::CnnModel::MoveNetMultiPose,
+                  cnn::CnnTiling::Tiles2x1)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_CnnDetectRendered, movenet_person_crops_rendered, cnn::CnnModel::MoveNetMultiPose,
+                  cnn::CnnTiling::PersonCrops)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_CnnDetectRendered, posenet_full_rendered, cnn::CnnModel::PoseNet, cnn::CnnTiling::FullFrame)
     ->Unit(benchmark::kMillisecond)->MinTime(2.0)->MeasureProcessCPUTime()->UseRealTime();
 

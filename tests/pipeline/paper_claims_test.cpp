@@ -40,8 +40,12 @@ NetworkRun run_network(const std::string& file, double duration_s) {
   const auto ukf = r.pose.find(eval::metrics::kMethodUkf)->summary();
   const auto at_100mm = std::find(ukf.pck_thresholds_mm.begin(), ukf.pck_thresholds_mm.end(), 100.0);
   EXPECT_NE(at_100mm, ukf.pck_thresholds_mm.end()) << "PCK@100 mm is not among the thresholds";
-  NetworkRun n{px(eval::metrics::kMethodUkf), px(eval::metrics::kMethodMaf30), px(eval::metrics::kMethodMaf40), ukf.overall.error_mm.mean(),
-               ukf.overall.pck(static_cast<std::size_t>(at_100mm - ukf.pck_thresholds_mm.begin())), mot.switches,
+  NetworkRun n{px(eval::metrics::kMethodUkf),
+               px(eval::metrics::kMethodMaf30),
+               px(eval::metrics::kMethodMaf40),
+               ukf.overall.error_mm.mean(),
+               ukf.overall.pck(static_cast<std::size_t>(at_100mm - ukf.pck_thresholds_mm.begin())),
+               mot.switches,
                r.fusion_stats.tracks_created};
   std::printf("%s: UKF %.1f px %.1f mm PCK@100 %.1f %%, MAF_30 %.1f px, MAF_40 %.1f px, id switches %lld, tracks %llu\n",
               file.c_str(), n.ukf_px, n.ukf_mm, 100.0 * n.ukf_pck100, n.maf30_px, n.maf40_px,

@@ -53,7 +53,8 @@ bool fits_mirrored(const tracker::detector::Skeleton2D& s, const core::PersonVie
   double as_labelled = 0.0, mirrored = 0.0;
   for (int j = 0; j < core::kNumJoints; ++j) {
     const int m = core::index(core::mirror(static_cast<core::Joint>(j)));
-    if (m == j || p.visibility[j] != core::Visibility::Visible || s.confidence[j] <= 0 || s.confidence[m] <= 0) continue;
+    if (m == j || p.visibility[j] != core::Visibility::Visible || s.confidence[j] <= 0 || s.confidence[m] <= 0)
+      continue;
     as_labelled += (s.uv_px[j] - p.uv_colour_px[j]).norm();
     mirrored += (s.uv_px[m] - p.uv_colour_px[j]).norm();
   }
@@ -152,7 +153,8 @@ class CnnOnRenderedFrames : public ::testing::TestWithParam<Case> {
 };
 
 TEST_P(CnnOnRenderedFrames, FindsThePeopleWithVisibleKeypointsNearTheGroundTruth) {
-  if (!tracker::detector::cnn::test::model_cache_has("movenet-multipose.onnx")) GTEST_SKIP() << tracker::detector::cnn::test::missing_model_message("movenet-multipose.onnx");
+  if (!tracker::detector::cnn::test::model_cache_has("movenet-multipose.onnx"))
+    GTEST_SKIP() << tracker::detector::cnn::test::missing_model_message("movenet-multipose.onnx");
   tracker::detector::cnn::CnnSettings settings;
   settings.tiling = GetParam().tiling;
   const auto backend = tracker::detector::cnn::make_cnn_backend(settings);  // MoveNet, the default model
@@ -175,8 +177,9 @@ TEST_P(CnnOnRenderedFrames, FindsThePeopleWithVisibleKeypointsNearTheGroundTruth
               100 * keypoint_share, median, p90, 100 * within_20px, f.mirrored, f.found, exchanged_median, exchanged_p90);
   for (int j = 0; j < core::kNumJoints; ++j)
     if (!f.per_joint_px[j].empty())
-      std::printf("    %-11s n=%2zu median %5.1f px  p90 %5.1f px\n", std::string(core::joint_name(static_cast<core::Joint>(j))).c_str(),
-                  f.per_joint_px[j].size(), percentile(f.per_joint_px[j], 0.5), percentile(f.per_joint_px[j], 0.9));
+      std::printf("    %-11s n=%2zu median %5.1f px  p90 %5.1f px\n",
+                  std::string(core::joint_name(static_cast<core::Joint>(j))).c_str(), f.per_joint_px[j].size(),
+                  percentile(f.per_joint_px[j], 0.5), percentile(f.per_joint_px[j], 0.9));
   EXPECT_GE(found_share, 0.9);
   EXPECT_GE(keypoint_share, 0.9);
   EXPECT_LE(median, GetParam().max_median_px);
@@ -187,11 +190,12 @@ TEST_P(CnnOnRenderedFrames, FindsThePeopleWithVisibleKeypointsNearTheGroundTruth
   EXPECT_LE(f.mirrored, f.found / 8) << "people seen from behind labelled as facing the camera";
 }
 
-INSTANTIATE_TEST_SUITE_P(Cnn, CnnOnRenderedFrames,
-                         ::testing::Values(Case{tracker::detector::cnn::CnnTiling::FullFrame, "FullFrame", 14.0, 35.0, 0.8, 13.0, 32.0},
-                                           Case{tracker::detector::cnn::CnnTiling::Tiles2x1, "Tiles2x1", 10.0, 25.0, 0.85, 10.0, 25.0},
-                                           Case{tracker::detector::cnn::CnnTiling::PersonCrops, "PersonCrops", 8.0, 22.0, 0.9, 8.0, 22.0}),
-                         [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(
+    Cnn, CnnOnRenderedFrames,
+    ::testing::Values(Case{tracker::detector::cnn::CnnTiling::FullFrame, "FullFrame", 14.0, 35.0, 0.8, 13.0, 32.0},
+                      Case{tracker::detector::cnn::CnnTiling::Tiles2x1, "Tiles2x1", 10.0, 25.0, 0.85, 10.0, 25.0},
+                      Case{tracker::detector::cnn::CnnTiling::PersonCrops, "PersonCrops", 8.0, 22.0, 0.9, 8.0, 22.0}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace mvskel::pipeline

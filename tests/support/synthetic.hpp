@@ -78,7 +78,8 @@ struct Options {
 };
 
 // Detections of every camera, in stamp order. Camera c's frames are at (k + c / cameras) / rate.
-inline std::vector<core::Detection> generate(const core::CameraRig& rig, const std::vector<Walker>& people, const Options& o) {
+inline std::vector<core::Detection> generate(const core::CameraRig& rig, const std::vector<Walker>& people,
+                                             const Options& o) {
   std::vector<core::Detection> out;
   const int nc = static_cast<int>(rig.cameras.size());
   for (int c = 0; c < nc; ++c) {
@@ -120,13 +121,18 @@ inline std::vector<core::Detection> generate(const core::CameraRig& rig, const s
       for (int f = 0; f < fp; ++f) {
         const Eigen::Vector2d at(rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0));
         const float conf = static_cast<float>(rng.uniform(0.0, 1.0));
-        add([&](core::Joint j) { const Eigen::Vector3d b = body_offset(j); return Eigen::Vector3d(at.x() + b.x(), at.y() + b.y(), b.z()); },
+        add(
+            [&](core::Joint j) {
+              const Eigen::Vector3d b = body_offset(j);
+              return Eigen::Vector3d(at.x() + b.x(), at.y() + b.y(), b.z());
+            },
             conf, [](core::Joint) { return true; });
       }
       out.push_back(std::move(d));
     }
   }
-  std::stable_sort(out.begin(), out.end(), [](const core::Detection& a, const core::Detection& b) { return a.stamp_s < b.stamp_s; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const core::Detection& a, const core::Detection& b) { return a.stamp_s < b.stamp_s; });
   return out;
 }
 

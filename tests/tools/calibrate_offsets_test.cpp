@@ -62,7 +62,8 @@ TEST_F(CalibrateOffsets, WritesTheLiftingSnippetItDocuments) {
 TEST_F(CalibrateOffsets, TheFileLoadsBackThroughTheDetectorSettingsWithPlausibleOffsets) {
   const fs::path file = *dir_ / "offsets.yaml";
   const YAML::Node root = YAML::LoadFile(file.string());
-  const tracker::detector::DetectorSettings s = tracker::detector::parse_detector_settings(root["detector"], file.string());
+  const tracker::detector::DetectorSettings s =
+      tracker::detector::parse_detector_settings(root["detector"], file.string());
   EXPECT_TRUE(s.lifting.inward_offsets);
   const YAML::Node table = root["detector"]["lifting"]["inward_offset_m"];
   ASSERT_TRUE(table.IsMap());
@@ -78,7 +79,8 @@ TEST_F(CalibrateOffsets, TheFileLoadsBackThroughTheDetectorSettingsWithPlausible
   // The chest joint lies a few cm to ~20 cm behind the torso surface the camera sees.
   const double chest = s.lifting.inward_offset_m[core::index(core::Joint::Chest)];
   std::printf("[ offsets ] chest %.4f m, head %.4f m, neck %.4f m\n", chest,
-              s.lifting.inward_offset_m[core::index(core::Joint::Head)], s.lifting.inward_offset_m[core::index(core::Joint::Neck)]);
+              s.lifting.inward_offset_m[core::index(core::Joint::Head)],
+              s.lifting.inward_offset_m[core::index(core::Joint::Neck)]);
   EXPECT_GT(chest, 0.03);
   EXPECT_LT(chest, 0.20);
 }

@@ -71,7 +71,8 @@ TEST_F(CheckCli, MissingSceneFileExitsWithTwo) {
 std::filesystem::path fixture_scene_in(const std::filesystem::path& dir, const std::filesystem::path& rig,
                                        const std::string& name, const std::string& extra = "") {
   std::string text = slurp(sim::scene::test::fixtures_dir() / "relative_paths.yaml");
-  text = std::regex_replace(text, std::regex("calibration: \\.\\./"), "calibration: " + (sim::scene::test::fixtures_dir() / "..").string() + "/");
+  text = std::regex_replace(text, std::regex("calibration: \\.\\./"),
+                            "calibration: " + (sim::scene::test::fixtures_dir() / "..").string() + "/");
   text = std::regex_replace(text, std::regex("rig_map: rigs/test_rig.yaml"), "rig_map: " + rig.string());
   std::filesystem::create_directories(dir);
   std::ofstream(dir / name) << text << extra;

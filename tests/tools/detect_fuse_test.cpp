@@ -93,7 +93,8 @@ TEST_F(DetectFuse, TheFolderCalibrationGivesTheSameDetectionsAsTheScene) {
   const CommandResult b = run("detect " + shell_arg(render_dir()) + " --scene " + shell_arg(kScene) + " -o " + shell_arg(path("from_scene.jsonl")));
   ASSERT_EQ(a.exit_code, 0) << a.output;
   ASSERT_EQ(b.exit_code, 0) << b.output;
-  const auto x = core::io::read_detections(path("from_folder.jsonl")), y = core::io::read_detections(path("from_scene.jsonl"));
+  const auto x = core::io::read_detections(path("from_folder.jsonl")),
+             y = core::io::read_detections(path("from_scene.jsonl"));
   ASSERT_EQ(x.size(), y.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
     ASSERT_EQ(x[i].skeletons.size(), y[i].skeletons.size()) << i;

@@ -32,11 +32,13 @@ TEST(Options, ANumberOutOfRangeNamesTheOptionAndTheValue) {
 TEST(Options, CamerasAreACommaSeparatedList) {
   const fs::path dir = fs::temp_directory_path() / ("mvskel_cli_options_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const test::CommandResult one = run("render " + shell_arg(kScene) + " -o " + shell_arg(dir / "one") + " --frames 1 --cameras C2");
+  const test::CommandResult one =
+      run("render " + shell_arg(kScene) + " -o " + shell_arg(dir / "one") + " --frames 1 --cameras C2");
   ASSERT_EQ(one.exit_code, 0) << one.output;
   EXPECT_FALSE(fs::exists(dir / "one" / "C0" / "colour"));  // calibration is written for all
   EXPECT_TRUE(fs::exists(dir / "one" / "C2" / "colour"));
-  const test::CommandResult both = run("render " + shell_arg(kScene) + " -o " + shell_arg(dir / "both") + " --frames 1 --cameras C0,C2");
+  const test::CommandResult both =
+      run("render " + shell_arg(kScene) + " -o " + shell_arg(dir / "both") + " --frames 1 --cameras C0,C2");
   ASSERT_EQ(both.exit_code, 0) << both.output;
   EXPECT_TRUE(fs::exists(dir / "both" / "C0" / "colour"));
   EXPECT_TRUE(fs::exists(dir / "both" / "C2" / "colour"));

@@ -135,7 +135,8 @@ TEST(RenderCommand, InterruptedRunLeavesNoHalfWrittenFrameAndNoManifest) {
     for (const auto& [key, rel] : j.at("files").items()) {
       const fs::path file = dir / rel.get<std::string>();
       ASSERT_TRUE(fs::exists(file)) << key << ": " << file;
-      const cv::Mat img = file.extension() == ".exr" ? sim::io::read_depth_exr(file) : cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+      const cv::Mat img =
+          file.extension() == ".exr" ? sim::io::read_depth_exr(file) : cv::imread(file.string(), cv::IMREAD_UNCHANGED);
       EXPECT_FALSE(img.empty()) << key << ": " << file << " does not decode";
     }
   }

@@ -76,7 +76,8 @@ int run_calibrate(const CalibrateArgs& a) {
   tracker::detector::TruthSlot truth;
   std::vector<tracker::detector::Detector> detectors;
   for (const core::RigCamera& cam : simulator.true_rig().cameras)
-    detectors.push_back(tracker::detector::make_simulated_detector(settings, cam.calib.colour, scene.seed, truth.source()));
+    detectors.push_back(
+        tracker::detector::make_simulated_detector(settings, cam.calib.colour, scene.seed, truth.source()));
 
   tracker::detector::JointOffsetAccumulator accumulator(a.max_abs_offset_m);
   cli::ProgressBar bar("calibrate-offsets", simulator.capture_count());
@@ -99,8 +100,9 @@ int run_calibrate(const CalibrateArgs& a) {
   std::cout << "joint          offset_mm   std_mm   samples  rejected\n";
   for (int j = 0; j < core::kNumJoints; ++j) {
     char line[128];
-    std::snprintf(line, sizeof line, "%-12s %11.1f %8.1f %9d %9d\n", std::string(core::joint_name(static_cast<core::Joint>(j))).c_str(),
-                  1000.0 * e.offset_m[j], 1000.0 * e.std_m[j], e.samples[j], e.rejected[j]);
+    std::snprintf(line, sizeof line, "%-12s %11.1f %8.1f %9d %9d\n",
+                  std::string(core::joint_name(static_cast<core::Joint>(j))).c_str(), 1000.0 * e.offset_m[j],
+                  1000.0 * e.std_m[j], e.samples[j], e.rejected[j]);
     std::cout << line;
   }
   const std::string yaml = snippet(e, a, captures);

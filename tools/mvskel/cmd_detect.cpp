@@ -100,7 +100,8 @@ core::KinectCalibration read_folder_calibration(const fs::path& calib_dir, const
 
 int run_detect(const DetectArgs& a) {
   const fs::path dir = a.dir;
-  if (!fs::is_directory(dir)) throw core::InputError({dir.string(), 0, 0}, "no such folder (a folder written by mvskel render)");
+  if (!fs::is_directory(dir))
+    throw core::InputError({dir.string(), 0, 0}, "no such folder (a folder written by mvskel render)");
   const std::vector<sim::io::RecordedCaptureEntry> entries = sim::io::read_frame_index(dir);
   if (entries.empty()) throw core::InputError({(dir / "frames.jsonl").string(), 0, 0}, "lists no captures");
   const ManifestInfo manifest = read_manifest(dir);
@@ -131,7 +132,8 @@ int run_detect(const DetectArgs& a) {
       cam.name = names[i];
       const auto it = sample.find(static_cast<int>(i));
       // A camera without captures needs no detector, but make_detectors builds one per rig camera.
-      cam.calib = it == sample.end() ? core::kinect_v2_preset() : read_folder_calibration(dir / names[i] / "calib", it->second);
+      cam.calib =
+          it == sample.end() ? core::kinect_v2_preset() : read_folder_calibration(dir / names[i] / "calib", it->second);
       rig.cameras.push_back(cam);
     }
   }

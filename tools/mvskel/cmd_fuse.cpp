@@ -65,8 +65,8 @@ int run(const Options& o) {
 
   core::io::for_each_detection(o.detections, [&](core::Detection&& d, const core::SourceMark& where) {
     if (d.camera_index >= static_cast<int>(rig.cameras.size()))
-      throw core::InputError(where, "camera_index " + std::to_string(d.camera_index) + " is not in the rig " + rig_source + " (" +
-                                  std::to_string(rig.cameras.size()) + " cameras)");
+      throw core::InputError(where, "camera_index " + std::to_string(d.camera_index) + " is not in the rig " +
+                                        rig_source + " (" + std::to_string(rig.cameras.size()) + " cameras)");
     const std::string& expected = rig.cameras[static_cast<std::size_t>(d.camera_index)].name;
     if (!d.camera_name.empty() && d.camera_name != expected)
       throw core::InputError(where, "camera_name '" + d.camera_name + "' but the rig's camera " +

@@ -61,16 +61,19 @@ int run(const PaperArgs& a) {
   std::vector<eval::report::NetworkEvaluation> evals;
   for (std::size_t i = 0; i < networks.size(); ++i) evals.push_back({networks[i].first, &results[i].pose});
 
-  const auto reproj = eval::report::table_i_rows(evals, {eval::metrics::kMethodMaf30, eval::metrics::kMethodMaf40, eval::metrics::kMethodUkf},
-                                         eval::report::TableMetric::ReprojectionPx);
-  const auto mpjpe = eval::report::table_i_rows(evals, {eval::metrics::kMethodMaf30, eval::metrics::kMethodMaf40, eval::metrics::kMethodUkf},
-                                        eval::report::TableMetric::ErrorMm);
+  const auto reproj = eval::report::table_i_rows(
+      evals, {eval::metrics::kMethodMaf30, eval::metrics::kMethodMaf40, eval::metrics::kMethodUkf},
+      eval::report::TableMetric::ReprojectionPx);
+  const auto mpjpe = eval::report::table_i_rows(
+      evals, {eval::metrics::kMethodMaf30, eval::metrics::kMethodMaf40, eval::metrics::kMethodUkf},
+      eval::report::TableMetric::ErrorMm);
   std::ostringstream md;
   md << "# Table I on simulated data\n\nScenes: " << a.scenes_dir << "/paper_{1,2,4}cam.yaml, backend "
      << results.front().backend << ", " << results.front().info["duration_s"].get<double>()
      << " s each.\n\n## Reprojection error on C0 (px, eq. 7), mean ± std\n\n"
      << eval::report::table_i_markdown(reproj) << "\n## Position error (MPJPE, mm), mean ± std\n\n"
-     << eval::report::table_i_markdown(mpjpe) << "\n## Improvement of the UKF over the baselines (reprojection error)\n\n"
+     << eval::report::table_i_markdown(mpjpe)
+     << "\n## Improvement of the UKF over the baselines (reprojection error)\n\n"
      << eval::report::improvements_markdown(eval::report::improvements(reproj)) << "\n"
      << "| Network | Baseline | Ours (mean over joints) | Paper's claim | Verdict |\n|---|---|---|---|---|\n";
   for (const auto& imp : eval::report::improvements(reproj)) {

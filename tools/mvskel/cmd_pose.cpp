@@ -60,12 +60,13 @@ const cli::Registration reg{{"pose", "Print the ground-truth joints of every per
         if (o->coco) {
           const auto c = sim::humans::coco17_at(h, o->at_s);
           for (int i = 0; i < 17; ++i)
-            std::printf("  coco %-14s %9.4f %9.4f %9.4f\n", std::string(core::joint_name(core::JointSet::Coco17, i)).c_str(),
-                        c[i].x(), c[i].y(), c[i].z());
+            std::printf("  coco %-14s %9.4f %9.4f %9.4f\n",
+                        std::string(core::joint_name(core::JointSet::Coco17, i)).c_str(), c[i].x(), c[i].y(), c[i].z());
         }
       }
       if (!o->image.empty()) {
-        core::io::write_png(o->image, sim::humans::preview_image(people, o->at_s, parse_xyz(o->camera_at, "--camera-at"),
+        core::io::write_png(o->image,
+                            sim::humans::preview_image(people, o->at_s, parse_xyz(o->camera_at, "--camera-at"),
                                                        parse_xyz(o->look_at, "--look-at"), 960, 720));
         std::printf("# preview written to %s\n", o->image.c_str());
       }

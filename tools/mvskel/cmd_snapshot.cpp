@@ -18,10 +18,12 @@ using core::Joint;
 
 // Bones of the 15-joint model for drawing.
 constexpr std::pair<core::Joint, core::Joint> kBones[] = {
-    {core::Joint::Head, core::Joint::Neck},       {core::Joint::Neck, core::Joint::Chest},      {core::Joint::Neck, core::Joint::RShoulder},
-    {core::Joint::RShoulder, core::Joint::RElbow}, {core::Joint::RElbow, core::Joint::RWrist},  {core::Joint::Neck, core::Joint::LShoulder},
-    {core::Joint::LShoulder, core::Joint::LElbow}, {core::Joint::LElbow, core::Joint::LWrist},  {core::Joint::Chest, core::Joint::RHip},
-    {core::Joint::RHip, core::Joint::RKnee},       {core::Joint::RKnee, core::Joint::RAnkle},   {core::Joint::Chest, core::Joint::LHip},
+    {core::Joint::Head, core::Joint::Neck},        {core::Joint::Neck, core::Joint::Chest},
+    {core::Joint::Neck, core::Joint::RShoulder},   {core::Joint::RShoulder, core::Joint::RElbow},
+    {core::Joint::RElbow, core::Joint::RWrist},    {core::Joint::Neck, core::Joint::LShoulder},
+    {core::Joint::LShoulder, core::Joint::LElbow}, {core::Joint::LElbow, core::Joint::LWrist},
+    {core::Joint::Chest, core::Joint::RHip},       {core::Joint::RHip, core::Joint::RKnee},
+    {core::Joint::RKnee, core::Joint::RAnkle},     {core::Joint::Chest, core::Joint::LHip},
     {core::Joint::LHip, core::Joint::LKnee},       {core::Joint::LKnee, core::Joint::LAnkle}};
 
 void draw_truth(cv::Mat& img, const core::FrameTruth& truth) {

@@ -121,14 +121,16 @@ int run_sweep(const SweepArgs& a) {
   const pipeline::SweepSpec spec = pipeline::load_sweep(sweep_file);
   const std::vector<pipeline::SweepPoint> points = pipeline::expand_grid(spec);
   std::string shape;
-  for (const pipeline::SweepAxis& axis : spec.axes) shape += (shape.empty() ? "" : " x ") + axis.name + " (" + std::to_string(axis.values.size()) + ")";
+  for (const pipeline::SweepAxis& axis : spec.axes)
+    shape += (shape.empty() ? "" : " x ") + axis.name + " (" + std::to_string(axis.values.size()) + ")";
   if (!spec.seeds.empty()) shape += " x seeds (" + std::to_string(spec.seeds.size()) + ")";
   std::cout << "sweep " << a.sweep << ": " << points.size() << " runs: " << shape << ", base scene "
             << spec.base_scene.lexically_normal().string() << "\n";
   pipeline::validate_sweep(spec, points);  // every value and every point through the loader, before any run
   if (a.check_only) {
     for (const pipeline::SweepPoint& p : points)
-      std::cout << "run " << p.index << " " << p.run_id << ": " << describe(spec, pipeline::point_parameters(spec, p)) << "\n";
+      std::cout << "run " << p.index << " " << p.run_id << ": " << describe(spec, pipeline::point_parameters(spec, p))
+                << "\n";
     std::cout << "OK\n";
     return 0;
   }
@@ -142,7 +144,8 @@ int run_sweep(const SweepArgs& a) {
   std::vector<json> results(points.size());
   std::vector<std::size_t> queue;
   for (const pipeline::SweepPoint& p : points) {
-    results[p.index] = finished_result(runs / (p.run_id + ".json"), pipeline::point_parameters(spec, p), pipeline::point_fingerprint(spec, p));
+    results[p.index] = finished_result(runs / (p.run_id + ".json"), pipeline::point_parameters(spec, p),
+                                       pipeline::point_fingerprint(spec, p));
     if (results[p.index].is_null()) queue.push_back(p.index);
   }
   const std::size_t skipped = points.size() - queue.size();
@@ -183,7 +186,8 @@ int run_sweep(const SweepArgs& a) {
     running.erase(it);
     const fs::path log = runs / ("." + p.run_id + ".log.tmp");
     const json result = WIFEXITED(status) && WEXITSTATUS(status) == 0
-                            ? finished_result(runs / (p.run_id + ".json"), pipeline::point_parameters(spec, p), pipeline::point_fingerprint(spec, p))
+                            ? finished_result(runs / (p.run_id + ".json"), pipeline::point_parameters(spec, p),
+                                              pipeline::point_fingerprint(spec, p))
                             : json();
     std::error_code ec;
     if (!result.is_null()) {
@@ -214,7 +218,8 @@ int run_sweep(const SweepArgs& a) {
               << " runs finished; the same command resumes the sweep\n";
     return 130;
   }
-  for (const fs::path& plot : pipeline::write_sweep_plots(out, spec, points, results)) std::cout << "plot: " << plot.string() << "\n";
+  for (const fs::path& plot : pipeline::write_sweep_plots(out, spec, points, results))
+    std::cout << "plot: " << plot.string() << "\n";
   std::cout << "results: " << (out / "results.csv").string() << " (" << finished << " rows)\n";
   if (failed > 0) {
     std::cerr << "mvskel: " << failed << " runs failed (logs in " << runs.string() << ")\n";

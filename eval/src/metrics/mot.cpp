@@ -31,7 +31,8 @@ void require_unique(std::span<const int> ids, const char* what) {
   std::set<int> seen;
   for (int id : ids)
     if (!seen.insert(id).second)
-      throw core::InputError(std::string("MOT update: ") + what + " id " + std::to_string(id) + " appears twice in one frame");
+      throw core::InputError(std::string("MOT update: ") + what + " id " + std::to_string(id) +
+                             " appears twice in one frame");
 }
 }  // namespace
 
@@ -155,7 +156,6 @@ void MotAccumulator::update_people(std::int64_t frame, std::span<const core::Per
 }
 
 // ---- summary
-
 
 namespace {
 double ratio(double num, double den) { return den == 0 ? std::numeric_limits<double>::quiet_NaN() : num / den; }

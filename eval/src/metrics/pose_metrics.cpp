@@ -86,7 +86,8 @@ std::optional<Similarity> umeyama_similarity(std::span<const Eigen::Vector3d> fr
   return sim;
 }
 
-core::JointArray<std::optional<double>> procrustes_joint_errors_mm(const EstimatedPerson& e, const core::PersonPose& truth) {
+core::JointArray<std::optional<double>> procrustes_joint_errors_mm(const EstimatedPerson& e,
+                                                                   const core::PersonPose& truth) {
   std::vector<Eigen::Vector3d> from, to;
   from.reserve(core::kNumJoints);
   to.reserve(core::kNumJoints);
@@ -120,7 +121,9 @@ std::optional<Eigen::Vector3d> person_centroid_m(const EstimatedPerson& p) {
   return sum / n;
 }
 
-Eigen::Vector3d person_centroid_m(const core::PersonPose& truth) { return truth.p_world_m[core::index(core::Joint::Chest)]; }
+Eigen::Vector3d person_centroid_m(const core::PersonPose& truth) {
+  return truth.p_world_m[core::index(core::Joint::Chest)];
+}
 
 std::vector<PersonMatch> match_people(std::span<const core::PersonPose> truth,
                                       std::span<const EstimatedPerson> estimates, double gate_m) {

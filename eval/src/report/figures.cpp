@@ -39,7 +39,8 @@ void write_standard_figures(const std::filesystem::path& dir, const metrics::Pos
     style.title = "Position error vs distance to the nearest camera";
     style.x_label = "distance (m)";
     style.y_label = "error (mm)";
-    core::io::write_png(dir / "error_distance.png", scatter_plot(error_vs_camera_distance(samples), style, 1), kPlotPngCompression);
+    core::io::write_png(dir / "error_distance.png", scatter_plot(error_vs_camera_distance(samples), style, 1),
+                        kPlotPngCompression);
     r.figures.emplace_back(style.title, "error_distance.png");
 
     std::vector<std::string> categories;
@@ -65,7 +66,8 @@ void write_standard_figures(const std::filesystem::path& dir, const metrics::Pos
     style.title = method + ": track ids over time";
     style.x_label = "time (s)";
     const std::string file = "tracks_" + file_safe(method) + ".png";
-    core::io::write_png(dir / file, track_timeline(track_spans(acc->events(), stamp_of_frame), style), kPlotPngCompression);
+    core::io::write_png(dir / file, track_timeline(track_spans(acc->events(), stamp_of_frame), style),
+                        kPlotPngCompression);
     r.figures.emplace_back(style.title, file);
   }
 }

@@ -72,7 +72,8 @@ cv::Mat scatter_plot(const std::vector<Series>& series, const PlotStyle& style, 
   return c.image;
 }
 
-std::vector<TrackSpan> track_spans(const std::vector<metrics::MotEvent>& events, const std::vector<double>& stamp_of_frame) {
+std::vector<TrackSpan> track_spans(const std::vector<metrics::MotEvent>& events,
+                                   const std::vector<double>& stamp_of_frame) {
   const auto nframes = static_cast<std::int64_t>(stamp_of_frame.size());
   auto span_end = [&](std::int64_t f) {
     if (f + 1 < nframes) return stamp_of_frame[f + 1];
@@ -89,7 +90,8 @@ std::vector<TrackSpan> track_spans(const std::vector<metrics::MotEvent>& events,
     out.push_back({track, o.truth_id, stamp_of_frame[o.first], span_end(o.last)});
   };
   for (const metrics::MotEvent& e : events) {
-    if (e.type != metrics::MotEventType::Match && e.type != metrics::MotEventType::Switch && e.type != metrics::MotEventType::FalsePositive)
+    if (e.type != metrics::MotEventType::Match && e.type != metrics::MotEventType::Switch &&
+        e.type != metrics::MotEventType::FalsePositive)
       continue;
     if (e.frame < 0 || e.frame >= nframes) continue;
     const int truth = e.type == metrics::MotEventType::FalsePositive ? -1 : e.truth_id;

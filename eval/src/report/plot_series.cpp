@@ -5,8 +5,8 @@
 
 namespace mvskel::eval::report {
 
-std::vector<Series> error_over_time(const std::vector<metrics::PoseSample>& samples, const std::vector<core::Joint>& joints,
-                                    bool reprojection) {
+std::vector<Series> error_over_time(const std::vector<metrics::PoseSample>& samples,
+                                    const std::vector<core::Joint>& joints, bool reprojection) {
   std::vector<Series> out;
   for (core::Joint j : joints) {
     // Mean over the persons at one stamp; std::map keeps the stamps in time order.

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 
-
 namespace mvskel::eval::report {
 
 namespace {

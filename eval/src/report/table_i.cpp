@@ -33,7 +33,8 @@ std::vector<TableIRow> table_i_rows(const std::vector<NetworkEvaluation>& networ
   for (const NetworkEvaluation& n : networks) {
     if (!n.evaluation) continue;
     for (const std::string& m : methods)
-      if (const metrics::PoseAccumulator* acc = n.evaluation->find(m)) rows.push_back(table_i_row(n.network, m, acc->summary(), metric));
+      if (const metrics::PoseAccumulator* acc = n.evaluation->find(m))
+        rows.push_back(table_i_row(n.network, m, acc->summary(), metric));
   }
   return rows;
 }

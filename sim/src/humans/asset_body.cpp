@@ -17,9 +17,10 @@ namespace {
 // (nearest joint in the rest pose when no bone is mapped).
 core::BodyPart part_near(const RestLandmarks& L, const Eigen::Vector3d& p) {
   static constexpr std::array<core::BodyPart, core::kNumJoints> kPart = {
-      core::BodyPart::Head, core::BodyPart::Neck, core::BodyPart::RUpperArm, core::BodyPart::RForearm, core::BodyPart::RHand,
-      core::BodyPart::LUpperArm, core::BodyPart::LForearm, core::BodyPart::LHand, core::BodyPart::RThigh, core::BodyPart::RShin,
-      core::BodyPart::RFoot, core::BodyPart::LThigh, core::BodyPart::LShin, core::BodyPart::LFoot, core::BodyPart::Torso};
+      core::BodyPart::Head,   core::BodyPart::Neck,      core::BodyPart::RUpperArm, core::BodyPart::RForearm,
+      core::BodyPart::RHand,  core::BodyPart::LUpperArm, core::BodyPart::LForearm,  core::BodyPart::LHand,
+      core::BodyPart::RThigh, core::BodyPart::RShin,     core::BodyPart::RFoot,     core::BodyPart::LThigh,
+      core::BodyPart::LShin,  core::BodyPart::LFoot,     core::BodyPart::Torso};
   int best = 0;
   for (int j = 1; j < core::kNumJoints; ++j)
     if ((L.joint[j] - p).squaredNorm() < (L.joint[best] - p).squaredNorm()) best = j;
@@ -64,8 +65,9 @@ SkinnedBody build_asset_body(const HumanModel& m) {
       const aiBone* b = mesh->mBones[bi];
       const int bone = m.clip.skeleton.find(b->mName.C_Str());
       if (bone < 0)
-        throw core::InputError(m.spec.mark, "bone '" + std::string(b->mName.C_Str()) + "' of body asset '" + file.string() +
-                                          "' is not in motion clip '" + m.clip.file.string() + "'");
+        throw core::InputError(m.spec.mark, "bone '" + std::string(b->mName.C_Str()) + "' of body asset '" +
+                                                file.string() + "' is not in motion clip '" + m.clip.file.string() +
+                                                "'");
       if (!skin_of_bone.count(bone)) {
         skin_of_bone[bone] = static_cast<int>(body.skin_bones.size());
         body.skin_bones.push_back(bone);

@@ -140,7 +140,8 @@ void pose_bones(const HumanModel& m, double t_s, BonePose& out) {
 Human make_human(const PersonSpec& spec) {
   if (!(spec.body.height_m > 0.3 && spec.body.height_m < 3.0))
     throw core::InputError(spec.mark, "body height_m must be in (0.3, 3) m");
-  if (!(spec.body.girth > 0.2 && spec.body.girth < 5.0)) throw core::InputError(spec.mark, "body girth must be in (0.2, 5)");
+  if (!(spec.body.girth > 0.2 && spec.body.girth < 5.0))
+    throw core::InputError(spec.mark, "body girth must be in (0.2, 5)");
   if (!(spec.motion.speed >= 0.0)) throw core::InputError(spec.mark, "motion speed must be >= 0");
   for (std::size_t i = 1; i < spec.placement.path.size(); ++i)
     if (!(spec.placement.path[i].t_s > spec.placement.path[i - 1].t_s))
@@ -153,7 +154,8 @@ Human make_human(const PersonSpec& spec) {
   drop_leading_frames(m->clip, m->rig.reference_frames, spec.mark);
   const Skeleton& sk = m->clip.skeleton;
   for (int j = 0; j < core::kNumJoints; ++j)
-    m->joint_bone[j] = resolve(sk, m->rig.joints[j], "joint " + std::string(core::joint_name(static_cast<core::Joint>(j))), m->clip);
+    m->joint_bone[j] =
+        resolve(sk, m->rig.joints[j], "joint " + std::string(core::joint_name(static_cast<core::Joint>(j))), m->clip);
   m->face_bone = resolve(sk, {m->rig.face_bone, {}, m->rig.face_mark}, "face", m->clip);
   for (const auto* lm : {&m->rig.head_top, &m->rig.r_toe, &m->rig.l_toe})
     if (*lm) resolve(sk, **lm, "landmark", m->clip);
@@ -188,7 +190,8 @@ Human make_human(const PersonSpec& spec) {
     m->clip_standing_height_m = (r.head_top.z() - hip_centre.z() + legs) / (1.0 - kAnkleHeightPerH);
   }
   if (!(m->clip_standing_height_m > 1e-3))
-    throw core::InputError(spec.mark, "the rest skeleton of '" + spec.motion.clip.string() + "' has no height (check the rig map's up axis)");
+    throw core::InputError(spec.mark, "the rest skeleton of '" + spec.motion.clip.string() +
+                                          "' has no height (check the rig map's up axis)");
   m->height_scale = spec.body.height_m / m->clip_standing_height_m;
   set_frame(m->unit_scale_m * m->height_scale, 0.0);
 
@@ -196,7 +199,8 @@ Human make_human(const PersonSpec& spec) {
   // clip's lowest instant, so a clip that jumps leaves the floor rather than sinking into it.
   {
     const RestLandmarks r = rest_landmarks(*m);
-    const int ra = m->joint_bone[core::index(core::Joint::RAnkle)], la = m->joint_bone[core::index(core::Joint::LAnkle)];
+    const int ra = m->joint_bone[core::index(core::Joint::RAnkle)],
+              la = m->joint_bone[core::index(core::Joint::LAnkle)];
     const std::array<std::pair<int, Eigen::Vector3d>, 4> soles = {{
         {ra, m->rest_global_body[ra].inverse() * r.r_heel}, {ra, m->rest_global_body[ra].inverse() * r.r_toe},
         {la, m->rest_global_body[la].inverse() * r.l_heel}, {la, m->rest_global_body[la].inverse() * r.l_toe}}};

@@ -22,7 +22,16 @@ namespace mvskel::sim::humans {
 namespace {
 
 // Target points: the 15 joints, then these.
-enum Extra { kHipCentre = core::kNumJoints, kHeadTop, kRHandTip, kLHandTip, kRToe, kLToe, kFace0, kNumPoints = kFace0 + kNumFacePoints };
+enum Extra {
+  kHipCentre = core::kNumJoints,
+  kHeadTop,
+  kRHandTip,
+  kLHandTip,
+  kRToe,
+  kLToe,
+  kFace0,
+  kNumPoints = kFace0 + kNumFacePoints
+};
 enum class Secondary { Points, BoneForward, BoneUp };
 
 struct TargetBone {
@@ -39,20 +48,124 @@ struct TargetBone {
 const std::vector<TargetBone>& target_bones() {
   using J = core::Joint;
   static const std::vector<TargetBone> k = {
-      {core::BodyPart::Pelvis, kHipCentre, core::index(J::Chest), {core::index(J::Chest), core::index(J::RHip), core::index(J::LHip)}, J::Chest, Secondary::Points, core::index(J::RHip), core::index(J::LHip), 0.15},
-      {core::BodyPart::Torso, core::index(J::Chest), core::index(J::Neck), {core::index(J::Neck), core::index(J::RShoulder), core::index(J::LShoulder)}, J::Chest, Secondary::Points, core::index(J::RShoulder), core::index(J::LShoulder), 0.15},
-      {core::BodyPart::Head, core::index(J::Neck), core::index(J::Head), {core::index(J::Head), kHeadTop, kFace0, kFace0 + 1, kFace0 + 2, kFace0 + 3, kFace0 + 4}, J::Head, Secondary::Points, kFace0 + 4, kFace0 + 3, 0.09},
-      {core::BodyPart::RUpperArm, core::index(J::RShoulder), core::index(J::RElbow), {core::index(J::RElbow)}, J::RShoulder, Secondary::BoneForward, 0, 0, 0.05},
-      {core::BodyPart::RForearm, core::index(J::RElbow), core::index(J::RWrist), {core::index(J::RWrist)}, J::RElbow, Secondary::BoneForward, 0, 0, 0.04},
-      {core::BodyPart::RHand, core::index(J::RWrist), kRHandTip, {kRHandTip}, J::RWrist, Secondary::BoneForward, 0, 0, 0.035},
-      {core::BodyPart::LUpperArm, core::index(J::LShoulder), core::index(J::LElbow), {core::index(J::LElbow)}, J::LShoulder, Secondary::BoneForward, 0, 0, 0.05},
-      {core::BodyPart::LForearm, core::index(J::LElbow), core::index(J::LWrist), {core::index(J::LWrist)}, J::LElbow, Secondary::BoneForward, 0, 0, 0.04},
-      {core::BodyPart::LHand, core::index(J::LWrist), kLHandTip, {kLHandTip}, J::LWrist, Secondary::BoneForward, 0, 0, 0.035},
-      {core::BodyPart::RThigh, core::index(J::RHip), core::index(J::RKnee), {core::index(J::RKnee)}, J::RHip, Secondary::BoneForward, 0, 0, 0.08},
-      {core::BodyPart::RShin, core::index(J::RKnee), core::index(J::RAnkle), {core::index(J::RAnkle)}, J::RKnee, Secondary::BoneForward, 0, 0, 0.055},
+      {core::BodyPart::Pelvis,
+       kHipCentre,
+       core::index(J::Chest),
+       {core::index(J::Chest), core::index(J::RHip), core::index(J::LHip)},
+       J::Chest,
+       Secondary::Points,
+       core::index(J::RHip),
+       core::index(J::LHip),
+       0.15},
+      {core::BodyPart::Torso,
+       core::index(J::Chest),
+       core::index(J::Neck),
+       {core::index(J::Neck), core::index(J::RShoulder), core::index(J::LShoulder)},
+       J::Chest,
+       Secondary::Points,
+       core::index(J::RShoulder),
+       core::index(J::LShoulder),
+       0.15},
+      {core::BodyPart::Head,
+       core::index(J::Neck),
+       core::index(J::Head),
+       {core::index(J::Head), kHeadTop, kFace0, kFace0 + 1, kFace0 + 2, kFace0 + 3, kFace0 + 4},
+       J::Head,
+       Secondary::Points,
+       kFace0 + 4,
+       kFace0 + 3,
+       0.09},
+      {core::BodyPart::RUpperArm,
+       core::index(J::RShoulder),
+       core::index(J::RElbow),
+       {core::index(J::RElbow)},
+       J::RShoulder,
+       Secondary::BoneForward,
+       0,
+       0,
+       0.05},
+      {core::BodyPart::RForearm,
+       core::index(J::RElbow),
+       core::index(J::RWrist),
+       {core::index(J::RWrist)},
+       J::RElbow,
+       Secondary::BoneForward,
+       0,
+       0,
+       0.04},
+      {core::BodyPart::RHand,
+       core::index(J::RWrist),
+       kRHandTip,
+       {kRHandTip},
+       J::RWrist,
+       Secondary::BoneForward,
+       0,
+       0,
+       0.035},
+      {core::BodyPart::LUpperArm,
+       core::index(J::LShoulder),
+       core::index(J::LElbow),
+       {core::index(J::LElbow)},
+       J::LShoulder,
+       Secondary::BoneForward,
+       0,
+       0,
+       0.05},
+      {core::BodyPart::LForearm,
+       core::index(J::LElbow),
+       core::index(J::LWrist),
+       {core::index(J::LWrist)},
+       J::LElbow,
+       Secondary::BoneForward,
+       0,
+       0,
+       0.04},
+      {core::BodyPart::LHand,
+       core::index(J::LWrist),
+       kLHandTip,
+       {kLHandTip},
+       J::LWrist,
+       Secondary::BoneForward,
+       0,
+       0,
+       0.035},
+      {core::BodyPart::RThigh,
+       core::index(J::RHip),
+       core::index(J::RKnee),
+       {core::index(J::RKnee)},
+       J::RHip,
+       Secondary::BoneForward,
+       0,
+       0,
+       0.08},
+      {core::BodyPart::RShin,
+       core::index(J::RKnee),
+       core::index(J::RAnkle),
+       {core::index(J::RAnkle)},
+       J::RKnee,
+       Secondary::BoneForward,
+       0,
+       0,
+       0.055},
       {core::BodyPart::RFoot, core::index(J::RAnkle), kRToe, {kRToe}, J::RAnkle, Secondary::BoneUp, 0, 0, 0.04},
-      {core::BodyPart::LThigh, core::index(J::LHip), core::index(J::LKnee), {core::index(J::LKnee)}, J::LHip, Secondary::BoneForward, 0, 0, 0.08},
-      {core::BodyPart::LShin, core::index(J::LKnee), core::index(J::LAnkle), {core::index(J::LAnkle)}, J::LKnee, Secondary::BoneForward, 0, 0, 0.055},
+      {core::BodyPart::LThigh,
+       core::index(J::LHip),
+       core::index(J::LKnee),
+       {core::index(J::LKnee)},
+       J::LHip,
+       Secondary::BoneForward,
+       0,
+       0,
+       0.08},
+      {core::BodyPart::LShin,
+       core::index(J::LKnee),
+       core::index(J::LAnkle),
+       {core::index(J::LAnkle)},
+       J::LKnee,
+       Secondary::BoneForward,
+       0,
+       0,
+       0.055},
       {core::BodyPart::LFoot, core::index(J::LAnkle), kLToe, {kLToe}, J::LAnkle, Secondary::BoneUp, 0, 0, 0.04}};
   return k;
 }
@@ -61,7 +174,8 @@ const std::vector<TargetBone>& target_bones() {
 // rotation applied to its rest direction.
 bool primary_from_bone(int bone_index) {
   const core::BodyPart p = target_bones()[bone_index].part;
-  return p == core::BodyPart::RHand || p == core::BodyPart::LHand || p == core::BodyPart::RFoot || p == core::BodyPart::LFoot;
+  return p == core::BodyPart::RHand || p == core::BodyPart::LHand || p == core::BodyPart::RFoot ||
+         p == core::BodyPart::LFoot;
 }
 
 Eigen::Matrix3d frame(const Eigen::Vector3d& primary, const Eigen::Vector3d& secondary) {
@@ -111,7 +225,8 @@ void solve(const HumanModel& m, const Retarget& r, const std::vector<Eigen::Affi
   q[kHipCentre] = src[kHipCentre] + Eigen::Vector3d(0, 0, r.dz_m);
   for (std::size_t b = 0; b < bones.size(); ++b) {
     const TargetBone& tb = bones[b];
-    const Eigen::Matrix3d rel = bone_rotation(m, global[m.joint_bone[core::index(tb.src_bone_joint)]]) * r.src_rest_rotation[b].transpose();
+    const Eigen::Matrix3d rel =
+        bone_rotation(m, global[m.joint_bone[core::index(tb.src_bone_joint)]]) * r.src_rest_rotation[b].transpose();
     const Eigen::Vector3d primary = primary_from_bone(static_cast<int>(b)) ? Eigen::Vector3d(rel * r.src_rest_primary[b])
                                                                            : Eigen::Vector3d(src[tb.end] - src[tb.origin]);
     Eigen::Vector3d secondary;
@@ -164,11 +279,13 @@ SkinnedBody build_human_zae_body(HumanModel& m) {
   const char* models = std::getenv("MVSKEL_ASSIMP_MODELS_DIR");
   const std::filesystem::path models_dir = models != nullptr && *models != '\0' ? models : "/usr/share/assimp/models";
   const std::filesystem::path file = m.spec.body.asset.empty() ? models_dir / "Collada" / "human.zae" : m.spec.body.asset;
-  if (!std::filesystem::is_regular_file(file)) throw core::InputError(m.spec.mark, "body mesh '" + file.string() + "' does not exist");
+  if (!std::filesystem::is_regular_file(file))
+    throw core::InputError(m.spec.mark, "body mesh '" + file.string() + "' does not exist");
   Landmarks L = load_landmarks(default_rigs_dir() / "human_zae_landmarks.yaml");
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
-  if (scene == nullptr || scene->mNumMeshes == 0) throw core::InputError(m.spec.mark, "cannot read body mesh '" + file.string() + "': " + importer.GetErrorString());
+  if (scene == nullptr || scene->mNumMeshes == 0)
+    throw core::InputError(m.spec.mark, "cannot read body mesh '" + file.string() + "': " + importer.GetErrorString());
 
   // Gather all meshes (body and eyes) in the body frame, scaled to height_m, soles at z = 0.
   std::vector<float> xyz;
@@ -217,8 +334,10 @@ SkinnedBody build_human_zae_body(HumanModel& m) {
     const int clip_bone = m.joint_bone[core::index(tb.src_bone_joint)];
     r->src_rest_rotation.push_back(bone_rotation(m, rest_clip[clip_bone]));
     Eigen::Vector3d src_primary = src[tb.end] - src[tb.origin];
-    if (tb.part == core::BodyPart::RHand) src_primary = src[core::index(core::Joint::RWrist)] - src[core::index(core::Joint::RElbow)];
-    if (tb.part == core::BodyPart::LHand) src_primary = src[core::index(core::Joint::LWrist)] - src[core::index(core::Joint::LElbow)];
+    if (tb.part == core::BodyPart::RHand)
+      src_primary = src[core::index(core::Joint::RWrist)] - src[core::index(core::Joint::RElbow)];
+    if (tb.part == core::BodyPart::LHand)
+      src_primary = src[core::index(core::Joint::LWrist)] - src[core::index(core::Joint::LElbow)];
     if (tb.part == core::BodyPart::RFoot) src_primary = src_rest.r_toe - src[core::index(core::Joint::RAnkle)];
     if (tb.part == core::BodyPart::LFoot) src_primary = src_rest.l_toe - src[core::index(core::Joint::LAnkle)];
     r->src_rest_primary.push_back(src_primary);
@@ -227,10 +346,15 @@ SkinnedBody build_human_zae_body(HumanModel& m) {
     r->rest_frame.push_back(frame(r->rest[tb.end] - r->rest[tb.origin], secondary));
   }
   // Hip height: the target's legs (plus ankle height) against the clip's, so the feet stay on the floor.
-  const auto leg = [](const auto& p, core::Joint h, core::Joint k, core::Joint a) { return (p[core::index(h)] - p[core::index(k)]).norm() + (p[core::index(k)] - p[core::index(a)]).norm(); };
-  const double tgt_leg = 0.5 * (leg(r->rest, core::Joint::RHip, core::Joint::RKnee, core::Joint::RAnkle) + leg(r->rest, core::Joint::LHip, core::Joint::LKnee, core::Joint::LAnkle)) +
-                         0.5 * (r->rest[core::index(core::Joint::RAnkle)].z() + r->rest[core::index(core::Joint::LAnkle)].z());
-  const double src_leg = 0.5 * (leg(src, core::Joint::RHip, core::Joint::RKnee, core::Joint::RAnkle) + leg(src, core::Joint::LHip, core::Joint::LKnee, core::Joint::LAnkle)) +
+  const auto leg = [](const auto& p, core::Joint h, core::Joint k, core::Joint a) {
+    return (p[core::index(h)] - p[core::index(k)]).norm() + (p[core::index(k)] - p[core::index(a)]).norm();
+  };
+  const double tgt_leg =
+      0.5 * (leg(r->rest, core::Joint::RHip, core::Joint::RKnee, core::Joint::RAnkle) +
+             leg(r->rest, core::Joint::LHip, core::Joint::LKnee, core::Joint::LAnkle)) +
+      0.5 * (r->rest[core::index(core::Joint::RAnkle)].z() + r->rest[core::index(core::Joint::LAnkle)].z());
+  const double src_leg = 0.5 * (leg(src, core::Joint::RHip, core::Joint::RKnee, core::Joint::RAnkle) +
+                                leg(src, core::Joint::LHip, core::Joint::LKnee, core::Joint::LAnkle)) +
                          (src[core::index(core::Joint::RAnkle)].z() - src_rest.r_heel.z());
   r->dz_m = tgt_leg - src_leg;
   r->T_clip_body = m.T_body_clip.inverse();
@@ -260,7 +384,8 @@ SkinnedBody build_human_zae_body(HumanModel& m) {
     const Eigen::Vector3d p = body.rest.positions_m[v].cast<double>();
     std::vector<std::pair<double, int>> d;
     for (std::size_t b = 0; b < bones.size(); ++b) {
-      const Eigen::Vector3d a = r->rest[bones[b].origin], e = r->rest[bones[b].end == core::index(core::Joint::Head) ? kHeadTop : bones[b].end];
+      const Eigen::Vector3d a = r->rest[bones[b].origin],
+                            e = r->rest[bones[b].end == core::index(core::Joint::Head) ? kHeadTop : bones[b].end];
       const Eigen::Vector3d ab = e - a;
       const double u = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
       d.push_back({(p - (a + u * ab)).norm() / (bones[b].radius_m * size), static_cast<int>(b)});
@@ -280,7 +405,11 @@ SkinnedBody build_human_zae_body(HumanModel& m) {
     core::BodyPart part = bones[d[0].second].part;
     Rgb8 colour = look.skin;
     switch (part) {
-      case core::BodyPart::Pelvis: case core::BodyPart::RThigh: case core::BodyPart::LThigh: case core::BodyPart::RShin: case core::BodyPart::LShin: colour = look.trousers; break;
+      case core::BodyPart::Pelvis:
+      case core::BodyPart::RThigh:
+      case core::BodyPart::LThigh:
+      case core::BodyPart::RShin:
+      case core::BodyPart::LShin: colour = look.trousers; break;
       case core::BodyPart::Torso: colour = look.shirt; break;
       case core::BodyPart::RUpperArm: case core::BodyPart::LUpperArm: colour = look.shirt; break;
       case core::BodyPart::RFoot: case core::BodyPart::LFoot: colour = look.shoes; break;

@@ -40,7 +40,8 @@ struct HumanModel {
   MotionClip clip;
   RigMap rig;
   core::JointArray<int> joint_bone{};               // skeleton bone carrying each joint
-  core::JointArray<Eigen::Vector3d> joint_local = core::zero_joints<Eigen::Vector3d>();  // in that bone's frame, clip units
+  core::JointArray<Eigen::Vector3d> joint_local =
+      core::zero_joints<Eigen::Vector3d>();  // in that bone's frame, clip units
   int face_bone = -1;
   std::array<Eigen::Vector3d, kNumFacePoints> face_local{};
   int root_bone = -1;                         // topmost bone with position keys (root motion)

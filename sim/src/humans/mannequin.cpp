@@ -121,7 +121,8 @@ SkinnedBody build_mannequin(const HumanModel& m) {
     for (std::size_t i = 0; i + 1 < t.keys.size(); ++i) {
       const double zmid = 0.5 * (t.keys[i].p.z() + t.keys[i + 1].p.z());
       const bool lower = (zmid - z0) / (z1 - z0) < f_belt;
-      t.segments.push_back({B.skin(driver(t.keys[i].p.z() + 1e-4)), lower ? core::BodyPart::Pelvis : core::BodyPart::Torso,
+      t.segments.push_back({B.skin(driver(t.keys[i].p.z() + 1e-4)),
+                            lower ? core::BodyPart::Pelvis : core::BodyPart::Torso,
                             lower ? look.trousers : look.shirt});
       if (i > 0 && t.segments[i].skin_bone != t.segments[i - 1].skin_bone) t.keys[i].blend_m = 0.05 * s;
     }
@@ -137,7 +138,8 @@ SkinnedBody build_mannequin(const HumanModel& m) {
     const double r = 0.05 * s * g;
     t.keys = {{J(core::Joint::Neck) - up * 0.03 * s, r, r, 0.0}, {L.head_base, 0.9 * r, 0.9 * r, 0.03 * s},
               {L.head_base + up * 0.04 * s, 0.9 * r, 0.9 * r, 0.0}};
-    t.segments = {{B.skin(bone(core::Joint::Neck)), core::BodyPart::Neck, look.skin}, {B.skin(m.face_bone), core::BodyPart::Neck, look.skin}};
+    t.segments = {{B.skin(bone(core::Joint::Neck)), core::BodyPart::Neck, look.skin},
+                  {B.skin(m.face_bone), core::BodyPart::Neck, look.skin}};
     append_tube(t, B.body);
   }
 
@@ -146,7 +148,8 @@ SkinnedBody build_mannequin(const HumanModel& m) {
   {
     // The crown at the rig's head top (so the body is height_m tall), kept 8-14.5 cm above the
     // nose so that a rig with an odd head end still gets a head-sized head.
-    const double top_z = std::clamp(L.head_top.z(), J(core::Joint::Head).z() + 0.08 * s, J(core::Joint::Head).z() + 0.145 * s);
+    const double top_z =
+        std::clamp(L.head_top.z(), J(core::Joint::Head).z() + 0.08 * s, J(core::Joint::Head).z() + 0.145 * s);
     Eigen::Vector3d centre = J(core::Joint::Head) - fwd * 0.085 * s;
     centre.z() = top_z - 0.115 * s;
     const std::size_t first = B.body.rest.positions_m.size();
@@ -160,8 +163,9 @@ SkinnedBody build_mannequin(const HumanModel& m) {
 
   // --- Arms: shoulder -> elbow -> wrist -> hand tip; short sleeves; flat hands.
   for (const bool right : {true, false}) {
-    const core::Joint sh = right ? core::Joint::RShoulder : core::Joint::LShoulder, el = right ? core::Joint::RElbow : core::Joint::LElbow,
-                wr = right ? core::Joint::RWrist : core::Joint::LWrist;
+    const core::Joint sh = right ? core::Joint::RShoulder : core::Joint::LShoulder,
+                      el = right ? core::Joint::RElbow : core::Joint::LElbow,
+                      wr = right ? core::Joint::RWrist : core::Joint::LWrist;
     const Eigen::Vector3d dir = (J(wr) - J(el)).normalized();
     Tube t;
     t.ref = fwd;
@@ -185,8 +189,9 @@ SkinnedBody build_mannequin(const HumanModel& m) {
 
   // --- Legs: hip -> knee -> ankle in trousers.
   for (const bool right : {true, false}) {
-    const core::Joint hp = right ? core::Joint::RHip : core::Joint::LHip, kn = right ? core::Joint::RKnee : core::Joint::LKnee,
-                an = right ? core::Joint::RAnkle : core::Joint::LAnkle;
+    const core::Joint hp = right ? core::Joint::RHip : core::Joint::LHip,
+                      kn = right ? core::Joint::RKnee : core::Joint::LKnee,
+                      an = right ? core::Joint::RAnkle : core::Joint::LAnkle;
     Tube t;
     t.ref = fwd;
     t.around = 16;

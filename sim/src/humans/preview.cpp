@@ -25,19 +25,27 @@ struct Pinhole {
 };
 
 // The 15-joint skeleton's limbs.
-constexpr std::array<std::pair<core::Joint, core::Joint>, 14> kLimbs = {{
-    {core::Joint::Head, core::Joint::Neck}, {core::Joint::Neck, core::Joint::RShoulder}, {core::Joint::RShoulder, core::Joint::RElbow},
-    {core::Joint::RElbow, core::Joint::RWrist}, {core::Joint::Neck, core::Joint::LShoulder}, {core::Joint::LShoulder, core::Joint::LElbow},
-    {core::Joint::LElbow, core::Joint::LWrist}, {core::Joint::Neck, core::Joint::Chest}, {core::Joint::Chest, core::Joint::RHip},
-    {core::Joint::RHip, core::Joint::RKnee}, {core::Joint::RKnee, core::Joint::RAnkle}, {core::Joint::Chest, core::Joint::LHip},
-    {core::Joint::LHip, core::Joint::LKnee}, {core::Joint::LKnee, core::Joint::LAnkle}}};
+constexpr std::array<std::pair<core::Joint, core::Joint>, 14> kLimbs = {{{core::Joint::Head, core::Joint::Neck},
+                                                                         {core::Joint::Neck, core::Joint::RShoulder},
+                                                                         {core::Joint::RShoulder, core::Joint::RElbow},
+                                                                         {core::Joint::RElbow, core::Joint::RWrist},
+                                                                         {core::Joint::Neck, core::Joint::LShoulder},
+                                                                         {core::Joint::LShoulder, core::Joint::LElbow},
+                                                                         {core::Joint::LElbow, core::Joint::LWrist},
+                                                                         {core::Joint::Neck, core::Joint::Chest},
+                                                                         {core::Joint::Chest, core::Joint::RHip},
+                                                                         {core::Joint::RHip, core::Joint::RKnee},
+                                                                         {core::Joint::RKnee, core::Joint::RAnkle},
+                                                                         {core::Joint::Chest, core::Joint::LHip},
+                                                                         {core::Joint::LHip, core::Joint::LKnee},
+                                                                         {core::Joint::LKnee, core::Joint::LAnkle}}};
 
 }  // namespace
 
 cv::Mat preview_image(const std::vector<Human>& people, double t_s, const Eigen::Vector3d& eye,
                       const Eigen::Vector3d& target, int width, int height, double hfov_deg) {
-  const Pinhole cam{core::look_at(eye, target).inverse(), 0.5 * width / std::tan(0.5 * hfov_deg * std::numbers::pi / 180.0),
-                    0.5 * width, 0.5 * height};
+  const Pinhole cam{core::look_at(eye, target).inverse(),
+                    0.5 * width / std::tan(0.5 * hfov_deg * std::numbers::pi / 180.0), 0.5 * width, 0.5 * height};
   cv::Mat image(height, width, CV_8UC3, cv::Scalar(235, 235, 235));
   cv::Mat zbuf(height, width, CV_32FC1, cv::Scalar(1e9f));
 
@@ -97,8 +105,8 @@ cv::Mat preview_image(const std::vector<Human>& people, double t_s, const Eigen:
     for (int j = 0; j < core::kNumJoints; ++j) in[j] = cam.project(p.p_world_m[j], uv[j]);
     for (const auto& [a, b] : kLimbs)
       if (in[core::index(a)] && in[core::index(b)])
-        cv::line(image, {int(uv[core::index(a)].x()), int(uv[core::index(a)].y())}, {int(uv[core::index(b)].x()), int(uv[core::index(b)].y())},
-                 cv::Scalar(0, 200, 255), 1, cv::LINE_AA);
+        cv::line(image, {int(uv[core::index(a)].x()), int(uv[core::index(a)].y())},
+                 {int(uv[core::index(b)].x()), int(uv[core::index(b)].y())}, cv::Scalar(0, 200, 255), 1, cv::LINE_AA);
     for (int j = 0; j < core::kNumJoints; ++j)
       if (in[j]) cv::circle(image, {int(uv[j].x()), int(uv[j].y())}, 3, cv::Scalar(0, 0, 255), cv::FILLED, cv::LINE_AA);
     for (const auto& q : coco17_at(h, t_s)) {

@@ -41,7 +41,8 @@ void frame(const Eigen::Vector3d& t, const Eigen::Vector3d& ref, Eigen::Vector3d
   v = t.cross(u);
 }
 
-std::uint32_t add_vertex(SkinnedBody& body, const Eigen::Vector3d& p, const SkinInfluence& inf, core::BodyPart part, Rgb8 colour) {
+std::uint32_t add_vertex(SkinnedBody& body, const Eigen::Vector3d& p, const SkinInfluence& inf, core::BodyPart part,
+                         Rgb8 colour) {
   body.rest.positions_m.push_back(p.cast<float>());
   body.rest.normals.push_back(Eigen::Vector3f::UnitZ());
   body.rest.colours.push_back(colour);

@@ -38,7 +38,8 @@ Recorder::Recorder(fs::path dir, std::vector<std::string> cameras, nlohmann::jso
   fs::remove(dir_ / "manifest.json");
   frames_index_.open(dir_ / "frames.jsonl", std::ios::trunc);
   truth_lines_.open(dir_ / "ground_truth.jsonl", std::ios::trunc);
-  if (!frames_index_ || !truth_lines_) throw core::InputError({dir_.string()}, "cannot create the index files in this folder");
+  if (!frames_index_ || !truth_lines_)
+    throw core::InputError({dir_.string()}, "cannot create the index files in this folder");
 }
 
 void Recorder::write(const SimulatedCapture& c) {
@@ -145,7 +146,9 @@ core::RgbdFrame load_recorded_frame(const RecordedCaptureEntry& e) {
 }
 
 RecordedTruthReader::RecordedTruthReader(const fs::path& dir) : file_(dir / "ground_truth.jsonl"), in_(file_) {
-  if (!in_) throw core::InputError({file_.string(), 0, 0}, "cannot open the ground truth (rendered folder without ground_truth.jsonl?)");
+  if (!in_)
+    throw core::InputError({file_.string(), 0, 0},
+                           "cannot open the ground truth (rendered folder without ground_truth.jsonl?)");
 }
 
 core::FrameTruth RecordedTruthReader::next(const RecordedCaptureEntry& e) {
@@ -166,9 +169,10 @@ core::FrameTruth RecordedTruthReader::next(const RecordedCaptureEntry& e) {
   }
   core::FrameTruth t = truth_from_json(j, where);
   if (t.camera_index != e.camera_index || t.frame_index != e.frame_index)
-    throw core::InputError(where, "camera " + std::to_string(t.camera_index) + " frame " + std::to_string(t.frame_index) +
-                                " but frames.jsonl lists camera " + std::to_string(e.camera_index) + " frame " +
-                                std::to_string(e.frame_index) + " here (the two files must be in the same order)");
+    throw core::InputError(where, "camera " + std::to_string(t.camera_index) + " frame " +
+                                      std::to_string(t.frame_index) + " but frames.jsonl lists camera " +
+                                      std::to_string(e.camera_index) + " frame " + std::to_string(e.frame_index) +
+                                      " here (the two files must be in the same order)");
 
   const auto label = [&](const fs::path& path, const char* name, int type) {
     if (path.empty())
@@ -185,7 +189,8 @@ core::FrameTruth RecordedTruthReader::next(const RecordedCaptureEntry& e) {
   t.instance_colour = label(e.colour_instance, "colour_instance", CV_16UC1);
   t.part_colour = label(e.colour_part, "colour_part", CV_8UC1);
   if (t.instance_colour.size() != t.part_colour.size())
-    throw core::InputError({e.colour_part.string(), 0, 0}, "colour_part label image is not the size of colour_instance");
+    throw core::InputError({e.colour_part.string(), 0, 0},
+                           "colour_part label image is not the size of colour_instance");
   return t;
 }
 

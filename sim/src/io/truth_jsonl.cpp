@@ -10,7 +10,9 @@ nlohmann::json vec(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
 
 template <int N>
 Eigen::Matrix<double, N, 1> to_vec(const nlohmann::json& j, const core::SourceMark& where, const char* field) {
-  if (!j.is_array() || j.size() != N) throw core::InputError(where, std::string("field '") + field + "' must be an array of " + std::to_string(N) + " numbers");
+  if (!j.is_array() || j.size() != N)
+    throw core::InputError(where,
+                           std::string("field '") + field + "' must be an array of " + std::to_string(N) + " numbers");
   Eigen::Matrix<double, N, 1> v;
   for (int i = 0; i < N; ++i) {
     // nlohmann::json writes a NaN as null (JSON has no NaN): read it back as NaN.
@@ -19,14 +21,17 @@ Eigen::Matrix<double, N, 1> to_vec(const nlohmann::json& j, const core::SourceMa
       v[i] = std::numeric_limits<double>::quiet_NaN();
       continue;
     }
-    if (!e.is_number()) throw core::InputError(where, std::string("field '") + field + "' must be an array of " + std::to_string(N) + " numbers");
+    if (!e.is_number())
+      throw core::InputError(
+          where, std::string("field '") + field + "' must be an array of " + std::to_string(N) + " numbers");
     v[i] = e.get<double>();
   }
   return v;
 }
 
 core::Visibility visibility_from(const std::string& s, const core::SourceMark& where) {
-  for (core::Visibility v : {core::Visibility::Visible, core::Visibility::OutOfView, core::Visibility::OccludedByOther, core::Visibility::SelfOccluded})
+  for (core::Visibility v : {core::Visibility::Visible, core::Visibility::OutOfView, core::Visibility::OccludedByOther,
+                             core::Visibility::SelfOccluded})
     if (core::visibility_name(v) == s) return v;
   throw core::InputError(where, "unknown visibility '" + s + "'");
 }

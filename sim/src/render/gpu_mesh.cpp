@@ -18,8 +18,8 @@ bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
 void check_lengths(const TriangleMesh& m, const std::string& what) {
   const std::size_t n = m.positions_m.size();
   auto mismatch = [&](const char* field, std::size_t size) {
-    return core::InputError(what + " mesh: " + field + " has " + std::to_string(size) + " entries but positions_m has " +
-                      std::to_string(n));
+    return core::InputError(what + " mesh: " + field + " has " + std::to_string(size) +
+                            " entries but positions_m has " + std::to_string(n));
   };
   if (m.normals.size() != n) throw mismatch("normals", m.normals.size());
   if (m.colours.size() != n) throw mismatch("colours", m.colours.size());
@@ -31,7 +31,8 @@ void check_lengths(const TriangleMesh& m, const std::string& what) {
 void validate_mesh(const TriangleMesh& m, const std::string& what) {
   check_lengths(m, what);
   if (m.indices.size() % 3 != 0)
-    throw core::InputError(what + " mesh: indices has " + std::to_string(m.indices.size()) + " entries, not a multiple of 3");
+    throw core::InputError(what + " mesh: indices has " + std::to_string(m.indices.size()) +
+                           " entries, not a multiple of 3");
   if (m.indices.size() > static_cast<std::size_t>(std::numeric_limits<GLsizei>::max()) ||
       m.positions_m.size() > static_cast<std::size_t>(std::numeric_limits<std::uint32_t>::max()))
     throw core::InputError(what + " mesh: too large for the renderer");

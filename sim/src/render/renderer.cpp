@@ -18,7 +18,6 @@
 
 namespace mvskel::sim::render {
 
-
 namespace {
 
 constexpr int kMaxPersonId = 65534;  // instance label id + 1 must fit CV_16U

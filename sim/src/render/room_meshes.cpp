@@ -116,7 +116,8 @@ std::vector<TriangleMesh> build_room_meshes(const scene::Room& room) {
     const scene::Box& box = room.furniture[i];
     if (!positive(box.size_m.x()) || !positive(box.size_m.y()) || !positive(box.size_m.z()) ||
         !box.centre_xy_m.allFinite() || !std::isfinite(box.heading_deg))
-      throw core::InputError("room: furniture[" + std::to_string(i) + "] needs a finite centre and heading and a positive size");
+      throw core::InputError("room: furniture[" + std::to_string(i) +
+                             "] needs a finite centre and heading and a positive size");
     meshes.push_back(box_mesh(box));
   }
   return meshes;

@@ -107,7 +107,6 @@ void main() {
 }
 )";
 
-
 GLuint compile(const GlFunctions& gl, GLenum type, const char* source, const char* name) {
   const GLuint shader = gl.CreateShader(type);
   gl.ShaderSource(shader, 1, &source, nullptr);

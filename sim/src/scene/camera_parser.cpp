@@ -19,7 +19,8 @@ using core::yaml::Value;
 
 core::ColourResolution parse_resolution(MapReader& r) {
   if (auto v = r.find("colour_resolution"))
-    return v->as_enum<core::ColourResolution>({{"qhd", core::ColourResolution::QHD540p}, {"full", core::ColourResolution::Full1080p}});
+    return v->as_enum<core::ColourResolution>(
+        {{"qhd", core::ColourResolution::QHD540p}, {"full", core::ColourResolution::Full1080p}});
   return core::ColourResolution::QHD540p;  // what the simulator renders by default (iai_kinect2's qhd topics)
 }
 

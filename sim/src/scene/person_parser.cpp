@@ -22,10 +22,12 @@ humans::BodySpec parse_body(const Value& value, const std::filesystem::path& bas
   humans::BodySpec b;
   const auto kind_value = r.find("kind");
   if (kind_value)
-    b.kind = kind_value->as_enum<humans::BodyKind>(
-        {{"mannequin", humans::BodyKind::Mannequin}, {"human", humans::BodyKind::Human}, {"asset", humans::BodyKind::Asset}});
+    b.kind = kind_value->as_enum<humans::BodyKind>({{"mannequin", humans::BodyKind::Mannequin},
+                                                    {"human", humans::BodyKind::Human},
+                                                    {"asset", humans::BodyKind::Asset}});
   if (auto a = r.find("asset")) {
-    if (b.kind == humans::BodyKind::Mannequin) a->fail("a mannequin body has no asset (use kind: human or kind: asset)");
+    if (b.kind == humans::BodyKind::Mannequin)
+      a->fail("a mannequin body has no asset (use kind: human or kind: asset)");
     b.asset = resolve_input_path(*a, base_dir, PathKind::File);
   } else if (b.kind == humans::BodyKind::Asset) {
     r.fail("kind: asset needs 'asset: path/to/rigged_model' (FBX, glTF or Collada with a skin)");

@@ -21,7 +21,6 @@ namespace {
 
 constexpr double kMaxAxialAngleRad = 89.0 * std::numbers::pi / 180.0;
 
-
 // Zero each pixel with probability p: geometric gaps between holes (the number of non-holes
 // before the next hole is Geometric(p)), so the cost is per hole, not per pixel. Row-major pixel
 // index, whatever the Mat's row stride.

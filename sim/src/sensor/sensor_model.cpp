@@ -163,9 +163,9 @@ cv::Mat SensorModel::add_colour_noise(const cv::Mat& bgr, const FrameSeed& seed)
   return out;
 }
 
-core::RgbdFrame measure_frame(const SensorModel& model, const Registration& registration, const render::DepthView& depth,
-                        const render::ColourView& colour, const Capture& capture, const std::string& camera_name,
-                        std::uint64_t scene_seed) {
+core::RgbdFrame measure_frame(const SensorModel& model, const Registration& registration,
+                              const render::DepthView& depth, const render::ColourView& colour, const Capture& capture,
+                              const std::string& camera_name, std::uint64_t scene_seed) {
   core::RgbdFrame f;
   f.camera_index = capture.camera_index;
   f.camera_name = camera_name;

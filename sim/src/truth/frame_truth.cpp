@@ -86,7 +86,8 @@ core::FrameTruth make_frame_truth(const core::RigCamera& camera, int camera_inde
       const std::uint16_t seen = view.instance.empty() ? 0 : view.instance.at<std::uint16_t>(v, u);
       if (seen == instance_id) {
         const auto part = static_cast<core::BodyPart>(view.part.at<std::uint8_t>(v, u));
-        pv.visibility[i] = adjacent(static_cast<core::Joint>(i), part) ? core::Visibility::Visible : core::Visibility::SelfOccluded;
+        pv.visibility[i] =
+            adjacent(static_cast<core::Joint>(i), part) ? core::Visibility::Visible : core::Visibility::SelfOccluded;
       } else {
         pv.visibility[i] = core::Visibility::OccludedByOther;
       }

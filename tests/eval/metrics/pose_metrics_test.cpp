@@ -198,8 +198,10 @@ TEST(PoseAccumulator, PckCoverageAndPerJointStatistics) {
   // Step 1: person 1 estimated with 30 mm error on all joints but two: 70 mm on r-wrist, 120 mm
   // on l-wrist, l-ankle missing; person 2 not estimated at all.
   EstimatedPerson e = estimate_of(truth[0], 7, {0.03, 0, 0});
-  e.p_world_m[core::index(core::Joint::RWrist)] = truth[0].p_world_m[core::index(core::Joint::RWrist)] + Eigen::Vector3d(0.07, 0, 0);
-  e.p_world_m[core::index(core::Joint::LWrist)] = truth[0].p_world_m[core::index(core::Joint::LWrist)] + Eigen::Vector3d(0.12, 0, 0);
+  e.p_world_m[core::index(core::Joint::RWrist)] =
+      truth[0].p_world_m[core::index(core::Joint::RWrist)] + Eigen::Vector3d(0.07, 0, 0);
+  e.p_world_m[core::index(core::Joint::LWrist)] =
+      truth[0].p_world_m[core::index(core::Joint::LWrist)] + Eigen::Vector3d(0.12, 0, 0);
   e.valid[core::index(core::Joint::LAnkle)] = false;
   const std::vector<EstimatedPerson> est = {e};
   const auto m = acc.add(0.0, truth, est);

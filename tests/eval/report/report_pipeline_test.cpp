@@ -65,7 +65,8 @@ metrics::PoseSummary run(const fs::path& dir) {
     pose.add(metrics::kMethodUkf, t, truth, std::vector<metrics::EstimatedPerson>{ukf});
     pose.add(metrics::kMethodMaf30, t, truth, std::vector<metrics::EstimatedPerson>{maf});
     const std::vector<int> gt_ids = {1}, track_ids = {ukf.id};
-    const std::vector<Eigen::Vector3d> gt_c = {metrics::person_centroid_m(truth[0])}, tr_c = {*metrics::person_centroid_m(ukf)};
+    const std::vector<Eigen::Vector3d> gt_c = {metrics::person_centroid_m(truth[0])},
+                                       tr_c = {*metrics::person_centroid_m(ukf)};
     ukf_tracks.update_positions(f, gt_ids, gt_c, track_ids, tr_c, 0.5);
   }
   RunReport r;

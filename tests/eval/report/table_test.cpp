@@ -96,7 +96,8 @@ TEST(TableI, RowsForEveryNetworkInThePapersMethodOrder) {
   metrics::PoseEvaluation one, four;
   core::PersonPose truth;
   truth.person_id = 1;
-  for (int j = 0; j < core::kNumJoints; ++j) truth.p_world_m[j] = Eigen::Vector3d(0.1 * j, 0.05 * (j % 3), 1.0 + 0.02 * j);
+  for (int j = 0; j < core::kNumJoints; ++j)
+    truth.p_world_m[j] = Eigen::Vector3d(0.1 * j, 0.05 * (j % 3), 1.0 + 0.02 * j);
   auto shifted = [&](double dx) {
     metrics::EstimatedPerson e;
     e.id = 1;
@@ -111,8 +112,9 @@ TEST(TableI, RowsForEveryNetworkInThePapersMethodOrder) {
   one.add(metrics::kMethodMaf30, 0, gt, shifted(0.2));
   four.add(metrics::kMethodMaf40, 0, gt, shifted(0.1));
   four.add(metrics::kMethodUkf, 0, gt, shifted(0.02));
-  const auto rows = table_i_rows({{"single-camera network", &one}, {"4-camera network", &four}},
-                                 {metrics::kMethodMaf30, metrics::kMethodMaf40, metrics::kMethodUkf}, TableMetric::ErrorMm);
+  const auto rows =
+      table_i_rows({{"single-camera network", &one}, {"4-camera network", &four}},
+                   {metrics::kMethodMaf30, metrics::kMethodMaf40, metrics::kMethodUkf}, TableMetric::ErrorMm);
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0].method, "MAF_30");
   EXPECT_EQ(rows[1].method, "UKF");

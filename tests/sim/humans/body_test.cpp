@@ -157,7 +157,8 @@ TEST(AssetBody, GltfFixtureLoadsItsRotationOnlyAnimation) {
   EXPECT_NEAR(describe(h).clip_duration_s, 5.5, 1e-9);
   const core::PersonPose p0 = pose_at(h, 0.0), p1 = pose_at(h, 1.5);
   EXPECT_GT((p0.p_world_m[core::index(core::Joint::Head)] - p1.p_world_m[core::index(core::Joint::Head)]).norm(), 1e-3);
-  EXPECT_LT((p0.p_world_m[core::index(core::Joint::RAnkle)] - p1.p_world_m[core::index(core::Joint::RAnkle)]).norm(), 1e-9);
+  EXPECT_LT((p0.p_world_m[core::index(core::Joint::RAnkle)] - p1.p_world_m[core::index(core::Joint::RAnkle)]).norm(),
+            1e-9);
 }
 
 }  // namespace
@@ -192,11 +193,17 @@ TEST(HumanZaeBody, RetargetingKeepsTheMeshBoneLengthsAndTheClipDirections) {
   const Human h = make_human(zae_person());
   const Human clip_only = make_human(testing::cmu_person());
   const core::PersonPose rest_like = pose_at(h, 0.0);
-  const auto len = [](const core::PersonPose& p, core::Joint a, core::Joint b) { return (p.p_world_m[core::index(a)] - p.p_world_m[core::index(b)]).norm(); };
-  const auto dir = [](const core::PersonPose& p, core::Joint a, core::Joint b) { return (p.p_world_m[core::index(b)] - p.p_world_m[core::index(a)]).normalized(); };
-  const std::vector<std::pair<core::Joint, core::Joint>> limbs = {{core::Joint::RShoulder, core::Joint::RElbow}, {core::Joint::RElbow, core::Joint::RWrist},
-                                                      {core::Joint::LHip, core::Joint::LKnee}, {core::Joint::LKnee, core::Joint::LAnkle},
-                                                      {core::Joint::Neck, core::Joint::Head}};
+  const auto len = [](const core::PersonPose& p, core::Joint a, core::Joint b) {
+    return (p.p_world_m[core::index(a)] - p.p_world_m[core::index(b)]).norm();
+  };
+  const auto dir = [](const core::PersonPose& p, core::Joint a, core::Joint b) {
+    return (p.p_world_m[core::index(b)] - p.p_world_m[core::index(a)]).normalized();
+  };
+  const std::vector<std::pair<core::Joint, core::Joint>> limbs = {{core::Joint::RShoulder, core::Joint::RElbow},
+                                                                  {core::Joint::RElbow, core::Joint::RWrist},
+                                                                  {core::Joint::LHip, core::Joint::LKnee},
+                                                                  {core::Joint::LKnee, core::Joint::LAnkle},
+                                                                  {core::Joint::Neck, core::Joint::Head}};
   for (double t = 0.0; t < 20.0; t += 0.7) {
     const core::PersonPose p = pose_at(h, t), c = pose_at(clip_only, t);
     for (const auto& [a, b] : limbs) {

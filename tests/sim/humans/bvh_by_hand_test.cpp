@@ -151,10 +151,15 @@ TEST(BvhByHand, WorldJointDistancesAreScaledClipDistances) {
   // cmu_bvh.yaml drops the file's reference frame 0, so scene time 600 frames shows file frame 601.
   const auto clip_p = by_hand(hand, 601);
   const core::PersonPose p = pose_at(h, 600 * hand.frame_time);
-  const auto dist = [&](core::Joint a, core::Joint b) { return (p.p_world_m[core::index(a)] - p.p_world_m[core::index(b)]).norm(); };
-  EXPECT_NEAR(dist(core::Joint::RKnee, core::Joint::RAnkle), scale * (clip_p.at("RightLeg") - clip_p.at("RightFoot")).norm(), 1e-6);
-  EXPECT_NEAR(dist(core::Joint::LElbow, core::Joint::LWrist), scale * (clip_p.at("LeftForeArm") - clip_p.at("LeftHand")).norm(), 1e-6);
-  EXPECT_NEAR(dist(core::Joint::RHip, core::Joint::LShoulder), scale * (clip_p.at("RightUpLeg") - clip_p.at("LeftArm")).norm(), 1e-6);
+  const auto dist = [&](core::Joint a, core::Joint b) {
+    return (p.p_world_m[core::index(a)] - p.p_world_m[core::index(b)]).norm();
+  };
+  EXPECT_NEAR(dist(core::Joint::RKnee, core::Joint::RAnkle),
+              scale * (clip_p.at("RightLeg") - clip_p.at("RightFoot")).norm(), 1e-6);
+  EXPECT_NEAR(dist(core::Joint::LElbow, core::Joint::LWrist),
+              scale * (clip_p.at("LeftForeArm") - clip_p.at("LeftHand")).norm(), 1e-6);
+  EXPECT_NEAR(dist(core::Joint::RHip, core::Joint::LShoulder),
+              scale * (clip_p.at("RightUpLeg") - clip_p.at("LeftArm")).norm(), 1e-6);
 }
 
 }  // namespace

@@ -94,7 +94,8 @@ TEST(ReferenceFrames, CmuPeopleStartInMotionNotInTheTPose) {
   const Human h = make_human(cmu_person());
   EXPECT_LT(max_joint_gap(pose_at(h, 0.0), pose_at(h, 1.0 / 120.0)), 0.02);
   const core::PersonPose p = pose_at(h, 0.0);
-  EXPECT_LT(p.p_world_m[core::index(core::Joint::RWrist)].z(), p.p_world_m[core::index(core::Joint::RShoulder)].z() - 0.3)
+  EXPECT_LT(p.p_world_m[core::index(core::Joint::RWrist)].z(),
+            p.p_world_m[core::index(core::Joint::RShoulder)].z() - 0.3)
       << "the right wrist hangs below the shoulder at the start of 01_01, not level with it";
 }
 
@@ -204,7 +205,8 @@ TEST(PoseAt, ChestIsASixthOfAMetreAboveTheHipCentre) {
     const Human h = make_human(spec);
     for (const double t : {0.0, 1.0, 2.5, 6.0}) {
       const core::PersonPose p = pose_at(h, t);
-      const Eigen::Vector3d hip_centre = 0.5 * (p.p_world_m[core::index(core::Joint::RHip)] + p.p_world_m[core::index(core::Joint::LHip)]);
+      const Eigen::Vector3d hip_centre =
+          0.5 * (p.p_world_m[core::index(core::Joint::RHip)] + p.p_world_m[core::index(core::Joint::LHip)]);
       EXPECT_NEAR((p.p_world_m[core::index(core::Joint::Chest)] - hip_centre).norm(), 1.0 / 6.0, 0.025)
           << spec.motion.clip << " at " << t;
     }

@@ -58,7 +58,9 @@ TEST(RigMap, ShippedMapsParse) {
 
 TEST(RigMap, EntriesKeepTheirLineAndColumn) {
   const RigMap m = parse_rig_map(core::io::read_file(testing::kRigsDir + "cmu_bvh.yaml").value(), "m.yaml");
-  const auto at = [](const core::SourceMark& s) { return s.file + ":" + std::to_string(s.line) + ":" + std::to_string(s.column); };
+  const auto at = [](const core::SourceMark& s) {
+    return s.file + ":" + std::to_string(s.line) + ":" + std::to_string(s.column);
+  };
   EXPECT_EQ(at(m.joints[core::index(core::Joint::RKnee)].mark), "m.yaml:24:11");  // `r_knee: RightLeg`
   EXPECT_EQ(at(m.joints[core::index(core::Joint::Head)].mark), "m.yaml:13:9");    // `head: {bone: Head, ...}`
   EXPECT_EQ(at(m.face_mark), "m.yaml:39:3");

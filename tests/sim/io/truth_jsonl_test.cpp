@@ -23,7 +23,8 @@ TEST(TruthJsonl, RoundTripKeepsEveryField) {
     p.visibility[i] = static_cast<core::Visibility>(i % 4);
   }
   t.people.push_back(p);
-  const core::FrameTruth back = truth_from_json(nlohmann::json::parse(truth_to_json(t, "k0").dump()), {"gt.jsonl", 1, 0});
+  const core::FrameTruth back =
+      truth_from_json(nlohmann::json::parse(truth_to_json(t, "k0").dump()), {"gt.jsonl", 1, 0});
   ASSERT_EQ(back.people.size(), 1u);
   EXPECT_EQ(back.camera_index, 1);
   EXPECT_EQ(back.frame_index, 42u);

@@ -39,8 +39,8 @@ struct LabelCheck {
 
 // Pixels whose ray and the 8 rays one pixel away agree on the first box hit (or on no hit) must
 // carry exactly that label; the others, on a silhouette, are not judged.
-LabelCheck check_labels(const core::PinholeCamera& cam, const core::Isometry3& T_world_camera, const std::vector<LabelledBox>& boxes,
-                        const cv::Mat& instance, const cv::Mat& part) {
+LabelCheck check_labels(const core::PinholeCamera& cam, const core::Isometry3& T_world_camera,
+                        const std::vector<LabelledBox>& boxes, const cv::Mat& instance, const cv::Mat& part) {
   LabelCheck c;
   c.pixels_per_box.assign(boxes.size(), 0);
   const Eigen::Vector3d origin = T_world_camera.translation();

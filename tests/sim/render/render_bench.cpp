@@ -80,10 +80,10 @@ TriangleMesh capsule_person() {
                 right ? core::BodyPart::RUpperArm : core::BodyPart::LUpperArm, shirt, s, cap, body);
     add_capsule(m, {0.05f, 0.26f * side, 1.1f}, {0.2f, 0.25f * side, 0.9f}, 0.04f,
                 right ? core::BodyPart::RForearm : core::BodyPart::LForearm, skin, s, cap, body);
-    add_capsule(m, {0, 0.1f * side, 0.85f}, {0.02f, 0.11f * side, 0.5f}, 0.07f, right ? core::BodyPart::RThigh : core::BodyPart::LThigh,
-                trousers, s, cap, body);
-    add_capsule(m, {0.02f, 0.11f * side, 0.46f}, {0.0f, 0.11f * side, 0.1f}, 0.05f, right ? core::BodyPart::RShin : core::BodyPart::LShin,
-                trousers, s, cap, body);
+    add_capsule(m, {0, 0.1f * side, 0.85f}, {0.02f, 0.11f * side, 0.5f}, 0.07f,
+                right ? core::BodyPart::RThigh : core::BodyPart::LThigh, trousers, s, cap, body);
+    add_capsule(m, {0.02f, 0.11f * side, 0.46f}, {0.0f, 0.11f * side, 0.1f}, 0.05f,
+                right ? core::BodyPart::RShin : core::BodyPart::LShin, trousers, s, cap, body);
   }
   return m;
 }

@@ -82,7 +82,8 @@ inline void add_box(TriangleMesh& mesh, const TestBox& box) {
 }
 
 // The unit ray through pixel (u, v) of `camera` at T_world_camera, in the world frame.
-inline Eigen::Vector3d pixel_ray_world(const core::PinholeCamera& camera, const core::Isometry3& T_world_camera, double u, double v) {
+inline Eigen::Vector3d pixel_ray_world(const core::PinholeCamera& camera, const core::Isometry3& T_world_camera,
+                                       double u, double v) {
   return (T_world_camera.linear() * core::unproject(camera, Eigen::Vector2d(u, v), 1.0)).normalized();
 }
 

@@ -58,7 +58,8 @@ struct PlaneCheck {
 };
 
 // Compares a rendered depth (and cos(incidence), if given) image with the analytic wall.
-PlaneCheck check_plane(const core::PinholeCamera& cam, const Wall& w, const cv::Mat& depth, const cv::Mat* cos_incidence) {
+PlaneCheck check_plane(const core::PinholeCamera& cam, const Wall& w, const cv::Mat& depth,
+                       const cv::Mat* cos_incidence) {
   PlaneCheck c;
   const double d = w.normal_camera.dot(w.point_camera);
   for (int v = 0; v < cam.height_px; ++v)

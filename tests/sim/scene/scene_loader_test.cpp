@@ -190,7 +190,8 @@ TEST(SceneLoader, ExplicitIntrinsicsDistortionAndExtrinsic) {
       "      depth_shift_m: -0.02\n"
       "    pose: {position: [-2, -2, 2], look_at: [0, 0, 1]}\n");
   const core::KinectCalibration& k = s.cameras[0].calib;
-  expect_same_camera(k.colour, core::PinholeCamera{640, 480, 520, 521, 319.5, 239.5, {0.01, -0.02, 0.001, 0.002, 0.003}});
+  expect_same_camera(k.colour,
+                     core::PinholeCamera{640, 480, 520, 521, 319.5, 239.5, {0.01, -0.02, 0.001, 0.002, 0.003}});
   expect_same_camera(k.depth, core::PinholeCamera{512, 424, 365, 366, 256, 212, {}});
   EXPECT_EQ(k.T_colour_depth.translation(), Eigen::Vector3d(-0.05, 0, 0.001));
   EXPECT_EQ(k.T_colour_depth.linear(), Eigen::Matrix3d::Identity());
@@ -210,7 +211,8 @@ TEST(SceneLoader, Iaikinect2CalibrationDirectoryRelativeToTheScene) {
       "    pose: {position: [-2, -2, 2], look_at: [0, 0, 1]}\n");
   core::io::IaiKinect2ReadOptions qhd;
   qhd.colour_resolution = core::ColourResolution::QHD540p;  // the scene default
-  const core::KinectCalibration expected = core::io::read_iai_kinect2(test::fixtures_dir() / "../iai_kinect2/001530565347", qhd);
+  const core::KinectCalibration expected =
+      core::io::read_iai_kinect2(test::fixtures_dir() / "../iai_kinect2/001530565347", qhd);
   const core::KinectCalibration& k = s.cameras[0].calib;
   expect_same_camera(k.colour, expected.colour);
   expect_same_camera(k.depth, expected.depth);
@@ -323,7 +325,8 @@ TEST(SceneLoader, CalibrationErrorReachesTheTrackerRig) {
   EXPECT_NEAR(core::rotation_angle_between(truth.cameras[0].T_world_colour, handed.cameras[0].T_world_colour) * 180 /
                   std::numbers::pi,
               2.0, 1e-9);
-  EXPECT_NEAR(core::translation_between(truth.cameras[0].T_world_colour, handed.cameras[0].T_world_colour), 0.05, 1e-12);
+  EXPECT_NEAR(core::translation_between(truth.cameras[0].T_world_colour, handed.cameras[0].T_world_colour), 0.05,
+              1e-12);
   EXPECT_NEAR(handed.cameras[0].calib.colour.fx_px / truth.cameras[0].calib.colour.fx_px, 1.01, 1e-12);
 }
 

@@ -79,7 +79,8 @@ BENCHMARK(BM_CopyDepthFrame)->Unit(benchmark::kMillisecond);
 
 void BM_ColourNoise(benchmark::State& state) {
   const bool full = state.range(0) == 1;
-  const core::KinectCalibration k = core::kinect_v2_preset(full ? core::ColourResolution::Full1080p : core::ColourResolution::QHD540p);
+  const core::KinectCalibration k =
+      core::kinect_v2_preset(full ? core::ColourResolution::Full1080p : core::ColourResolution::QHD540p);
   cv::Mat bgr(k.colour.height_px, k.colour.width_px, CV_8UC3);
   cv::randu(bgr, 0, 255);
   const sensor::SensorModel model(*sensor::sensor_preset("kinect_v2"), k.depth);
@@ -97,7 +98,8 @@ BENCHMARK(BM_ColourNoise)->DenseRange(0, 1)->Unit(benchmark::kMillisecond);
 
 void BM_Registration(benchmark::State& state) {
   const bool full = state.range(0) == 1;
-  const core::KinectCalibration k = core::kinect_v2_preset(full ? core::ColourResolution::Full1080p : core::ColourResolution::QHD540p);
+  const core::KinectCalibration k =
+      core::kinect_v2_preset(full ? core::ColourResolution::Full1080p : core::ColourResolution::QHD540p);
   const sensor::SensorModel model(*sensor::sensor_preset("kinect_v2"), k.depth);
   const cv::Mat depth = model.measure_depth(sensor::testing::room_view(k.depth), {1, 0, 0});
   const sensor::Registration reg(k);

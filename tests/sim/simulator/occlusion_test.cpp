@@ -67,7 +67,8 @@ void expect_labels_agree(const core::FrameTruth& t) {
     for (int j = 0; j < core::kNumJoints; ++j) {
       if (pv.visibility[j] == core::Visibility::OutOfView) continue;
       const std::uint16_t seen = instance_at(t, pv.uv_colour_px[j]);
-      const std::string what = std::string(core::joint_name(static_cast<core::Joint>(j))) + " of person " + std::to_string(pv.person_id);
+      const std::string what =
+          std::string(core::joint_name(static_cast<core::Joint>(j))) + " of person " + std::to_string(pv.person_id);
       if (pv.visibility[j] == core::Visibility::Visible) {
         EXPECT_EQ(seen, instance_of(pv.person_id)) << what;
       }
@@ -90,13 +91,15 @@ TEST(SimulatorOcclusion, PersonInFrontHidesTheOneBehind) {
       ++back_in_view;
       if (instance_at(t, back.uv_colour_px[j]) == instance_of(kFront)) {
         ++back_behind_front;
-        EXPECT_EQ(back.visibility[j], core::Visibility::OccludedByOther) << core::joint_name(static_cast<core::Joint>(j));
+        EXPECT_EQ(back.visibility[j], core::Visibility::OccludedByOther)
+            << core::joint_name(static_cast<core::Joint>(j));
       }
     }
     if (front.visibility[j] != core::Visibility::OutOfView) {
       ++front_in_view;
       if (front.visibility[j] == core::Visibility::Visible) ++front_visible;
-      EXPECT_NE(front.visibility[j], core::Visibility::OccludedByOther) << "front person's " << core::joint_name(static_cast<core::Joint>(j));
+      EXPECT_NE(front.visibility[j], core::Visibility::OccludedByOther)
+          << "front person's " << core::joint_name(static_cast<core::Joint>(j));
       EXPECT_NE(instance_at(t, front.uv_colour_px[j]), instance_of(kBack))
           << "front person's " << core::joint_name(static_cast<core::Joint>(j)) << " on the back person's mask";
     }

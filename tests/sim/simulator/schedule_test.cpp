@@ -41,7 +41,8 @@ TEST(SimulatorSchedule, CapturesComeInCaptureTimeOrderAndMatchEachCamerasClock) 
 
   std::map<int, std::vector<sensor::Capture>> expected;
   for (std::size_t i = 0; i < scene.cameras.size(); ++i)
-    expected[static_cast<int>(i)] = sensor::CameraClock(scene.cameras[i].clock, scene.seed, static_cast<int>(i)).schedule(duration);
+    expected[static_cast<int>(i)] =
+        sensor::CameraClock(scene.cameras[i].clock, scene.seed, static_cast<int>(i)).schedule(duration);
 
   std::map<int, std::vector<core::RgbdFrame>> seen;
   double last_stamp = -1.0;

@@ -36,15 +36,16 @@ TEST(SimulatorTruth, VisibleJointsLieOnTheirPersonsInstanceMask) {
       EXPECT_EQ(pv.mask_area_px, cv::countNonZero(instance == id));
       for (int j = 0; j < core::kNumJoints; ++j) {
         const bool projects_inside = pv.p_colour_m[j].z() > 0 && cam.calib.colour.contains(pv.uv_colour_px[j]);
-        EXPECT_EQ(pv.visibility[j] == core::Visibility::OutOfView, !projects_inside) << core::joint_name(static_cast<core::Joint>(j));
+        EXPECT_EQ(pv.visibility[j] == core::Visibility::OutOfView, !projects_inside)
+            << core::joint_name(static_cast<core::Joint>(j));
         if (projects_inside) ++in_view;
         if (pv.visibility[j] != core::Visibility::Visible) continue;
         ++visible;
         const cv::Point px = floor_px(pv.uv_colour_px[j]);
         ASSERT_TRUE(inside(instance, px));
         EXPECT_EQ(instance.at<std::uint16_t>(px), id)
-            << core::joint_name(static_cast<core::Joint>(j)) << " of person " << pv.person_id << " marked visible off its mask in "
-            << c.frame.camera_name << " frame " << c.frame.frame_index;
+            << core::joint_name(static_cast<core::Joint>(j)) << " of person " << pv.person_id
+            << " marked visible off its mask in " << c.frame.camera_name << " frame " << c.frame.frame_index;
       }
     }
   }
@@ -181,8 +182,10 @@ TEST(SimulatorTruth, DepthImageProjectionsFollowTheDepthStamp) {
         ASSERT_GT(p_d.z(), 0.1);
         const Eigen::Vector2d expected = core::project(cam.calib.depth, p_d);
         EXPECT_LT((pv.uv_depth_px[j] - expected).norm(), 1e-9)
-            << core::joint_name(static_cast<core::Joint>(j)) << " in " << c.frame.camera_name << " frame " << c.frame.frame_index;
-        const double motion_px = (core::project(cam.calib.depth, T_depth_world * at_colour[p].p_world_m[j]) - expected).norm();
+            << core::joint_name(static_cast<core::Joint>(j)) << " in " << c.frame.camera_name << " frame "
+            << c.frame.frame_index;
+        const double motion_px =
+            (core::project(cam.calib.depth, T_depth_world * at_colour[p].p_world_m[j]) - expected).norm();
         largest_motion_px = std::max(largest_motion_px, motion_px);
         ++joints;
         if (motion_px > 0.05) ++moved;

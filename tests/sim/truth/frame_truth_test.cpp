@@ -55,8 +55,8 @@ TEST(FrameTruth, DepthProjectionsComeFromThePoseAtTheDepthStamp) {
   const core::RigCamera cam = test_camera();
   const core::PersonPose at_colour = person_at(3, {0, 3, 0});
   const core::PersonPose at_depth = person_at(3, {0.05, 3, 0});  // 5 cm to the side, ~6 depth pixels
-  const core::FrameTruth t = make_frame_truth(cam, 0, 0, CapturePoses{2.0, std::span(&at_colour, 1), std::span(&at_depth, 1)},
-                                        blank_view(cam));
+  const core::FrameTruth t = make_frame_truth(
+      cam, 0, 0, CapturePoses{2.0, std::span(&at_colour, 1), std::span(&at_depth, 1)}, blank_view(cam));
   ASSERT_EQ(t.people.size(), 1u);
   EXPECT_EQ(t.stamp_s, 2.0);
   const core::Isometry3 T_colour_world = cam.T_world_colour.inverse(), T_depth_world = cam.T_world_depth().inverse();

@@ -47,7 +47,8 @@ Figure draw_figure(cv::Size size, double scale, double centre_x) {
   const auto limb = [&](core::Joint a, core::Joint b, cv::Scalar c, double w) {
     cv::line(f.bgr, pt(a), pt(b), c, std::max(1, int(w * scale)), cv::LINE_AA);
   };
-  const std::vector<cv::Point> torso = {pt(core::Joint::RShoulder), pt(core::Joint::LShoulder), pt(core::Joint::LHip), pt(core::Joint::RHip)};
+  const std::vector<cv::Point> torso = {pt(core::Joint::RShoulder), pt(core::Joint::LShoulder), pt(core::Joint::LHip),
+                                        pt(core::Joint::RHip)};
   cv::fillConvexPoly(f.bgr, torso, shirt, cv::LINE_AA);
   limb(core::Joint::RShoulder, core::Joint::RElbow, shirt, 24);
   limb(core::Joint::LShoulder, core::Joint::LElbow, shirt, 24);
@@ -57,8 +58,10 @@ Figure draw_figure(cv::Size size, double scale, double centre_x) {
   limb(core::Joint::LHip, core::Joint::LKnee, trousers, 30);
   limb(core::Joint::RKnee, core::Joint::RAnkle, trousers, 26);
   limb(core::Joint::LKnee, core::Joint::LAnkle, trousers, 26);
-  cv::line(f.bgr, pt(core::Joint::Neck), cv::Point(int(centre_x), int(120 + 25 * scale)), skin, std::max(1, int(16 * scale)));
-  cv::ellipse(f.bgr, pt(core::Joint::Head), cv::Size(int(22 * scale), int(28 * scale)), 0, 0, 360, skin, cv::FILLED, cv::LINE_AA);
+  cv::line(f.bgr, pt(core::Joint::Neck), cv::Point(int(centre_x), int(120 + 25 * scale)), skin,
+           std::max(1, int(16 * scale)));
+  cv::ellipse(f.bgr, pt(core::Joint::Head), cv::Size(int(22 * scale), int(28 * scale)), 0, 0, 360, skin, cv::FILLED,
+              cv::LINE_AA);
   for (int side : {-1, 1})
     cv::circle(f.bgr, cv::Point(int(centre_x + side * 8 * scale), int(120 - 4 * scale)), std::max(1, int(3 * scale)),
                cv::Scalar(40, 40, 40), cv::FILLED);
@@ -91,14 +94,16 @@ TEST_P(DrawnFigure, OnePersonWithLimbJointsNearTheDrawingAndLeftRightRight) {
   const double tolerance = 0.1 * fig.height_px;
   double worst = 0.0;
   // Ankles excluded: the drawing has no feet, so where its ankle is is a matter of taste.
-  for (core::Joint j : {core::Joint::Head, core::Joint::Neck, core::Joint::RShoulder, core::Joint::RElbow, core::Joint::RWrist, core::Joint::LShoulder,
-                  core::Joint::LElbow, core::Joint::LWrist, core::Joint::RHip, core::Joint::RKnee, core::Joint::LHip, core::Joint::LKnee}) {
+  for (core::Joint j : {core::Joint::Head, core::Joint::Neck, core::Joint::RShoulder, core::Joint::RElbow,
+                        core::Joint::RWrist, core::Joint::LShoulder, core::Joint::LElbow, core::Joint::LWrist,
+                        core::Joint::RHip, core::Joint::RKnee, core::Joint::LHip, core::Joint::LKnee}) {
     ASSERT_GT(p.confidence[core::index(j)], 0.0f) << core::joint_name(j) << " not found";
     const double err = (p.uv_px[core::index(j)] - fig.joints_px[core::index(j)]).norm();
     worst = std::max(worst, err);
     EXPECT_LT(err, tolerance) << core::joint_name(j);
     if (core::mirror(j) != j) {
-      EXPECT_LT(err, (p.uv_px[core::index(j)] - fig.joints_px[core::index(core::mirror(j))]).norm()) << core::joint_name(j) << " is on the wrong side";
+      EXPECT_LT(err, (p.uv_px[core::index(j)] - fig.joints_px[core::index(core::mirror(j))]).norm())
+          << core::joint_name(j) << " is on the wrong side";
     }
   }
   std::printf("[ drawn figure ] %s: score %.2f, worst joint error %.1f px (figure %.0f px tall)\n", c.name, p.score,

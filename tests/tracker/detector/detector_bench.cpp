@@ -39,7 +39,9 @@ const World& five_people(int height_px) {
 void BM_Lift5People(benchmark::State& state) {
   const World& w = five_people(static_cast<int>(state.range(0)));
   tracker::detector::TruthSlot backend_truth;
-  tracker::detector::SimulatedBackend backend(*tracker::detector::simulated_backend_preset(state.range(1) ? "openpose_like" : "perfect"), 1, backend_truth.source());
+  tracker::detector::SimulatedBackend backend(
+      *tracker::detector::simulated_backend_preset(state.range(1) ? "openpose_like" : "perfect"), 1,
+      backend_truth.source());
   const auto skeletons = tracker::detector::test::detect(backend, backend_truth, w.frame, w.truth);
   const tracker::detector::Lifter lifter(w.scene.camera, tracker::detector::LifterSettings{});
   for (auto _ : state) {
@@ -57,7 +59,8 @@ void BM_SimulatedBackend5People(benchmark::State& state) {
   World w = five_people(static_cast<int>(state.range(0)));
   const char* presets[] = {"perfect", "openpose_like", "harsh"};
   tracker::detector::TruthSlot backend_truth;
-  tracker::detector::SimulatedBackend backend(*tracker::detector::simulated_backend_preset(presets[state.range(1)]), 1, backend_truth.source());
+  tracker::detector::SimulatedBackend backend(*tracker::detector::simulated_backend_preset(presets[state.range(1)]), 1,
+                                              backend_truth.source());
   std::uint64_t frame = 0;
   for (auto _ : state) {
     w.frame.frame_index = w.truth.frame_index = frame++;  // fresh random draws each frame
@@ -72,7 +75,8 @@ BENCHMARK(BM_SimulatedBackend5People)->Args({540, 0})->Args({540, 1})->Args({540
 void BM_Detector5People(benchmark::State& state) {
   World w = five_people(static_cast<int>(state.range(0)));
   tracker::detector::TruthSlot detector_truth;
-  tracker::detector::Detector detector = tracker::detector::make_simulated_detector(tracker::detector::DetectorSettings{}, w.scene.camera, 1, detector_truth.source());
+  tracker::detector::Detector detector = tracker::detector::make_simulated_detector(
+      tracker::detector::DetectorSettings{}, w.scene.camera, 1, detector_truth.source());
   std::uint64_t frame = 0;
   for (auto _ : state) {
     w.frame.frame_index = w.truth.frame_index = frame++;

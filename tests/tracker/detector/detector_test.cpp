@@ -125,7 +125,8 @@ TEST(Detector, SettingsSeedOverridesTheDefaultSeed) {
   const core::Detection da = a.detect(w.frame), db = b.detect(w.frame);
   ASSERT_EQ(da.skeletons.size(), db.skeletons.size());
   for (std::size_t i = 0; i < da.skeletons.size(); ++i)
-    for (int j = 0; j < core::kNumJoints; ++j) EXPECT_EQ(da.skeletons[i].joints[j].uv_px, db.skeletons[i].joints[j].uv_px);
+    for (int j = 0; j < core::kNumJoints; ++j)
+      EXPECT_EQ(da.skeletons[i].joints[j].uv_px, db.skeletons[i].joints[j].uv_px);
 }
 
 }  // namespace

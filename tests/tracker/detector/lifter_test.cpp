@@ -98,7 +98,8 @@ TEST(Lifter, WindowMedianMatchesBruteForceOnRandomDepthWithInvalidPixels) {
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
   for (int trial = 0; trial < 60; ++trial) {
     // Heights of 200-400 px scale epsilon (given at 1080p) to 0.1-18 px.
-    core::PinholeCamera cam{40 + static_cast<int>(rng.below(40)), 200 + static_cast<int>(rng.below(200)), 50, 50, 20, 100, {}};
+    core::PinholeCamera cam{
+        40 + static_cast<int>(rng.below(40)), 200 + static_cast<int>(rng.below(200)), 50, 50, 20, 100, {}};
     LifterSettings s;
     s.epsilon_px_at_1080p = rng.uniform(0.5, 50.0);
     s.window = rng.bernoulli(0.5) ? DepthWindow::Disc : DepthWindow::Square;

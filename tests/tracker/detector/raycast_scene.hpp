@@ -88,10 +88,12 @@ struct RaycastScene {
     const auto cyl = [&](double x, double z, double r, double y0, double y1, std::uint8_t part) {
       primitives.push_back({Primitive::VerticalCylinder, {x_m + x, 0, z_m + z}, r, y0, y1, inst, part});
     };
-    primitives.push_back({Primitive::Sphere, {x_m, -0.62, z_m}, 0.11, 0, 0, inst, static_cast<std::uint8_t>(core::BodyPart::Head)});
+    primitives.push_back(
+        {Primitive::Sphere, {x_m, -0.62, z_m}, 0.11, 0, 0, inst, static_cast<std::uint8_t>(core::BodyPart::Head)});
     cyl(0, 0, 0.06, -0.53, -0.40, static_cast<std::uint8_t>(core::BodyPart::Neck));
     cyl(0, 0, 0.15, -0.45, 0.15, static_cast<std::uint8_t>(core::BodyPart::Torso));
-    cyl(-0.22, 0, 0.05, -0.40, 0.28, static_cast<std::uint8_t>(core::BodyPart::RUpperArm));  // person faces the camera: right on image left
+    cyl(-0.22, 0, 0.05, -0.40, 0.28,
+        static_cast<std::uint8_t>(core::BodyPart::RUpperArm));  // person faces the camera: right on image left
     cyl(0.22, 0, 0.05, -0.40, 0.28, static_cast<std::uint8_t>(core::BodyPart::LUpperArm));
     cyl(-0.10, 0, 0.08, 0.10, 1.0, static_cast<std::uint8_t>(core::BodyPart::RThigh));
     cyl(0.10, 0, 0.08, 0.10, 1.0, static_cast<std::uint8_t>(core::BodyPart::LThigh));

@@ -17,16 +17,19 @@ struct Synthetic {
   core::FrameTruth truth;
 };
 
-core::PersonView standing(int id, double centre_u, double top_v, double height_px, core::Visibility vis = core::Visibility::Visible) {
-  static constexpr double kRows[core::kNumJoints] = {0.05, 0.15, 0.2, 0.35, 0.5, 0.2, 0.35, 0.5, 0.5, 0.75, 0.95, 0.5, 0.75, 0.95, 0.3};
+core::PersonView standing(int id, double centre_u, double top_v, double height_px,
+                          core::Visibility vis = core::Visibility::Visible) {
+  static constexpr double kRows[core::kNumJoints] = {0.05, 0.15, 0.2,  0.35, 0.5,  0.2,  0.35, 0.5,
+                                                     0.5,  0.75, 0.95, 0.5,  0.75, 0.95, 0.3};
   core::PersonView v;
   v.person_id = id;
   for (int j = 0; j < core::kNumJoints; ++j) {
     const core::Joint joint = static_cast<core::Joint>(j);
-    const double side = core::mirror(joint) == joint ? 0.0 : (j >= core::index(core::Joint::LShoulder) && j <= core::index(core::Joint::LWrist)) ||
-                                                                (j >= core::index(core::Joint::LHip) && j <= core::index(core::Joint::LAnkle))
-                                                            ? 0.1
-                                                            : -0.1;
+    const double side = core::mirror(joint) == joint ? 0.0
+                        : (j >= core::index(core::Joint::LShoulder) && j <= core::index(core::Joint::LWrist)) ||
+                                (j >= core::index(core::Joint::LHip) && j <= core::index(core::Joint::LAnkle))
+                            ? 0.1
+                            : -0.1;
     v.uv_colour_px[j] = {centre_u + side * height_px, top_v + kRows[j] * height_px};
     v.p_colour_m[j] = {0, 0, 3.0};
     v.visibility[j] = vis;
@@ -35,7 +38,8 @@ core::PersonView standing(int id, double centre_u, double top_v, double height_p
   return v;
 }
 
-Synthetic synthetic(std::uint64_t frame_index, std::vector<core::PersonView> people, int width = 1920, int height = 1080) {
+Synthetic synthetic(std::uint64_t frame_index, std::vector<core::PersonView> people, int width = 1920,
+                    int height = 1080) {
   Synthetic s;
   s.frame.camera_index = 2;
   s.frame.frame_index = frame_index;
@@ -100,8 +104,12 @@ TEST(SimulatedBackend, JitterStandardDeviationScalesWithThePersonsImageSize) {
       const auto s = synthetic(f, {standing(0, 960, 100, height)});
       const auto out = test::detect(backend, backend_truth, s.frame, s.truth);
       ASSERT_EQ(out.size(), 1u);
-      sum2_head += (out[0].uv_px[core::index(core::Joint::Head)] - s.truth.people[0].uv_colour_px[core::index(core::Joint::Head)]).squaredNorm();
-      sum2_wrist += (out[0].uv_px[core::index(core::Joint::RWrist)] - s.truth.people[0].uv_colour_px[core::index(core::Joint::RWrist)]).squaredNorm();
+      sum2_head += (out[0].uv_px[core::index(core::Joint::Head)] -
+                    s.truth.people[0].uv_colour_px[core::index(core::Joint::Head)])
+                       .squaredNorm();
+      sum2_wrist += (out[0].uv_px[core::index(core::Joint::RWrist)] -
+                     s.truth.people[0].uv_colour_px[core::index(core::Joint::RWrist)])
+                        .squaredNorm();
     }
     // Per axis: E|e|^2 = 2 sigma^2. The scale is the joints' bounding box's larger side: from the
     // head (0.05 h) to the ankles (0.95 h).
@@ -132,8 +140,8 @@ TEST(SimulatedBackend, MissRatesMatchTheirParametersPerVisibility) {
   TruthSlot backend_truth;
   SimulatedBackend backend(p, 4, backend_truth.source());
   core::PersonView v = standing(0, 960, 100, 600);
-  const core::Visibility pattern[] = {core::Visibility::Visible, core::Visibility::SelfOccluded, core::Visibility::OccludedByOther,
-                                core::Visibility::OutOfView};
+  const core::Visibility pattern[] = {core::Visibility::Visible, core::Visibility::SelfOccluded,
+                                      core::Visibility::OccludedByOther, core::Visibility::OutOfView};
   for (int j = 0; j < core::kNumJoints; ++j) v.visibility[j] = pattern[j % 4];
   int missed[4] = {0, 0, 0, 0}, total[4] = {0, 0, 0, 0};
   for (int f = 0; f < 3000; ++f) {
@@ -164,9 +172,11 @@ TEST(SimulatedBackend, LeftRightSwapsHappenAtTheirRatePerLimbPair) {
     const auto s = synthetic(f, {standing(0, 960, 100, 600)});
     const auto out = test::detect(backend, backend_truth, s.frame, s.truth);
     const core::PersonView& gt = s.truth.people[0];
-    const bool arm = out[0].uv_px[core::index(core::Joint::RWrist)] == gt.uv_colour_px[core::index(core::Joint::LWrist)];
+    const bool arm =
+        out[0].uv_px[core::index(core::Joint::RWrist)] == gt.uv_colour_px[core::index(core::Joint::LWrist)];
     // A swap takes the whole chain.
-    EXPECT_EQ(arm, out[0].uv_px[core::index(core::Joint::RShoulder)] == gt.uv_colour_px[core::index(core::Joint::LShoulder)]);
+    EXPECT_EQ(
+        arm, out[0].uv_px[core::index(core::Joint::RShoulder)] == gt.uv_colour_px[core::index(core::Joint::LShoulder)]);
     EXPECT_EQ(arm, out[0].uv_px[core::index(core::Joint::LElbow)] == gt.uv_colour_px[core::index(core::Joint::RElbow)]);
     const bool leg = out[0].uv_px[core::index(core::Joint::LKnee)] == gt.uv_colour_px[core::index(core::Joint::RKnee)];
     EXPECT_EQ(leg, out[0].uv_px[core::index(core::Joint::RHip)] == gt.uv_colour_px[core::index(core::Joint::LHip)]);
@@ -281,7 +291,9 @@ TEST(SimulatedBackend, SnapsAnOccludedJointToTheOccludersNearestSimilarPart) {
 TEST(SimulatedBackend, SameSeedSameOutputAndStreamsDifferPerSeedCameraAndFrame) {
   const auto p = *simulated_backend_preset("harsh");
   const auto s = synthetic(7, {standing(0, 600, 100, 500), standing(1, 1300, 200, 400)});
-  const auto run = [&](std::uint64_t seed, const Synthetic& in) { return SimulatedBackend(p, seed, test::truth_of(in.truth)).detect(in.frame); };
+  const auto run = [&](std::uint64_t seed, const Synthetic& in) {
+    return SimulatedBackend(p, seed, test::truth_of(in.truth)).detect(in.frame);
+  };
   const auto same = [](const std::vector<Skeleton2D>& a, const std::vector<Skeleton2D>& b) {
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size(); ++i)

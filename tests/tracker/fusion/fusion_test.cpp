@@ -216,7 +216,8 @@ TEST(Fusion, NoJointIsOutputBeforeItsFilterWasInitialised) {
                             EXPECT_GT(j.confidence, 0.0);
                             EXPECT_LE(j.confidence, 1.0);
                           }
-                          for (const core::BaselineEstimate& b : e.baselines) EXPECT_FALSE(b.joints[core::index(core::Joint::LWrist)].present);
+                          for (const core::BaselineEstimate& b : e.baselines)
+                            EXPECT_FALSE(b.joints[core::index(core::Joint::LWrist)].present);
                           const std::string line = core::io::format_track_line({q, 0, 0, {e}});
                           EXPECT_EQ(line.find("l_wrist"), std::string::npos);
                           EXPECT_EQ(line.find("null"), std::string::npos);  // NaN would be written as null

@@ -137,7 +137,8 @@ TEST(LeftRight, ASingleWildJointIsNotTakenForAMirror) {
   const core::CameraRig rig = test::synthetic::ring_rig(2);
   auto detections = standing_for(rig, 2.0);
   for (core::Detection& d : detections)
-    if (d.stamp_s > 1.0 && d.stamp_s < 1.1) d.skeletons.at(0).joints[core::index(core::Joint::RWrist)].p_camera_m.z() += 1.0;
+    if (d.stamp_s > 1.0 && d.stamp_s < 1.1)
+      d.skeletons.at(0).joints[core::index(core::Joint::RWrist)].p_camera_m.z() += 1.0;
   Fusion fusion(rig, checked());
   for (const core::Detection& d : detections) fusion.push(d);
   fusion.flush();

@@ -50,12 +50,14 @@ TEST(Centroid, IsTheChestWhenValidElseTheWeightedNeighboursElseTheMeanOfValidJoi
   s.joints[core::index(core::Joint::LHip)].valid = false;  // r_hip 0.4, shoulders 0.1 + 0.1, neck 0.1 remain
   to_world(s, core::Isometry3::Identity(), n, 0.1, w);
   const auto at = [&](core::Joint j) { return s.joints[core::index(j)].p_camera_m.head<2>(); };
-  const Eigen::Vector2d want =
-      (0.4 * at(core::Joint::RHip) + 0.1 * at(core::Joint::RShoulder) + 0.1 * at(core::Joint::LShoulder) + 0.1 * at(core::Joint::Neck)) / 0.7;
+  const Eigen::Vector2d want = (0.4 * at(core::Joint::RHip) + 0.1 * at(core::Joint::RShoulder) +
+                                0.1 * at(core::Joint::LShoulder) + 0.1 * at(core::Joint::Neck)) /
+                               0.7;
   EXPECT_LT((w.centroid_xy_m - want).norm(), 1e-12);
   EXPECT_EQ(w.valid_joints, 13);
 
-  for (core::Joint j : {core::Joint::RHip, core::Joint::RShoulder, core::Joint::LShoulder, core::Joint::Neck}) s.joints[core::index(j)].valid = false;
+  for (core::Joint j : {core::Joint::RHip, core::Joint::RShoulder, core::Joint::LShoulder, core::Joint::Neck})
+    s.joints[core::index(j)].valid = false;
   to_world(s, core::Isometry3::Identity(), n, 0.1, w);
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   int k = 0;

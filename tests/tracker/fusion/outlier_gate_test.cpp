@@ -44,7 +44,8 @@ std::vector<core::Detection> standing_with_wild_wrist(const core::CameraRig& rig
 // The wrist of the only track just after the detections up to stamp t were applied (later ones
 // are not fed: the node never predicts backwards).
 // `baseline` -1: the UKF's estimate; b >= 0: that MAF baseline's.
-Eigen::Vector3d wrist_after(Fusion& fusion, const std::vector<core::Detection>& detections, double t, int baseline = -1) {
+Eigen::Vector3d wrist_after(Fusion& fusion, const std::vector<core::Detection>& detections, double t,
+                            int baseline = -1) {
   for (const core::Detection& d : detections)
     if (d.stamp_s <= t + 1e-9) fusion.push(d);
   fusion.flush();

@@ -48,7 +48,8 @@ TEST(TrackJsonl, RoundTripOfFusionOutputIsByteIdentical) {
     }
   }
   EXPECT_NE(core::io::format_track_line(frames.back()).find("\"maf30\""), std::string::npos);
-  EXPECT_EQ(core::io::format_track_line(frames.back()).find("l_ankle"), std::string::npos) << "never-seen joint written";
+  EXPECT_EQ(core::io::format_track_line(frames.back()).find("l_ankle"), std::string::npos)
+      << "never-seen joint written";
 }
 
 }  // namespace

@@ -27,12 +27,13 @@ void check_detector_input(const core::RgbdFrame& f, const core::PinholeCamera& c
     throw core::InputError(who + "the colour image has OpenCV type " + std::to_string(f.colour_bgr.type()) +
                      ", expected CV_8UC3 (BGR, 8 bits)");
   if (f.colour_bgr.cols != colour.width_px || f.colour_bgr.rows != colour.height_px)
-    throw core::InputError(who + "the colour image is " + size_of(f.colour_bgr) + " but the colour camera's calibration is " +
-                     std::to_string(colour.width_px) + "x" + std::to_string(colour.height_px));
+    throw core::InputError(who + "the colour image is " + size_of(f.colour_bgr) +
+                           " but the colour camera's calibration is " + std::to_string(colour.width_px) + "x" +
+                           std::to_string(colour.height_px));
   if (f.registered_depth_m.empty()) throw core::InputError(who + "the registered depth image is empty");
   if (f.registered_depth_m.type() != CV_32FC1)
-    throw core::InputError(who + "the registered depth image has OpenCV type " + std::to_string(f.registered_depth_m.type()) +
-                     ", expected CV_32FC1 (metres)");
+    throw core::InputError(who + "the registered depth image has OpenCV type " +
+                           std::to_string(f.registered_depth_m.type()) + ", expected CV_32FC1 (metres)");
   if (f.registered_depth_m.size() != f.colour_bgr.size())
     throw core::InputError(who + "the registered depth image is " + size_of(f.registered_depth_m) +
                      ", it must match the colour image (" + size_of(f.colour_bgr) + ")");

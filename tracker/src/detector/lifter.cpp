@@ -48,17 +48,20 @@ void validate(const LifterSettings& s) {
   if (!(s.min_depth_m >= 0 && s.min_depth_m <= 100)) fail("min_depth_m", s.min_depth_m, "[0, 100]");
   if (!(s.max_depth_deviation_m > 0 && s.max_depth_deviation_m <= 1000))
     fail("max_depth_deviation_m", s.max_depth_deviation_m, "(0, 1000]");
-  if (s.min_valid_joints < 0 || s.min_valid_joints > core::kNumJoints) fail("min_valid_joints", s.min_valid_joints, "[0, 15]");
+  if (s.min_valid_joints < 0 || s.min_valid_joints > core::kNumJoints)
+    fail("min_valid_joints", s.min_valid_joints, "[0, 15]");
   for (int j = 0; j < core::kNumJoints; ++j)
     if (!(std::abs(s.inward_offset_m[j]) <= 1.0))
-      fail("inward_offset_m." + std::string(core::joint_name(static_cast<core::Joint>(j))), s.inward_offset_m[j], "[-1, 1]");
+      fail("inward_offset_m." + std::string(core::joint_name(static_cast<core::Joint>(j))), s.inward_offset_m[j],
+           "[-1, 1]");
 }
 
 Lifter::Lifter(const core::PinholeCamera& colour, LifterSettings settings) : camera_(colour), settings_(settings) {
   validate(settings_);
   if (colour.width_px <= 0 || colour.height_px <= 0 || !(colour.fx_px > 0) || !(colour.fy_px > 0))
-    throw core::InputError("lifting: the colour camera has no valid size or focal length (" + std::to_string(colour.width_px) +
-                     "x" + std::to_string(colour.height_px) + ", fx " + std::to_string(colour.fx_px) + ")");
+    throw core::InputError("lifting: the colour camera has no valid size or focal length (" +
+                           std::to_string(colour.width_px) + "x" + std::to_string(colour.height_px) + ", fx " +
+                           std::to_string(colour.fx_px) + ")");
   // The window is defined at 1080p (the original ran on the Kinect's full-HD image with +-7 px);
   // at other resolutions it covers the same part of the scene.
   epsilon_px_ = settings_.epsilon_px_at_1080p * colour.height_px / 1080.0;
@@ -132,7 +135,8 @@ bool Lifter::lift(const Skeleton2D& sk, const cv::Mat& depth, core::DetectedSkel
     if (auto c = core::chest_rule(p, valid); c && c->z() > 0) {
       // Confidence of a synthesised joint: the weakest of its sources (as core coco17_to_paper15).
       const auto conf = [&](core::Joint j) { return out.joints[core::index(j)].confidence; };
-      const bool first_rule = valid[core::index(core::Joint::Neck)] && valid[core::index(core::Joint::RHip)] && valid[core::index(core::Joint::LHip)];
+      const bool first_rule = valid[core::index(core::Joint::Neck)] && valid[core::index(core::Joint::RHip)] &&
+                              valid[core::index(core::Joint::LHip)];
       float cmin = std::min(conf(core::Joint::RHip), conf(core::Joint::LHip));
       cmin = first_rule ? std::min(cmin, conf(core::Joint::Neck))
                         : std::min({cmin, conf(core::Joint::RShoulder), conf(core::Joint::LShoulder)});
@@ -145,7 +149,8 @@ bool Lifter::lift(const Skeleton2D& sk, const cv::Mat& depth, core::DetectedSkel
   return true;
 }
 
-std::vector<core::DetectedSkeleton> Lifter::lift_all(const std::vector<Skeleton2D>& skeletons, const cv::Mat& depth) const {
+std::vector<core::DetectedSkeleton> Lifter::lift_all(const std::vector<Skeleton2D>& skeletons,
+                                                     const cv::Mat& depth) const {
   std::vector<core::DetectedSkeleton> out;
   out.reserve(skeletons.size());
   core::DetectedSkeleton lifted;

@@ -87,7 +87,8 @@ struct VisibilityModel {
 VisibilityModel model_for(const SimulatedBackendParams& p, core::Visibility v) {
   switch (v) {
     case core::Visibility::Visible: return {p.miss_visible, 1.0, p.confidence_visible};
-    case core::Visibility::SelfOccluded: return {p.miss_self_occluded, p.self_occluded_sigma_factor, p.confidence_self_occluded};
+    case core::Visibility::SelfOccluded:
+      return {p.miss_self_occluded, p.self_occluded_sigma_factor, p.confidence_self_occluded};
     case core::Visibility::OccludedByOther: return {p.miss_occluded, p.occluded_sigma_factor, p.confidence_occluded};
     case core::Visibility::OutOfView: return {p.miss_out_of_view, p.out_of_view_sigma_factor, p.confidence_out_of_view};
   }
@@ -136,7 +137,8 @@ std::optional<Skeleton2D> simulate_person(const SimulatedBackendParams& p, const
   const double s_px = *scale;
   int in_view = 0;
   for (int j = 0; j < core::kNumJoints; ++j)
-    if (static_cast<core::Joint>(j) != core::Joint::Chest && person.visibility[j] != core::Visibility::OutOfView) ++in_view;
+    if (static_cast<core::Joint>(j) != core::Joint::Chest && person.visibility[j] != core::Visibility::OutOfView)
+      ++in_view;
   if (in_view < p.min_joints_in_view) return std::nullopt;
 
   const bool have_labels = !truth.instance_colour.empty() && !truth.part_colour.empty();
@@ -245,9 +247,9 @@ void check_truth(const core::RgbdFrame& frame, const core::FrameTruth* truth, Im
                      std::to_string(frame.frame_index) +
                      " (it imitates a detector from the simulator's FrameTruth; real data needs the CNN backend)");
   if (truth->camera_index != frame.camera_index || truth->frame_index != frame.frame_index)
-    throw core::InputError("simulated 2D backend: ground truth of camera " + std::to_string(truth->camera_index) + " frame " +
-                     std::to_string(truth->frame_index) + " given with camera " + std::to_string(frame.camera_index) +
-                     " frame " + std::to_string(frame.frame_index));
+    throw core::InputError("simulated 2D backend: ground truth of camera " + std::to_string(truth->camera_index) +
+                           " frame " + std::to_string(truth->frame_index) + " given with camera " +
+                           std::to_string(frame.camera_index) + " frame " + std::to_string(frame.frame_index));
   const cv::Mat& size_source = frame.colour_bgr.empty() ? truth->instance_colour : frame.colour_bgr;
   if (size_source.empty())
     throw core::InputError("simulated 2D backend: neither a colour image nor an instance image gives the image size");
@@ -257,9 +259,10 @@ void check_truth(const core::RgbdFrame& frame, const core::FrameTruth* truth, Im
   const auto check_label = [&](const cv::Mat& m, int type, const char* what) {
     if (m.empty()) return;
     if (m.type() != type || m.cols != g.width_px || m.rows != g.height_px)
-      throw core::InputError(std::string("simulated 2D backend: ground truth ") + what + " is " + std::to_string(m.cols) +
-                       "x" + std::to_string(m.rows) + " of type " + std::to_string(m.type()) + ", expected " +
-                       std::to_string(g.width_px) + "x" + std::to_string(g.height_px) + " of type " + std::to_string(type));
+      throw core::InputError(std::string("simulated 2D backend: ground truth ") + what + " is " +
+                             std::to_string(m.cols) + "x" + std::to_string(m.rows) + " of type " +
+                             std::to_string(m.type()) + ", expected " + std::to_string(g.width_px) + "x" +
+                             std::to_string(g.height_px) + " of type " + std::to_string(type));
   };
   check_label(truth->instance_colour, CV_16UC1, "instance_colour");
   check_label(truth->part_colour, CV_8UC1, "part_colour");
@@ -282,7 +285,8 @@ std::vector<Skeleton2D> SimulatedBackend::detect(const core::RgbdFrame& frame) {
   people.reserve(truth->people.size() + 2);
   for (const core::PersonView& person : truth->people) {
     // One stream per person: a person's errors do not change when someone else enters the scene.
-    core::Rng rng = core::Rng::stream(seed_, camera, frame.frame_index, static_cast<std::uint64_t>(person.person_id) + 1);
+    core::Rng rng =
+        core::Rng::stream(seed_, camera, frame.frame_index, static_cast<std::uint64_t>(person.person_id) + 1);
     if (auto s = simulate_person(params_, *truth, person, g, rng)) people.push_back(*s);
   }
   core::Rng fp_rng = core::Rng::stream(seed_, camera, frame.frame_index, kFalsePositiveStream);

@@ -16,7 +16,8 @@ double mahalanobis_sq(const JointPrediction& pred, const WorldJoint& z) {
 
 }  // namespace
 
-ChainFit fit_chain(const core::JointArray<JointPrediction>& track, const WorldSkeleton& observed, const LimbChain& chain) {
+ChainFit fit_chain(const core::JointArray<JointPrediction>& track, const WorldSkeleton& observed,
+                   const LimbChain& chain) {
   ChainFit fit;
   for (std::size_t k = 0; k < chain.right.size(); ++k) {
     const int r = core::index(chain.right[k]), l = core::index(chain.left[k]);

@@ -22,8 +22,10 @@ struct LimbChain {
 };
 
 inline constexpr std::array<LimbChain, 2> kLimbChains{{
-    {{core::Joint::RShoulder, core::Joint::RElbow, core::Joint::RWrist}, {core::Joint::LShoulder, core::Joint::LElbow, core::Joint::LWrist}},
-    {{core::Joint::RHip, core::Joint::RKnee, core::Joint::RAnkle}, {core::Joint::LHip, core::Joint::LKnee, core::Joint::LAnkle}},
+    {{core::Joint::RShoulder, core::Joint::RElbow, core::Joint::RWrist},
+     {core::Joint::LShoulder, core::Joint::LElbow, core::Joint::LWrist}},
+    {{core::Joint::RHip, core::Joint::RKnee, core::Joint::RAnkle},
+     {core::Joint::LHip, core::Joint::LKnee, core::Joint::LAnkle}},
 }};
 
 // A track joint's position predicted to the detection's stamp, for the check; `usable` false for
@@ -44,7 +46,8 @@ struct ChainFit {
   int closer_mirrored = 0;  // of those joints, how many lie closer (in d^2) to the mirror's prediction
 };
 
-ChainFit fit_chain(const core::JointArray<JointPrediction>& track, const WorldSkeleton& observed, const LimbChain& chain);
+ChainFit fit_chain(const core::JointArray<JointPrediction>& track, const WorldSkeleton& observed,
+                   const LimbChain& chain);
 
 // Exchanges the chain's right and left joints of `skeleton` (the centroid is symmetric in them).
 void mirror_chain(WorldSkeleton& skeleton, const LimbChain& chain);

@@ -17,8 +17,8 @@ Eigen::Matrix3d joint_noise_world(const MeasurementNoise& noise, const core::Iso
   return Rwc * C * Rwc.transpose();
 }
 
-void to_world(const core::DetectedSkeleton& s, const core::Isometry3& T, const MeasurementNoise& noise, double centroid_sigma_m,
-              WorldSkeleton& out) {
+void to_world(const core::DetectedSkeleton& s, const core::Isometry3& T, const MeasurementNoise& noise,
+              double centroid_sigma_m, WorldSkeleton& out) {
   out.confidence = s.confidence;
   out.valid_joints = 0;
   for (int i = 0; i < core::kNumJoints; ++i) {

@@ -32,12 +32,15 @@ Eigen::Matrix3d joint_noise_world(const MeasurementNoise& noise, const core::Iso
 // Weights of the centroid when CHEST is not valid, normalised over the valid ones: the hips and
 // shoulders with the weights of the original's CHEST rule (0.4, 0.4, 0.1, 0.1), plus the neck at
 // 0.1 (CHEST lies on the hip-neck axis). With none of these valid: the mean of all valid joints.
-inline constexpr std::array<std::pair<core::Joint, double>, 5> kCentroidNeighbours{{
-    {core::Joint::RHip, 0.4}, {core::Joint::LHip, 0.4}, {core::Joint::RShoulder, 0.1}, {core::Joint::LShoulder, 0.1}, {core::Joint::Neck, 0.1}}};
+inline constexpr std::array<std::pair<core::Joint, double>, 5> kCentroidNeighbours{{{core::Joint::RHip, 0.4},
+                                                                                    {core::Joint::LHip, 0.4},
+                                                                                    {core::Joint::RShoulder, 0.1},
+                                                                                    {core::Joint::LShoulder, 0.1},
+                                                                                    {core::Joint::Neck, 0.1}}};
 
 // Fills `out` (reused, no allocation). centroid_sigma_m is added isotropically to the centroid's
 // ground-plane covariance (the body's extent about the point the detector sees).
-void to_world(const core::DetectedSkeleton& skeleton, const core::Isometry3& T_world_camera, const MeasurementNoise& noise,
-              double centroid_sigma_m, WorldSkeleton& out);
+void to_world(const core::DetectedSkeleton& skeleton, const core::Isometry3& T_world_camera,
+              const MeasurementNoise& noise, double centroid_sigma_m, WorldSkeleton& out);
 
 }  // namespace mvskel::tracker::fusion

@@ -54,6 +54,7 @@ struct BenchResult {
 
 using ProgressCallback = std::function<void(std::size_t done, std::size_t total)>;
 
-BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& options, const ProgressCallback& progress = {});
+BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& options,
+                      const ProgressCallback& progress = {});
 
 }  // namespace mvskel::pipeline

@@ -13,5 +13,4 @@ namespace mvskel::pipeline {
 // fingerprint, the key figures (sweep_metric_names()) and wall seconds.
 nlohmann::json run_sweep_point(const SweepSpec& spec, const SweepPoint& point);
 
-
 }  // namespace mvskel::pipeline

@@ -28,8 +28,8 @@ CaffeNet::CaffeNet(const CaffeFiles& f) : prototxt_(f.prototxt) {
   try {
     net_ = cv::dnn::readNetFromCaffe(f.prototxt, f.caffemodel);
   } catch (const cv::Exception& e) {
-    throw core::InputError(core::SourceMark{f.prototxt, 0, 0}, "OpenCV DNN cannot import the Caffe model (with " + f.caffemodel +
-                                                       "): " + e.what());
+    throw core::InputError(core::SourceMark{f.prototxt, 0, 0},
+                           "OpenCV DNN cannot import the Caffe model (with " + f.caffemodel + "): " + e.what());
   }
   if (net_.empty()) throw core::InputError(core::SourceMark{f.prototxt, 0, 0}, "OpenCV DNN imported an empty network");
   net_.setPreferableBackend(cv::dnn::DNN_BACKEND_OPENCV);

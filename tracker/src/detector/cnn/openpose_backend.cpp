@@ -63,7 +63,8 @@ struct NetworkBackend<CnnModel::OpenPose>::Impl {
     const auto chest = core::chest_2d(p.uv_px, valid);
     if (!chest) return;
     float c = 1.0f;
-    for (core::Joint j : {core::Joint::LHip, core::Joint::RHip, core::Joint::LShoulder, core::Joint::RShoulder}) c = std::min(c, p.confidence[core::index(j)]);
+    for (core::Joint j : {core::Joint::LHip, core::Joint::RHip, core::Joint::LShoulder, core::Joint::RShoulder})
+      c = std::min(c, p.confidence[core::index(j)]);
     p.uv_px[core::index(core::Joint::Chest)] = *chest;
     p.confidence[core::index(core::Joint::Chest)] = c;
   }

@@ -58,7 +58,8 @@ struct TrackSpan {
 // stamp_of_frame[f] is frame f's time (frames outside it are ignored). A span runs from its first
 // frame's stamp to the next frame's stamp after its last (one period more at the end), so spans
 // of consecutive frames abut and a single frame stays visible.
-std::vector<TrackSpan> track_spans(const std::vector<metrics::MotEvent>& events, const std::vector<double>& stamp_of_frame);
+std::vector<TrackSpan> track_spans(const std::vector<metrics::MotEvent>& events,
+                                   const std::vector<double>& stamp_of_frame);
 // One row per track id (sorted), segments coloured by GT id (series_colour of the GT id's rank),
 // legend naming the GT persons.
 cv::Mat track_timeline(const std::vector<TrackSpan>& spans, const PlotStyle& style);

@@ -14,8 +14,8 @@ namespace mvskel::eval::report {
 // stamp, y the mean over the persons matched at that stamp (position error in mm, or the
 // reprojection error in px where measurable). Error vs distance: one series per method, x the GT
 // joint's distance to the nearest camera centre (m), y the position error (mm).
-std::vector<Series> error_over_time(const std::vector<metrics::PoseSample>& samples, const std::vector<core::Joint>& joints,
-                                    bool reprojection = false);
+std::vector<Series> error_over_time(const std::vector<metrics::PoseSample>& samples,
+                                    const std::vector<core::Joint>& joints, bool reprojection = false);
 std::vector<Series> error_vs_camera_distance(const std::map<std::string, std::vector<metrics::PoseSample>>& by_method);
 
 }  // namespace mvskel::eval::report

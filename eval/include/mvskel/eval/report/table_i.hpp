@@ -15,8 +15,9 @@ namespace mvskel::eval::report {
 
 // Table I's columns: r-shoulder ... l-ankle (no head, neck or chest).
 inline constexpr std::array<core::Joint, 12> kTableIJoints = {
-    core::Joint::RShoulder, core::Joint::RElbow, core::Joint::RWrist, core::Joint::LShoulder, core::Joint::LElbow, core::Joint::LWrist,
-    core::Joint::RHip,      core::Joint::RKnee,  core::Joint::RAnkle, core::Joint::LHip,      core::Joint::LKnee,  core::Joint::LAnkle};
+    core::Joint::RShoulder, core::Joint::RElbow, core::Joint::RWrist, core::Joint::LShoulder,
+    core::Joint::LElbow,    core::Joint::LWrist, core::Joint::RHip,   core::Joint::RKnee,
+    core::Joint::RAnkle,    core::Joint::LHip,   core::Joint::LKnee,  core::Joint::LAnkle};
 // The column heading the paper prints ("r-shoulder").
 std::string table_i_heading(core::Joint j);
 
@@ -52,7 +53,9 @@ struct NetworkEvaluation {
   const metrics::PoseEvaluation* evaluation = nullptr;
 };
 std::vector<TableIRow> table_i_rows(const std::vector<NetworkEvaluation>& networks,
-                                    const std::vector<std::string>& methods = {metrics::kMethodMaf30, metrics::kMethodMaf40, metrics::kMethodUkf},
+                                    const std::vector<std::string>& methods = {metrics::kMethodMaf30,
+                                                                               metrics::kMethodMaf40,
+                                                                               metrics::kMethodUkf},
                                     TableMetric metric = TableMetric::ReprojectionPx);
 
 // "54.9 ± 58.6", ">100", or options.missing.

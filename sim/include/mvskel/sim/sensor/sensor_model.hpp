@@ -70,9 +70,9 @@ class SensorModel {
 // Everything a Kinect delivers for one capture: measured depth (seeded by the capture's camera and
 // frame index), noisy colour, and the measured depth registered into the colour camera. `depth`
 // is the view rendered at capture.stamp_s, `colour` the one rendered at capture.colour_stamp_s.
-core::RgbdFrame measure_frame(const SensorModel& model, const Registration& registration, const render::DepthView& depth,
-                        const render::ColourView& colour, const Capture& capture, const std::string& camera_name,
-                        std::uint64_t scene_seed);
+core::RgbdFrame measure_frame(const SensorModel& model, const Registration& registration,
+                              const render::DepthView& depth, const render::ColourView& colour, const Capture& capture,
+                              const std::string& camera_name, std::uint64_t scene_seed);
 
 // Throws InputError naming the first field out of range ("sensor.depth.hole_probability: ...").
 void validate(const SensorModelParams& params);
