@@ -9,7 +9,9 @@ project(mvskel VERSION 0.1.0 LANGUAGES CXX C)
 #   mvskel_sim       sim/        scenes, humans, renderer, sensor model, clocks, ground truth   (core)
 #   mvskel_tracker   tracker/    the paper's system: detector and fusion                        (core)
 #   mvskel_eval      eval/       metrics against ground truth, MOT, reports, plots               (core)
-#   mvskel_pipeline  pipeline/   wiring: the in-memory bench and sweeps          (sim, tracker, eval)
+#   mvskel_network   network/    the camera network's transport: Cyclone DDS, ROS 2 messages     (core)
+#   mvskel_pipeline  pipeline/   wiring: the bench, sweeps, the network's nodes
+#                                                           (sim, tracker, eval, network)
 #   mvskel program   tools/      one file per subcommand                                    (pipeline)
 # Each library links only the ones named after it, so the build itself enforces the layering:
 # nothing in sim can include a tracker header, the tracker never sees eval or sim.
@@ -76,6 +78,7 @@ add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(tracker)
 add_subdirectory(eval)
+add_subdirectory(network)
 add_subdirectory(pipeline)
 add_subdirectory(tools)
 if(MVSKEL_BUILD_TESTS)

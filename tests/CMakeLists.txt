@@ -26,6 +26,7 @@ set(MVSKEL_TEST_LIBRARY_core mvskel_core)
 set(MVSKEL_TEST_LIBRARY_sim mvskel_sim)
 set(MVSKEL_TEST_LIBRARY_tracker mvskel_tracker)
 set(MVSKEL_TEST_LIBRARY_eval mvskel_eval)
+set(MVSKEL_TEST_LIBRARY_network mvskel_network)
 set(MVSKEL_TEST_LIBRARY_pipeline mvskel_pipeline)
 set(MVSKEL_TEST_LIBRARY_tools mvskel_pipeline)
 

@@ -9,6 +9,8 @@ packages=(
   # core libraries
   libeigen3-dev libopencv-dev libosmesa6-dev libgl-dev mesa-common-dev libassimp-dev libglm-dev
   libopenexr-dev libimath-dev
+  # the camera network: Cyclone DDS (C library and headers; idlc, its IDL compiler)
+  cyclonedds-dev cyclonedds-tools
   # well-kept helpers
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libmeshoptimizer-dev
   # tests and benchmarks
