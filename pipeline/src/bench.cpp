@@ -5,6 +5,7 @@
 
 #include "mvskel/core/error.hpp"
 #include "mvskel/pipeline/detectors.hpp"
+#include "mvskel/pipeline/run_scorer.hpp"
 #include "mvskel/pipeline/scene_settings.hpp"
 #include "mvskel/sim/simulator.hpp"
 #include "mvskel/tracker/detector/detector.hpp"
@@ -15,51 +16,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-// The world-frame skeletons of one detection, for the raw single-view method.
-std::vector<eval::metrics::EstimatedPerson> raw_people(const core::Detection& d, const core::CameraRig& rig) {
-  std::vector<eval::metrics::EstimatedPerson> out;
-  const core::Isometry3& T = rig.cameras.at(static_cast<std::size_t>(d.camera_index)).T_world_colour;
-  for (std::size_t s = 0; s < d.skeletons.size(); ++s) {
-    eval::metrics::EstimatedPerson p;
-    p.id = static_cast<int>(s);
-    for (int j = 0; j < core::kNumJoints; ++j) {
-      const core::DetectedJoint& dj = d.skeletons[s].joints[j];
-      p.valid[j] = dj.valid;
-      p.p_world_m[j] = dj.valid ? Eigen::Vector3d(T * dj.p_camera_m) : Eigen::Vector3d::Zero();
-    }
-    out.push_back(p);
-  }
-  return out;
-}
-
-// Validated tracks as estimates: the UKF's joints, or one MAF_k baseline's.
-std::vector<eval::metrics::EstimatedPerson> track_people(const std::vector<core::TrackEstimate>& tracks,
-                                                         int maf_window) {
-  std::vector<eval::metrics::EstimatedPerson> out;
-  for (const core::TrackEstimate& t : tracks) {
-    if (!t.validated) continue;
-    eval::metrics::EstimatedPerson p;
-    p.id = static_cast<int>(t.id);
-    for (int j = 0; j < core::kNumJoints; ++j) p.p_world_m[j] = Eigen::Vector3d::Zero();
-    if (maf_window == 0) {
-      for (int j = 0; j < core::kNumJoints; ++j) {
-        p.valid[j] = t.joints[j].present;
-        if (p.valid[j]) p.p_world_m[j] = t.joints[j].p_world_m;
-      }
-    } else {
-      for (const core::BaselineEstimate& b : t.baselines) {
-        if (b.window != maf_window) continue;
-        for (int j = 0; j < core::kNumJoints; ++j) {
-          p.valid[j] = b.joints[j].present;
-          if (p.valid[j]) p.p_world_m[j] = b.joints[j].p_world_m;
-        }
-      }
-    }
-    out.push_back(p);
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -80,11 +36,7 @@ BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& option
   BenchResult r;
   r.scene_name = scene.path.stem().string();
   r.backend = detector_settings.backend;
-  eval::metrics::PoseEvalOptions eval_opts;
-  eval_opts.match_gate_m = options.mot_gate_m;
-  eval_opts.keep_samples = options.keep_samples;
-  r.pose = eval::metrics::PoseEvaluation(simulator.true_rig(), 0, eval_opts);
-  r.tracking = std::make_unique<eval::metrics::MotAccumulator>();
+  RunScorer scorer(r, simulator.true_rig(), tracker_rig, fusion_settings.maf_windows, options);
 
   // The simulated backend reads each capture's ground truth from this slot, posted just before
   // its frame is detected; nothing else in the detector sees the truth.
@@ -105,15 +57,7 @@ BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& option
     const core::Detection& d = *u.detection;
     const double t = d.stamp_s;
     fusion.tracks_at(t, tracks);
-    const std::vector<core::PersonPose> truth = simulator.poses_at(t);
-    const std::vector<eval::metrics::EstimatedPerson> ukf = track_people(tracks, 0);
-    r.pose.add(eval::metrics::kMethodUkf, t, truth, ukf);
-    for (int k : fusion_settings.maf_windows) {
-      const std::string name = "MAF_" + std::to_string(k);
-      r.pose.add(name, t, truth, track_people(tracks, k));
-    }
-    r.tracking->update_people(static_cast<std::int64_t>(r.stamp_of_frame.size()), truth, ukf, options.mot_gate_m);
-    r.stamp_of_frame.push_back(t);
+    scorer.add_tracks(t, tracks, simulator.poses_at(t));
     r.buffering_latency_s.add(newest_stamp_s - t);
     const auto it = compute_ms_of.find({d.camera_index, d.frame_index});
     if (it != compute_ms_of.end()) {
@@ -139,8 +83,7 @@ BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& option
     r.times.detect_ms.add(detect_ms);
     ++r.detections;
 
-    r.pose.add(eval::metrics::kMethodRaw, detection.stamp_s, simulator.poses_at(detection.stamp_s),
-               raw_people(detection, tracker_rig));
+    scorer.add_detection(detection, simulator.poses_at(detection.stamp_s));
 
     newest_stamp_s = std::max(newest_stamp_s, detection.stamp_s);
     t0 = Clock::now();

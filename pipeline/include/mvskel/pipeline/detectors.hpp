@@ -13,7 +13,16 @@
 
 namespace mvskel::pipeline {
 
-// The simulated backend reads its ground truth from `truth` (the CNN backends ignore it);
+// One camera's detector: the simulated backend (reading its ground truth from `truth`) or a CNN
+// (MoveNet, PoseNet, OpenPose through OpenCV DNN, as settings.backend and settings.cnn say);
+// `scene_file` resolves the CNN settings' relative model paths. InputError for an unknown backend
+// or bad CNN settings.
+std::unique_ptr<tracker::detector::Detector> make_detector(const tracker::detector::DetectorSettings& settings,
+                                                           const core::PinholeCamera& colour, std::uint64_t scene_seed,
+                                                           const std::string& scene_file,
+                                                           const tracker::detector::TruthSource& truth);
+
+// One per camera of the rig. The simulated backend reads its ground truth from `truth` (the CNN backends ignore it);
 // `scene_file` resolves the CNN settings' relative model paths.
 std::vector<std::unique_ptr<tracker::detector::Detector>> make_detectors(
     const tracker::detector::DetectorSettings& settings, const core::CameraRig& rig, std::uint64_t scene_seed,

@@ -1,0 +1,40 @@
+#pragma once
+// Scoring a run against exact ground truth, the one way both the in-process bench and the camera
+// network's monitor do it, so that the two give the same figures for the same tracks: every
+// detection's raw single-view skeletons against the people at its stamp (method "raw"), and the
+// validated tracks output after each applied detection (UKF, and each MAF_k baseline they carry)
+// against the people at the tracks' stamp, with CLEAR MOT on the UKF's.
+#include <span>
+#include <vector>
+
+#include "mvskel/core/detection.hpp"
+#include "mvskel/core/ground_truth.hpp"
+#include "mvskel/core/rig.hpp"
+#include "mvskel/core/track.hpp"
+#include "mvskel/pipeline/bench.hpp"
+
+namespace mvskel::pipeline {
+
+class RunScorer {
+ public:
+  // Fills result.pose, result.tracking and result.stamp_of_frame. `true_rig` places the
+  // reprojection error's reference camera C0 (the paper's annotators clicked true pixels);
+  // `tracker_rig` is the calibration the detections were lifted with (raw skeletons go to the
+  // world through it). `maf_windows` are the baselines to score (FusionSettings::maf_windows).
+  RunScorer(BenchResult& result, const core::CameraRig& true_rig, core::CameraRig tracker_rig,
+            std::vector<int> maf_windows, const BenchOptions& options);
+
+  // The raw method: `truth` is the people at detection.stamp_s.
+  void add_detection(const core::Detection& detection, std::span<const core::PersonPose> truth);
+  // The fused methods at one output instant: `truth` is the people at stamp_s.
+  void add_tracks(double stamp_s, const std::vector<core::TrackEstimate>& tracks,
+                  std::span<const core::PersonPose> truth);
+
+ private:
+  BenchResult& r_;
+  core::CameraRig tracker_rig_;
+  std::vector<int> maf_windows_;
+  double mot_gate_m_;
+};
+
+}  // namespace mvskel::pipeline

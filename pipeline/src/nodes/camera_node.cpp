@@ -1,0 +1,260 @@
+#include "mvskel/pipeline/nodes/camera_node.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <thread>
+
+#include "mvskel/core/error.hpp"
+#include "mvskel/network/convert.hpp"
+#include "mvskel/network/messages.hpp"
+#include "mvskel/network/topics.hpp"
+#include "mvskel/pipeline/detectors.hpp"
+#include "mvskel/pipeline/nodes/node.hpp"
+#include "mvskel/pipeline/nodes/status_board.hpp"
+#include "mvskel/pipeline/scene_settings.hpp"
+#include "mvskel/sim/io/recorder.hpp"
+#include "mvskel/tracker/detector/detector.hpp"
+
+namespace mvskel::pipeline::nodes {
+namespace {
+
+namespace msg = network::msg;
+namespace topics = network::topics;
+using Clock = std::chrono::steady_clock;
+
+std::int64_t key_of(const msg::Time& t) { return static_cast<std::int64_t>(t.sec) * 1000000000LL + t.nanosec; }
+
+// The parts of one capture as they arrive.
+struct Pending {
+  cv::Mat colour, depth;
+  std::optional<network::CaptureMeta> info;
+  std::optional<core::FrameTruth> truth;
+};
+
+// The detector, its outputs and counters: what both input modes drive.
+class CameraWorker {
+ public:
+  CameraWorker(const sim::scene::Scene& scene, const CameraNodeOptions& o, const network::Participant& participant)
+      : rig_(scene.tracker_rig()),
+        writer_(participant, topics::skeletons(o.camera), topics::stream_qos()) {
+    const auto index = rig_.find(o.camera);
+    if (!index) throw core::InputError({scene.path.string()}, "camera-node: no camera '" + o.camera + "' in the scene (" +
+                                                                  rig_names(rig_) + ")");
+    index_ = *index;
+    topics::check_camera_name(o.camera);
+    tracker::detector::DetectorSettings settings = detector_settings(scene);
+    if (!o.backend.empty()) settings.backend = o.backend;
+    simulated_ = settings.backend == "simulated";
+    detector_ = make_detector(settings, rig_.cameras[static_cast<std::size_t>(index_)].calib.colour, scene.seed,
+                              scene.path.string(), truth_.source());
+  }
+
+  int camera_index() const { return index_; }
+  bool needs_truth() const { return simulated_; }
+  network::Writer<msg::SkeletonArray>& writer() { return writer_; }
+
+  // Detects one capture and publishes its skeletons.
+  void process(core::RgbdFrame& frame, const core::FrameTruth* truth, double capture_wall_s, NodeCounters& c) {
+    truth_.post(truth);
+    const auto t0 = Clock::now();
+    const core::Detection d = detector_->detect(frame);
+    detect_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    writer_.write(out_.build(d, capture_wall_s));
+    ++c.processed;
+    ++c.published;
+    c.last_camera_index = d.camera_index;
+    c.last_frame_index = d.frame_index;
+  }
+
+  double detect_ms_total() const { return detect_ms_; }
+
+ private:
+  core::CameraRig rig_;
+  int index_ = -1;
+  bool simulated_ = false;
+  tracker::detector::TruthSlot truth_;
+  std::unique_ptr<tracker::detector::Detector> detector_;
+  network::Writer<msg::SkeletonArray> writer_;
+  network::SkeletonArrayOut out_;
+  double detect_ms_ = 0.0;
+};
+
+CameraNodeSummary summary_of(const NodeCounters& c, const CameraWorker& w) {
+  CameraNodeSummary s;
+  s.captures = c.received;
+  s.detections = c.processed;
+  s.dropped = c.dropped;
+  s.rejected = c.rejected;
+  s.detect_ms_mean = c.processed ? w.detect_ms_total() / static_cast<double>(c.processed) : 0.0;
+  return s;
+}
+
+// Plays this camera's captures of a rendered folder at their stamps.
+CameraNodeSummary play_source(const CameraNodeOptions& o, CameraWorker& worker, StatusPublisher& status,
+                              NodeCounters& c) {
+  const std::vector<sim::io::RecordedCaptureEntry> entries = sim::io::read_frame_index(o.source);
+  std::optional<sim::io::RecordedTruthReader> truth_reader;
+  if (worker.needs_truth()) truth_reader.emplace(o.source);
+  while (worker.writer().matched_readers() < o.expect_readers && !stop_requested()) {
+    status.tick(NodeState::Starting, c);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  status.publish(NodeState::Running, c);
+  const auto start = Clock::now();
+  for (const sim::io::RecordedCaptureEntry& e : entries) {
+    if (stop_requested()) break;
+    // The truth file is read in step with every entry, this camera's or not.
+    std::optional<core::FrameTruth> truth;
+    if (truth_reader) truth = truth_reader->next(e);
+    if (e.camera_index != worker.camera_index()) continue;
+    if (o.speed > 0.0) std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(
+                                                                 std::chrono::duration<double>(e.colour_stamp_s / o.speed)));
+    core::RgbdFrame frame = sim::io::load_recorded_frame(e);
+    ++c.received;
+    worker.process(frame, truth ? &*truth : nullptr, network::wall_clock_s(), c);
+    status.tick(NodeState::Running, c);
+  }
+  dds_wait_for_acks(worker.writer().handle(), DDS_SECS(5));
+  status.publish(NodeState::Done, c);
+  status.flush(std::chrono::milliseconds(2000));
+  return summary_of(c, worker);
+}
+
+}  // namespace
+
+CameraNodeSummary run_camera_node(const sim::scene::Scene& scene, const CameraNodeOptions& o) {
+  network::Participant participant(o.domain);
+  CameraWorker worker(scene, o, participant);
+  const std::string name = o.name.empty() ? "camera-" + o.camera : o.name;
+  StatusPublisher status(participant, name, "camera", o.camera, rig_names(scene.tracker_rig()));
+  NodeCounters c;
+  if (!o.source.empty()) return play_source(o, worker, status, c);
+
+  network::Reader<msg::Image> colour(participant, topics::colour_image(o.camera), topics::image_qos());
+  network::Reader<msg::Image> depth(participant, topics::depth_image(o.camera), topics::image_qos());
+  network::Reader<msg::CaptureInfo> capture(participant, topics::capture(o.camera), topics::stream_qos());
+  std::optional<network::Reader<msg::FrameTruth>> truth;
+  if (worker.needs_truth()) truth.emplace(participant, topics::frame_truth(o.camera), topics::image_qos());
+  network::WaitSet waitset(participant);
+  waitset.attach(colour);
+  waitset.attach(depth);
+  waitset.attach(capture);
+  if (truth) waitset.attach(*truth);
+  StatusBoard board(participant);
+
+  std::map<std::int64_t, Pending> pending;  // by colour stamp
+  std::uint64_t counted_frames = 0;         // frame indices when no capture info comes
+  NodeState state = NodeState::Starting;
+  std::optional<Clock::time_point> sim_done_at;
+  std::string last_error;
+  while (!stop_requested()) {
+    waitset.wait(std::chrono::milliseconds(100));
+    board.poll(std::chrono::milliseconds(0));
+    const auto reject = [&](const core::InputError& e) {
+      ++c.rejected;
+      if (e.what() != last_error) std::cerr << "camera-node " << o.camera << ": dropped a message: " << e.what() << "\n";
+      last_error = e.what();
+    };
+    colour.take([&](const msg::Image& m) {
+      try {
+        pending[key_of(m.header.stamp)].colour = network::image_of(m, colour.topic());
+      } catch (const core::InputError& e) {
+        reject(e);
+      }
+    });
+    depth.take([&](const msg::Image& m) {
+      try {
+        pending[key_of(m.header.stamp)].depth = network::image_of(m, depth.topic());
+      } catch (const core::InputError& e) {
+        reject(e);
+      }
+    });
+    capture.take([&](const msg::CaptureInfo& m) { pending[key_of(m.header.stamp)].info = network::capture_of(m); });
+    if (truth)
+      truth->take([&](const msg::FrameTruth& m) {
+        try {
+          pending[key_of(m.header.stamp)].truth = network::frame_truth_of(m, truth->topic());
+        } catch (const core::InputError& e) {
+          reject(e);
+        }
+      });
+
+    if (state == NodeState::Starting) {
+      const bool inputs = colour.matched_writers() > 0 && depth.matched_writers() > 0 && capture.matched_writers() > 0 &&
+                          (!truth || truth->matched_writers() > 0);
+      if (inputs && worker.writer().matched_readers() >= o.expect_readers) state = NodeState::Ready;
+    }
+    // A capture is complete with both images, its info when a simulator or player publishes
+    // infos, and its truth when the simulated backend needs it.
+    const bool infos = capture.matched_writers() > 0;
+    const auto complete = [&](const Pending& p) {
+      return !p.colour.empty() && !p.depth.empty() && (p.info || !infos) && (p.truth || !truth);
+    };
+    std::vector<std::int64_t> ready;
+    for (const auto& [k, p] : pending)
+      if (complete(p)) ready.push_back(k);
+    if (ready.size() > 1 && !o.lockstep) {
+      // Behind: a capture that waited longer than a frame period while a newer one is complete is
+      // dropped (a live user wants the newest); without capture infos, all but the newest are.
+      const double now = network::wall_clock_s();
+      std::vector<std::int64_t> keep;
+      for (std::size_t r = 0; r + 1 < ready.size(); ++r) {
+        const Pending& p = pending.at(ready[r]);
+        if (p.info && now - p.info->published_wall_s <= o.max_queue_s) keep.push_back(ready[r]);
+      }
+      keep.push_back(ready.back());
+      for (auto it = pending.begin(); it != pending.end() && it->first < ready.back();) {
+        if (std::find(keep.begin(), keep.end(), it->first) != keep.end()) {
+          ++it;
+          continue;
+        }
+        ++c.dropped;
+        it = pending.erase(it);
+      }
+      ready = keep;
+    }
+    for (std::int64_t k : ready) {
+      Pending p = std::move(pending.at(k));
+      pending.erase(k);
+      ++c.received;
+      core::RgbdFrame frame;
+      frame.camera_index = worker.camera_index();
+      frame.camera_name = o.camera;
+      frame.colour_bgr = std::move(p.colour);
+      frame.registered_depth_m = std::move(p.depth);
+      if (p.info) {
+        frame.frame_index = p.info->frame_index;
+        frame.stamp_s = p.info->stamp_s;
+        frame.colour_stamp_s = p.info->colour_stamp_s;
+      } else {
+        frame.frame_index = counted_frames;
+        frame.stamp_s = frame.colour_stamp_s = static_cast<double>(k) * 1e-9;
+      }
+      ++counted_frames;
+      state = NodeState::Running;
+      try {
+        worker.process(frame, p.truth ? &*p.truth : nullptr, p.info ? p.info->published_wall_s : 0.0, c);
+      } catch (const core::InputError& e) {
+        reject(e);
+      }
+    }
+    status.tick(state, c);
+    // The simulator is done: what is still incomplete a second later will not complete.
+    if (board.done("sim")) {
+      if (!sim_done_at) sim_done_at = Clock::now();
+      if (pending.empty() || Clock::now() - *sim_done_at > std::chrono::seconds(1)) {
+        c.dropped += pending.size();
+        break;
+      }
+    }
+  }
+  dds_wait_for_acks(worker.writer().handle(), DDS_SECS(5));
+  status.publish(stop_requested() ? NodeState::Failed : NodeState::Done, c, stop_requested() ? "stopped" : "");
+  status.flush(std::chrono::milliseconds(2000));
+  return summary_of(c, worker);
+}
+
+}  // namespace mvskel::pipeline::nodes
