@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -211,6 +212,42 @@ TEST_F(SweepCli, RunsResumesAndIsIndependentOfJobs) {
   ASSERT_EQ(serial.exit_code, 0) << serial.output;
   EXPECT_EQ(read_text(dir_ / "a" / "results.csv"), read_text(dir_ / "b" / "results.csv"));
   EXPECT_EQ(read_text(dir_ / "a" / "plot_UKF_mpjpe_mm_vs_noise.png"), read_text(dir_ / "b" / "plot_UKF_mpjpe_mm_vs_noise.png"));
+}
+
+// A job list run by GNU parallel (on localhost: `--sshlogin :`) and gathered gives the table a
+// local sweep gives, byte for byte.
+TEST_F(SweepCli, AJobListRunByGnuParallelGathersIntoTheSameTable) {
+  if (!fs::exists("/usr/bin/parallel")) GTEST_FAIL() << "GNU parallel is missing: run tools/install-deps.sh";
+  const fs::path sweep = write("tiny.yaml", "scene: " + kTinyScene + "\nduration_s: 0.3\naxes:\n"
+                                            "  - {name: noise, path: 'cameras[*].sensor.depth.axial_scale', values: [0, 40]}\n");
+  const fs::path jobs = dir_ / "jobs.txt";
+  const CommandResult list = run("sweep '" + sweep.string() + "' -o '" + (dir_ / "p").string() + "' --jobs-file '" +
+                                 jobs.string() + "'");
+  ASSERT_EQ(list.exit_code, 0) << list.output;
+  EXPECT_THAT(list.output, HasSubstr("2 jobs written"));
+  std::istringstream lines(read_text(jobs));
+  int n = 0;
+  for (std::string line; std::getline(lines, line); ++n) EXPECT_THAT(line, HasSubstr(" sweep-run "));
+  EXPECT_EQ(n, 2);
+
+  // Nothing ran yet: gathering says which runs are missing.
+  const CommandResult early = run("sweep '" + sweep.string() + "' -o '" + (dir_ / "p").string() + "' --gather");
+  EXPECT_EQ(early.exit_code, 1) << early.output;
+  EXPECT_THAT(early.output, HasSubstr("2 of 2 runs not finished"));
+
+  const std::string parallel = "parallel --will-cite --sshlogin : -j 2 < '" + jobs.string() + "' 2>&1";
+  ASSERT_EQ(std::system(parallel.c_str()), 0);
+  const CommandResult gathered = run("sweep '" + sweep.string() + "' -o '" + (dir_ / "p").string() + "' --gather");
+  ASSERT_EQ(gathered.exit_code, 0) << gathered.output;
+  EXPECT_THAT(gathered.output, HasSubstr("(2 rows)"));
+
+  const CommandResult local = run("sweep '" + sweep.string() + "' -o '" + (dir_ / "l").string() + "' -j 2");
+  ASSERT_EQ(local.exit_code, 0) << local.output;
+  EXPECT_EQ(read_text(dir_ / "p" / "results.csv"), read_text(dir_ / "l" / "results.csv"));
+  // A rerun of the list finds nothing left to do.
+  const CommandResult again = run("sweep '" + sweep.string() + "' -o '" + (dir_ / "p").string() + "' --jobs-file '" +
+                                  jobs.string() + "'");
+  EXPECT_THAT(again.output, HasSubstr("0 jobs written"));
 }
 
 // Ctrl-C (SIGINT to mvskel sweep): exit 130, only whole result files, no temporaries; the same

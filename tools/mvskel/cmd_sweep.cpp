@@ -3,7 +3,8 @@
 // the OSMesa renderer, OpenCV's thread pool and the CNN keep per-process state we have not proven
 // safe to share between threads, and a crash or Ctrl-C then costs at most the runs in flight.
 // Results: DIR/runs/<run id>.json (atomic, one per run), DIR/results.csv (grid order, rebuilt
-// after each run), DIR/wall_times.csv, DIR/plot_*.png. A rerun skips finished runs.
+// after each run), DIR/wall_times.csv, DIR/plot_*.png. A rerun skips finished runs. With
+// --jobs-file the same runs become a job list for GNU parallel (across hosts), --gather collects them.
 #include <algorithm>
 #include <cerrno>
 #include <csignal>
@@ -41,6 +42,9 @@ struct SweepArgs {
   std::string out_dir;
   int jobs = 0;
   bool check_only = false;
+  std::string jobs_file;  // write the runs as a job list (GNU parallel) instead of running them
+  std::string program;    // the mvskel those jobs start (default: this one)
+  bool gather = false;    // only gather finished runs into the tables
 };
 
 std::string read_text(const fs::path& p) { return core::io::read_file(p).value_or(""); }  // "" when unreadable
@@ -115,6 +119,34 @@ void write_tables(const fs::path& out, const pipeline::SweepSpec& spec,
   core::io::write_file_atomic(out / "wall_times.csv", pipeline::sweep_wall_times_csv(points, results));
 }
 
+std::string shell_quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// One line per run still to do, each the command that does it (what `mvskel sweep` itself starts),
+// for GNU parallel or any batch system: the run writes DIR/runs/<run id>.json, which a later
+// `mvskel sweep --gather` (or a plain rerun) picks up. Absolute paths: every host must see the
+// same files (docs/sweep.md).
+void write_job_list(const fs::path& file, const fs::path& program, const fs::path& sweep, const fs::path& out,
+                    const std::vector<pipeline::SweepPoint>& points, const std::vector<std::size_t>& queue) {
+  std::string text;
+  for (std::size_t i : queue)
+    text += shell_quoted(program.string()) + " sweep-run " + shell_quoted(sweep.string()) + " --index " +
+            std::to_string(i) + " --run-id " + points[i].run_id + " --out " + shell_quoted(out.string()) + "\n";
+  core::io::write_file_atomic(file, text);
+}
+
+// The tables and plots of what has finished; the summary line.
+void write_outputs(const fs::path& out, const pipeline::SweepSpec& spec, const std::vector<pipeline::SweepPoint>& points,
+                   const std::vector<json>& results, std::size_t finished) {
+  write_tables(out, spec, points, results);
+  for (const fs::path& plot : pipeline::write_sweep_plots(out, spec, points, results))
+    std::cout << "plot: " << plot.string() << "\n";
+  std::cout << "results: " << (out / "results.csv").string() << " (" << finished << " rows)\n";
+}
+
 int run_sweep(const SweepArgs& a) {
   using namespace mvskel::pipeline;
   const fs::path sweep_file = fs::absolute(a.sweep);
@@ -154,6 +186,25 @@ int run_sweep(const SweepArgs& a) {
             << out.string() << "\n"
             << std::flush;
   write_tables(out, spec, points, results);
+
+  if (!a.jobs_file.empty()) {
+    const fs::path program = a.program.empty() ? fs::read_symlink("/proc/self/exe") : fs::path(a.program);
+    write_job_list(fs::absolute(a.jobs_file), program, sweep_file, out, points, queue);
+    std::cout << queue.size() << " jobs written to " << a.jobs_file << "; run them, e.g. `parallel < " << a.jobs_file
+              << "` (add --sshlogin to spread them over hosts), then `mvskel sweep " << a.sweep << " -o "
+              << out.string() << " --gather`\n";
+    return 0;
+  }
+  if (a.gather) {
+    write_outputs(out, spec, points, results, skipped);
+    if (!queue.empty()) {
+      std::string missing;
+      for (std::size_t i : queue) missing += (missing.empty() ? "" : ", ") + points[i].run_id;
+      std::cerr << "mvskel: " << queue.size() << " of " << points.size() << " runs not finished: " << missing << "\n";
+      return 1;
+    }
+    return 0;
+  }
 
   struct sigaction sa {};
   sa.sa_handler = on_interrupt;  // no SA_RESTART: waitpid returns EINTR
@@ -218,9 +269,7 @@ int run_sweep(const SweepArgs& a) {
               << " runs finished; the same command resumes the sweep\n";
     return 130;
   }
-  for (const fs::path& plot : pipeline::write_sweep_plots(out, spec, points, results))
-    std::cout << "plot: " << plot.string() << "\n";
-  std::cout << "results: " << (out / "results.csv").string() << " (" << finished << " rows)\n";
+  write_outputs(out, spec, points, results, finished);
   if (failed > 0) {
     std::cerr << "mvskel: " << failed << " runs failed (logs in " << runs.string() << ")\n";
     return 1;
@@ -255,6 +304,11 @@ const cli::Registration reg{{"sweep", "Run a grid of bench runs over scene / sen
     app.add_option("-o,--out", args->out_dir, "Output folder (default: <sweep file stem>_sweep)");
     app.add_option("-j,--jobs", args->jobs, "Runs in parallel (default: the number of cores)")->check(cli::positive_number());
     app.add_flag("--check", args->check_only, "Check the sweep file and every grid point, list the runs, run nothing");
+    app.add_option("--jobs-file", args->jobs_file, "Write the runs still to do as a job list, one command per line "
+                   "(for GNU parallel, also across hosts), and run nothing");
+    app.add_option("--program", args->program, "The mvskel the job list starts (default: this one)");
+    app.add_flag("--gather", args->gather, "Run nothing: gather the finished runs into results.csv and the plots "
+                 "(exit 1 naming the runs not finished)");
     return [args] { return run_sweep(*args); };
   }}};
 
