@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "mvskel/core/io/read_file.hpp"
 
 namespace mvskel::test {
@@ -40,5 +42,16 @@ inline std::string shell_arg(const std::filesystem::path& p) {
 }
 
 inline std::string read_text(const std::filesystem::path& p) { return core::io::read_file(p).value_or(""); }
+
+// A JSON file a command wrote (throws nlohmann::json::parse_error when it is missing or broken).
+inline nlohmann::json read_json(const std::filesystem::path& p) { return nlohmann::json::parse(read_text(p)); }
+
+// An empty folder build/test-output/GROUP/NAME for one test's outputs.
+inline std::filesystem::path fresh_output_dir(const std::string& group, const std::string& name) {
+  const std::filesystem::path d = std::filesystem::path(MVSKEL_BINARY_DIR) / "test-output" / group / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
 
 }  // namespace mvskel::test

@@ -17,6 +17,14 @@ enum DomainSlot : int {
   kSlotNodesBadInput,
   kSlotNodesPaced,
   kSlotNodesRigMismatch,
+  kSlotFaultClockAhead,
+  kSlotFaultClockJump,
+  kSlotFaultClockBehind,
+  kSlotFaultKillCamera,
+  kSlotFaultKillFusion,
+  kSlotFaultLink,
+  kSlotFaultSlow,
+  kSlotNodesDetectionsOnly,
   kSlotCount
 };
 static_assert(kSlotCount <= 22, "at most 22 slots per group");

@@ -31,14 +31,9 @@ using test::shell_arg;
 
 const std::string kTinyScene = MVSKEL_SOURCE_DIR "/scenes/ci_tiny.yaml";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(MVSKEL_BINARY_DIR) / "test-output" / "network" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using test::read_json;
 
-nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(test::read_text(p)); }
+fs::path fresh_dir(const std::string& name) { return test::fresh_output_dir("network", name); }
 
 // A child process the test owns: killed and reaped however the test ends.
 struct OwnedProcess {
@@ -115,6 +110,23 @@ TEST(NetworkCommands, APacedLaunchCompletesAndCountsWhatPacingDrops) {
   EXPECT_GT(net["latency_capture_to_track_ms"]["count"].get<int>(), 0);
   EXPECT_GT(net["messages"]["timed_tracks"].get<int>(), 0);  // --rate-hz outputs came too
   EXPECT_NE(launch.output.find("capture->track latency p50"), std::string::npos);
+}
+
+TEST(NetworkCommands, ADetectionsOnlyLaunchRunsWithoutRendererOrCameraNodesAndTracks) {
+  const fs::path dir = fresh_dir("detections_only");
+  const test::CommandResult launch =
+      run("launch " + shell_arg(kTinyScene) + " --detections-only --lockstep --domain " +
+          std::to_string(test::dds_domain_for(test::kSlotNodesDetectionsOnly)) + " -o " + shell_arg(dir));
+  ASSERT_EQ(launch.exit_code, 0) << launch.output;
+  const nlohmann::json r = read_json(dir / "report.json");
+  const nlohmann::json& net = r["info"]["network"];
+  EXPECT_FALSE(net["nodes"].contains("camera-C0"));
+  EXPECT_EQ(r["pose"]["raw"]["steps"], 120);  // 2 cameras x 30 Hz x 2 s, every one detected
+  EXPECT_EQ(net["raw_detections_missing"], 0);
+  EXPECT_EQ(r["info"]["fusion"]["tracks_created"], 1);
+  // No occlusion, no surface offset: the tracks are close to the truth.
+  EXPECT_LT(r["pose"]["UKF"]["mpjpe_mm"]["mean"].get<double>(), 60.0) << r["pose"]["UKF"]["mpjpe_mm"];
+  EXPECT_GT(net["nodes"]["fusion"]["handling_ms"]["count"].get<int>(), 0);
 }
 
 // A fusion node on its own, fed by this test over DDS.

@@ -22,7 +22,7 @@ int run(const Args& a) {
   const pipeline::nodes::CameraNodeSummary s = pipeline::nodes::run_camera_node(scene, a.o);
   std::cout << "camera-node " << a.o.camera << ": " << s.detections << " detections of " << s.captures
             << " captures, " << s.dropped << " dropped, " << s.rejected << " rejected, detect " << s.detect_ms_mean
-            << " ms mean\n";
+            << " ms mean" << (s.link_lost ? ", " + std::to_string(s.link_lost) + " lost on the link" : "") << "\n";
   return pipeline::nodes::stop_requested() ? 130 : 0;
 }
 
@@ -40,9 +40,24 @@ const cli::Registration reg{{"camera-node", "One camera's detector on the camera
         ->check(CLI::Range(0, 64));
     app.add_option("--source", a->o.source, "Play this camera's captures of a rendered folder (mvskel render) as if "
                    "live, instead of subscribing to images")->check(CLI::ExistingDirectory);
-    app.add_option("--speed", a->o.speed, "--source: scene seconds per wall second (0: as fast as it can)")
-        ->check(cli::non_negative_number());
+    app.add_option("--speed", a->o.speed, "Scene seconds per wall second: the pace of --source (0: as fast as it "
+                   "can), and of a paced simulator, to time the faults below")->check(cli::non_negative_number());
     app.add_option("--name", a->o.name, "Node name on rt/mvskel/status (default camera-NAME)");
+    pipeline::nodes::CameraFaults& f = a->o.faults;
+    auto* faults = app.add_option_group("Faults", "Injected into this camera's clock and link, to test the network "
+                                        "(docs/network.md); times in scene seconds");
+    faults->add_option("--clock-offset-s", f.clock_offset_s, "This PC's clock is off by this much (+: ahead)");
+    faults->add_option("--clock-jump-s", f.clock_jump_s, "This PC's clock jumps by this much ...");
+    faults->add_option("--clock-jump-at-s", f.clock_jump_at_s, "... from the capture at this scene time on")
+        ->check(cli::non_negative_number());
+    faults->add_option("--drop-probability", f.drop_probability, "Skeleton messages lost on the link")
+        ->check(CLI::Range(0.0, 1.0));
+    faults->add_option("--extra-latency-s", f.extra_latency_s, "Every skeleton message delayed by this")
+        ->check(cli::non_negative_number());
+    faults->add_option("--latency-jitter-s", f.latency_jitter_s, "Plus a uniform delay in [0, this): above a frame "
+                       "period, messages reorder")->check(cli::non_negative_number());
+    faults->add_option("--processing-s", f.processing_s, "The detector takes at least this long per capture (a "
+                       "slower PC)")->check(cli::non_negative_number());
     return [a] { return run(*a); };
   }}};
 

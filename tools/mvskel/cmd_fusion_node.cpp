@@ -54,6 +54,10 @@ const cli::Registration reg{{"fusion-node", "The fusion node of the camera netwo
     app.add_option("--idle-s", a->o.idle_s, "Once the sim node is done, finish after this long without input (s)")
         ->check(cli::positive_number());
     app.add_option("--name", a->o.name, "Node name on rt/mvskel/status");
+    app.add_option("--clock-tolerance-s", a->o.clock_tolerance_s, "A camera whose stamps run ahead of this node's "
+                   "clock by more than this is re-stamped (s; default: half the late window)")->check(cli::non_negative_number());
+    app.add_option("--clock-window-s", a->o.clock_window_s, "The span of arrivals a camera's clock offset is "
+                   "estimated from (s)")->check(cli::positive_number());
     return [a] { return run(*a); };
   }}};
 

@@ -18,7 +18,7 @@ struct Args {
   std::string scene, out_dir;
   double duration_s = 0;
   std::string backend;
-  std::vector<std::string> cameras;
+  std::vector<std::string> cameras, faults;
   pipeline::nodes::LaunchOptions o;
 };
 
@@ -40,6 +40,38 @@ std::string network_summary(const nlohmann::json& net) {
     out << "  " << name << ": cpu " << n.value("cpu_s", 0.0) << " s, rss " << n.value("rss_mb", 0.0) << " MB, dropped "
         << n.value("dropped", 0) << ", rejected " << n.value("rejected", 0)
         << (n.contains("max_lag_s") ? ", behind by up to " + std::to_string(n.value("max_lag_s", 0.0)) + " s" : "") << "\n";
+  for (const auto& [name, n] : net["nodes"].items())
+    if (n.contains("handling_ms"))
+      out << "  " << name << ": receive->publish p50 " << n["handling_ms"].value("p50", 0.0) << " ms, p99 "
+          << n["handling_ms"].value("p99", 0.0) << " ms, max " << n["handling_ms"].value("max", 0.0) << " ms; "
+          << n.value("skeleton_messages_per_s", 0.0) << " skeleton messages/s\n";
+  if (net.contains("latency_beyond_late_window_ms"))
+    out << "  beyond the late window (" << net.value("late_window_wall_ms", 0.0) << " ms of wall clock at this speed): p50 "
+        << net["latency_beyond_late_window_ms"].value("p50", 0.0) << " ms, p99 "
+        << net["latency_beyond_late_window_ms"].value("p99", 0.0) << " ms\n";
+  nlohmann::json fused = nlohmann::json::object();
+  for (const auto& [name, n] : net["nodes"].items())
+    if (n.value("role", "") == "fusion") fused = n.value("cameras", nlohmann::json::object());
+  for (const auto& [name, c] : net["cameras"].items()) {
+    out << "  " << name << ": " << c.value("skeletons", 0) << " skeletons, " << c.value("captures_missing", 0)
+        << " captures missing, longest gap " << c.value("longest_gap_s", 0.0) << " s";
+    if (fused.contains(name)) {
+      const nlohmann::json& f = fused[name];
+      out << "; fused " << f.value("applied", 0) << ", late " << f.value("dropped_late", 0) << ", reordered "
+          << f.value("reordered", 0) << ", re-stamped " << f.value("clock_corrected", 0) << ", clock ahead "
+          << f.value("clock_ahead_s", 0.0) << " s";
+    }
+    out << "\n";
+  }
+  for (const nlohmann::json& x : net["restarts"]) {
+    const auto secs = [&](const char* key) {
+      return x.contains(key) && x[key].is_number() ? std::to_string(x[key].get<double>()) + " s" : std::string("never");
+    };
+    out << "  " << x.value("node", "") << " killed at " << x.value("killed_at_scene_s", 0.0) << " s (scene): restarted after "
+        << secs("restarted_after_s") << ", output again " << secs("first_output_after_restart_s") << " later";
+    if (x.contains("everyone_tracked_after_s")) out << ", everyone tracked " << secs("everyone_tracked_after_s") << " (scene) after its first tracks";
+    out << "\n";
+  }
   return out.str();
 }
 
@@ -49,6 +81,7 @@ int run(Args& a) {
   if (a.duration_s > 0) a.o.bench.duration_s = a.duration_s;
   a.o.bench.backend = a.backend;
   a.o.bench.cameras = a.cameras;
+  for (const std::string& f : a.faults) pipeline::nodes::add_fault(a.o.faults, f);
   if (!a.out_dir.empty() && a.o.log_dir.empty()) a.o.log_dir = std::filesystem::path(a.out_dir) / "logs";
   const pipeline::BenchResult r = pipeline::nodes::run_launch(scene, a.scene, a.o, this_program());
   std::cout << pipeline::bench_summary(r) << network_summary(r.info["network"]);
@@ -74,6 +107,10 @@ const cli::Registration reg{{"launch", "Run the camera network on this machine (
     app.add_option("--backend", a->backend, "Override the detector backend: simulated, cnn, movenet, posenet, openpose")
         ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet", "openpose"}));
     app.add_option("--cameras", a->cameras, "Only these cameras, comma-separated names")->delimiter(',');
+    app.add_flag("--detections-only", a->o.detections_only, "No rendering and no camera nodes: the sim node "
+                 "publishes every camera's skeletons from the truth (for many cameras; sim-node --help)");
+    app.add_option("--fault", a->faults, "Inject a fault (repeatable): clock:CAM=OFFSET_S, clock:CAM=JUMP_S@T_S, "
+                   "loss:CAM=P, delay:CAM=S, jitter:CAM=S, slow:CAM=S, kill:NODE@T_S[+R_S] (docs/network.md)");
     app.add_option("--start-timeout-s", a->o.start_timeout_s, "How long the nodes may take to come up (s)")
         ->check(cli::positive_number());
     return [a] { return run(*a); };

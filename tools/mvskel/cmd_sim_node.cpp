@@ -26,8 +26,10 @@ int run(Args& a) {
   for (std::string w; std::getline(list, w, ',');)
     if (!w.empty()) a.o.wait_for.push_back(w);
   if (a.o.lockstep && a.o.wait_for.empty()) {
+    // Each camera's node, unless this node makes the detections itself.
     for (const auto& c : scene.cameras)
-      if (a.o.cameras.empty() || std::find(a.o.cameras.begin(), a.o.cameras.end(), c.name) != a.o.cameras.end())
+      if (!a.o.detections_only &&
+          (a.o.cameras.empty() || std::find(a.o.cameras.begin(), a.o.cameras.end(), c.name) != a.o.cameras.end()))
         a.o.wait_for.push_back("camera:" + c.name);
     a.o.wait_for.push_back("fusion");
   }
@@ -52,6 +54,9 @@ const cli::Registration reg{{"sim-node", "The simulator as live Kinects on the c
     app.add_option("--duration", a->o.duration_s, "Override the scene's duration (s)")->check(cli::positive_number());
     app.add_flag("--frame-truth", a->o.frame_truth, "Also publish each camera's frame truth with label images "
                  "(for camera nodes running the simulated detector)");
+    app.add_flag("--detections-only", a->o.detections_only, "Publish every camera's skeletons straight from the "
+                 "exact truth (the simulated detector's 2D errors, Kinect depth noise, no occlusion), no images: "
+                 "no renderer, no camera nodes; for driving a fusion node with many cameras");
     app.add_option("--wait-for", a->wait_for, "Nodes to wait for before the first capture, comma-separated: "
                    "camera:NAME, fusion, monitor (lockstep default: every camera and the fusion node)");
     app.add_option("--wait-s", a->o.wait_s, "How long to wait for them (s)")->check(cli::positive_number());

@@ -7,6 +7,8 @@
 #include <optional>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "mvskel/core/error.hpp"
 #include "mvskel/network/convert.hpp"
 #include "mvskel/network/messages.hpp"
@@ -17,6 +19,7 @@
 #include "mvskel/pipeline/scene_settings.hpp"
 #include "mvskel/sim/io/recorder.hpp"
 #include "mvskel/tracker/detector/detector.hpp"
+#include "link_faults.hpp"
 
 namespace mvskel::pipeline::nodes {
 namespace {
@@ -38,12 +41,18 @@ struct Pending {
 class CameraWorker {
  public:
   CameraWorker(const sim::scene::Scene& scene, const CameraNodeOptions& o, const network::Participant& participant)
-      : rig_(scene.tracker_rig()),
+      : rig_(scene.tracker_rig()), faults_(o.faults), speed_(o.speed > 0.0 ? o.speed : 1.0),
         writer_(participant, topics::skeletons(o.camera), topics::stream_qos()) {
     const auto index = rig_.find(o.camera);
     if (!index) throw core::InputError({scene.path.string()}, "camera-node: no camera '" + o.camera + "' in the scene (" +
                                                                   rig_names(rig_) + ")");
     index_ = *index;
+    if (o.lockstep && (faults_.any_link_fault() || faults_.processing_s > 0.0))
+      throw core::InputError("camera-node: link faults and --processing-s need a paced run: in lockstep the simulator "
+                             "waits for every skeleton");
+    if (!(faults_.processing_s >= 0.0))
+      throw core::InputError("camera-node: --processing-s must be >= 0, got " + std::to_string(faults_.processing_s));
+    if (faults_.any_link_fault()) link_.emplace(faults_, speed_, scene.seed, index_);
     topics::check_camera_name(o.camera);
     tracker::detector::DetectorSettings settings = detector_settings(scene);
     if (!o.backend.empty()) settings.backend = o.backend;
@@ -56,20 +65,59 @@ class CameraWorker {
   bool needs_truth() const { return simulated_; }
   network::Writer<msg::SkeletonArray>& writer() { return writer_; }
 
-  // Detects one capture and publishes its skeletons.
+  // Detects one capture and sends its skeletons (through the faulty link, when there is one).
   void process(core::RgbdFrame& frame, const core::FrameTruth* truth, double capture_wall_s, NodeCounters& c) {
+    // This PC's clock stamps the images: an injected clock error shifts both stamps alike.
+    clock_error_s_ = faults_.clock_stamp_s(frame.stamp_s) - frame.stamp_s;
+    frame.stamp_s += clock_error_s_;
+    frame.colour_stamp_s += clock_error_s_;
     truth_.post(truth);
     const auto t0 = Clock::now();
-    const core::Detection d = detector_->detect(frame);
+    core::Detection d = detector_->detect(frame);
     detect_ms_ += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    writer_.write(out_.build(d, capture_wall_s));
+    if (faults_.processing_s > 0.0) {
+      const auto until = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(faults_.processing_s / speed_));
+      while (Clock::now() < until && !stop_requested())
+        std::this_thread::sleep_until(std::min(until, Clock::now() + std::chrono::milliseconds(50)));
+    }
     ++c.processed;
-    ++c.published;
     c.last_camera_index = d.camera_index;
     c.last_frame_index = d.frame_index;
+    if (!link_) {
+      write(d, capture_wall_s, c);
+      return;
+    }
+    link_->send(std::move(d), capture_wall_s, Clock::now());
+    release_due(c);
+  }
+
+  // Publishes what the faulty link holds that is due now.
+  void release_due(NodeCounters& c) {
+    if (link_) link_->release(Clock::now(), [&](const core::Detection& d, double wall) { write(d, wall, c); });
+  }
+  // How long the caller may wait for input before the link has something due.
+  std::chrono::milliseconds wait_limit(std::chrono::milliseconds limit) const {
+    if (!link_ || !link_->next_due()) return limit;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(*link_->next_due() - Clock::now());
+    return std::clamp(left + std::chrono::milliseconds(1), std::chrono::milliseconds(1), limit);
+  }
+  // Waits until the link has sent everything it holds.
+  void drain_link(NodeCounters& c) {
+    while (link_ && link_->held() > 0 && !stop_requested()) {
+      std::this_thread::sleep_for(wait_limit(std::chrono::milliseconds(50)));
+      release_due(c);
+    }
   }
 
   double detect_ms_total() const { return detect_ms_; }
+  std::uint64_t link_lost() const { return link_ ? link_->lost() : 0; }
+  // The status' detail: what the injected faults did.
+  std::string detail() const {
+    if (!link_ && faults_.clock_offset_s == 0.0 && faults_.clock_jump_s == 0.0 && faults_.processing_s == 0.0) return "";
+    return nlohmann::json{{"link_lost", link_lost()}, {"link_held", link_ ? link_->held() : 0},
+                          {"clock_error_s", clock_error_s_}, {"processing_s", faults_.processing_s}}
+        .dump();
+  }
 
  private:
   core::CameraRig rig_;
@@ -77,9 +125,18 @@ class CameraWorker {
   bool simulated_ = false;
   tracker::detector::TruthSlot truth_;
   std::unique_ptr<tracker::detector::Detector> detector_;
+  void write(const core::Detection& d, double capture_wall_s, NodeCounters& c) {
+    writer_.write(out_.build(d, capture_wall_s));
+    ++c.published;
+  }
+
+  CameraFaults faults_;
+  double speed_ = 1.0;
   network::Writer<msg::SkeletonArray> writer_;
   network::SkeletonArrayOut out_;
+  std::optional<LinkFaults> link_;
   double detect_ms_ = 0.0;
+  double clock_error_s_ = 0.0;
 };
 
 CameraNodeSummary summary_of(const NodeCounters& c, const CameraWorker& w) {
@@ -88,6 +145,7 @@ CameraNodeSummary summary_of(const NodeCounters& c, const CameraWorker& w) {
   s.detections = c.processed;
   s.dropped = c.dropped;
   s.rejected = c.rejected;
+  s.link_lost = w.link_lost();
   s.detect_ms_mean = c.processed ? w.detect_ms_total() / static_cast<double>(c.processed) : 0.0;
   return s;
 }
@@ -115,10 +173,11 @@ CameraNodeSummary play_source(const CameraNodeOptions& o, CameraWorker& worker, 
     core::RgbdFrame frame = sim::io::load_recorded_frame(e);
     ++c.received;
     worker.process(frame, truth ? &*truth : nullptr, network::wall_clock_s(), c);
-    status.tick(NodeState::Running, c);
+    status.tick(NodeState::Running, c, worker.detail());
   }
+  worker.drain_link(c);
   dds_wait_for_acks(worker.writer().handle(), DDS_SECS(5));
-  status.publish(NodeState::Done, c);
+  status.publish(NodeState::Done, c, worker.detail());
   status.flush(std::chrono::milliseconds(2000));
   return summary_of(c, worker);
 }
@@ -151,7 +210,8 @@ CameraNodeSummary run_camera_node(const sim::scene::Scene& scene, const CameraNo
   std::optional<Clock::time_point> sim_done_at;
   std::string last_error;
   while (!stop_requested()) {
-    waitset.wait(std::chrono::milliseconds(100));
+    waitset.wait(worker.wait_limit(std::chrono::milliseconds(100)));
+    worker.release_due(c);
     board.poll(std::chrono::milliseconds(0));
     const auto reject = [&](const core::InputError& e) {
       ++c.rejected;
@@ -241,7 +301,7 @@ CameraNodeSummary run_camera_node(const sim::scene::Scene& scene, const CameraNo
         reject(e);
       }
     }
-    status.tick(state, c);
+    status.tick(state, c, worker.detail());
     // The simulator is done: what is still incomplete a second later will not complete.
     if (board.done("sim")) {
       if (!sim_done_at) sim_done_at = Clock::now();
@@ -251,8 +311,9 @@ CameraNodeSummary run_camera_node(const sim::scene::Scene& scene, const CameraNo
       }
     }
   }
+  worker.drain_link(c);
   dds_wait_for_acks(worker.writer().handle(), DDS_SECS(5));
-  status.publish(stop_requested() ? NodeState::Failed : NodeState::Done, c, stop_requested() ? "stopped" : "");
+  status.publish(stop_requested() ? NodeState::Failed : NodeState::Done, c, stop_requested() ? "stopped" : worker.detail());
   status.flush(std::chrono::milliseconds(2000));
   return summary_of(c, worker);
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <deque>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -14,6 +13,7 @@
 #include "mvskel/network/convert.hpp"
 #include "mvskel/network/messages.hpp"
 #include "mvskel/network/topics.hpp"
+#include "mvskel/pipeline/nodes/clock_guard.hpp"
 #include "mvskel/pipeline/nodes/node.hpp"
 #include "mvskel/pipeline/nodes/status_board.hpp"
 
@@ -78,40 +78,70 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
     ++summary.outputs;
     c.published += 2;
   };
+  // Per camera: what came, what the fusion applied or refused as late, and its clock as the guard
+  // sees it (clock_guard.hpp). The reference clock is the simulated one while a simulator runs.
+  struct CameraFigures {
+    std::uint64_t received = 0, applied = 0, late = 0, reordered = 0;
+    std::uint64_t last_frame = 0;
+    bool any = false;
+  };
+  std::vector<CameraFigures> per_camera(rig.cameras.size());
+  // The node's own time per detection: from taking the message that made it due (its own, or a
+  // later one that moved the late window past it) to publishing its tracks. The late window's hold
+  // is not in it: that is a setting, not work. In 10 us bins to 50 ms, so memory stays flat.
+  constexpr double kBinMs = 0.01;
+  std::vector<std::uint64_t> handling_bins(5000, 0);
+  std::uint64_t handling_count = 0;
+  double handling_max_ms = 0.0;
+  Clock::time_point handling_from = Clock::now();
+  const auto handling_quantile_ms = [&](double q) {
+    if (handling_count == 0) return 0.0;
+    const auto rank = static_cast<std::uint64_t>(q * static_cast<double>(handling_count - 1));
+    std::uint64_t seen = 0;
+    for (std::size_t b = 0; b < handling_bins.size(); ++b)
+      if ((seen += handling_bins[b]) > rank) return (static_cast<double>(b) + 1.0) * kBinMs;
+    return handling_max_ms;
+  };
+  std::optional<Clock::time_point> first_input;
   tracker::fusion::FusionHooks hooks;
   hooks.after_apply = [&](const tracker::fusion::FusionUpdate& u) {
     const core::Detection& d = *u.detection;
+    ++per_camera[static_cast<std::size_t>(d.camera_index)].applied;
     const auto it = wall_of.find({d.camera_index, d.frame_index});
     const double wall = it == wall_of.end() ? 0.0 : it->second;
     if (it != wall_of.end()) wall_of.erase(it);
     publish(d.stamp_s, d.camera_index, d.frame_index, wall);
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - handling_from).count();
+    ++handling_bins[std::min(handling_bins.size() - 1, static_cast<std::size_t>(ms / kBinMs))];
+    ++handling_count;
+    handling_max_ms = std::max(handling_max_ms, ms);
   };
   fusion.set_hooks(hooks);
 
-  // Each camera's apparent clock offset: the smallest (arrival wall time - capture stamp) over its
-  // last few hundred messages (the least delayed ones), relative to the median camera's. With
-  // synchronised clocks they agree to the network's latency jitter; a camera whose clock is ahead
-  // by 0.2 s shows -0.2 s.
-  constexpr std::size_t kOffsetWindow = 300;
-  std::vector<std::deque<double>> arrival_minus_stamp(rig.cameras.size());
-  const auto clock_offsets = [&] {
-    std::vector<std::pair<std::string, double>> mins;
-    for (std::size_t i = 0; i < rig.cameras.size(); ++i)
-      if (!arrival_minus_stamp[i].empty())
-        mins.emplace_back(rig.cameras[i].name,
-                          *std::min_element(arrival_minus_stamp[i].begin(), arrival_minus_stamp[i].end()));
-    nlohmann::json j = nlohmann::json::object();
-    if (mins.empty()) return j;
-    std::vector<double> values;
-    for (const auto& m : mins) values.push_back(m.second);
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
-    const double median = values[values.size() / 2];
-    for (const auto& [name, v] : mins) j[name] = v - median;
-    return j;
-  };
+  ClockGuard guard(rig.cameras.size(), {o.clock_tolerance_s.value_or(settings.late_window_s / 2.0), o.clock_window_s});
+  bool scene_clock = false;
+  double input_span_s = 0.0;
   const auto detail = [&] {
+    nlohmann::json cameras = nlohmann::json::object();
+    const double typical = guard.typical_latency_s();
+    for (std::size_t i = 0; i < rig.cameras.size(); ++i) {
+      const CameraFigures& f = per_camera[i];
+      const CameraClockState& k = guard.camera(i);
+      nlohmann::json j = {{"received", f.received}, {"applied", f.applied}, {"dropped_late", f.late},
+                          {"reordered", f.reordered}, {"clock_corrected", k.corrected}};
+      if (k.seen) {
+        j["clock_ahead_s"] = typical - k.offset_s;
+        j["max_correction_s"] = k.max_correction_s;
+      }
+      cameras[rig.cameras[i].name] = j;
+    }
     return nlohmann::json{{"fusion", nlohmann::json::parse(fusion_stats_json(fusion.stats()))},
-                          {"clock_offsets_s", clock_offsets()}}
+                          {"cameras", cameras},
+                          {"clock", scene_clock ? "simulated" : "wall"},
+                          {"typical_latency_s", typical},
+                          {"handling_ms", {{"p50", handling_quantile_ms(0.5)}, {"p99", handling_quantile_ms(0.99)},
+                                           {"max", handling_max_ms}, {"count", handling_count}}},
+                          {"skeleton_messages_per_s", input_span_s > 0 ? static_cast<double>(c.received) / input_span_s : 0.0}}
         .dump();
   };
   std::set<std::string> warned;  // one log line per camera (or per disagreeing node)
@@ -126,11 +156,17 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
   while (!stop_requested()) {
     waitset.wait(std::chrono::milliseconds(o.rate_hz > 0 ? std::max(1, static_cast<int>(500.0 / o.rate_hz)) : 100));
     board.poll(std::chrono::milliseconds(0));
-    clock.take([&](const msg::Clock& m) { scene_now_s = std::max(scene_now_s, network::seconds(m.clock)); });
+    clock.take([&](const msg::Clock& m) {
+      scene_now_s = std::max(scene_now_s, network::seconds(m.clock));
+      scene_clock = true;
+    });
     for (std::size_t i = 0; i < readers.size(); ++i) {
+      handling_from = Clock::now();
       readers[i]->take([&](const msg::SkeletonArray& m) {
         ++c.received;
         last_input = Clock::now();
+        if (!first_input) first_input = last_input;
+        input_span_s = std::chrono::duration<double>(last_input - *first_input).count();
         const std::string& camera = rig.cameras[i].name;
         core::Detection d;
         try {
@@ -156,12 +192,16 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
                                           " with a valid joint behind the camera (further ones counted, not logged)");
               return;
             }
-        auto& window = arrival_minus_stamp[i];
-        window.push_back(network::wall_clock_s() - d.stamp_s);
-        if (window.size() > kOffsetWindow) window.pop_front();
+        CameraFigures& f = per_camera[i];
+        ++f.received;
+        if (f.any && d.frame_index < f.last_frame) ++f.reordered;
+        f.last_frame = std::max(f.last_frame, d.frame_index);
+        f.any = true;
+        d.stamp_s = guard.stamp_to_fuse(i, d.stamp_s, scene_clock ? scene_now_s : network::wall_clock_s());
         wall_of[{d.camera_index, d.frame_index}] = m.capture_wall_s;
         if (!fusion.push(d)) {
           ++c.dropped;
+          ++f.late;
           wall_of.erase({d.camera_index, d.frame_index});
         }
         ++c.processed;
@@ -196,6 +236,7 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
       if ((cameras_done && Clock::now() - *sim_done_at > std::chrono::milliseconds(200)) || idle) break;
     }
   }
+  handling_from = Clock::now();
   fusion.flush();
   summary.stats = fusion.stats();
   summary.rejected = c.rejected;

@@ -1,5 +1,6 @@
 #include "mvskel/pipeline/nodes/launch.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <thread>
@@ -7,6 +8,7 @@
 #include <sys/wait.h>
 
 #include "mvskel/core/error.hpp"
+#include "mvskel/network/convert.hpp"
 #include "mvskel/pipeline/child_process.hpp"
 #include "mvskel/pipeline/nodes/monitor.hpp"
 #include "mvskel/pipeline/nodes/node.hpp"
@@ -20,10 +22,19 @@ using Clock = std::chrono::steady_clock;
 
 struct Child {
   std::string name;
+  std::vector<std::string> argv;
   fs::path log;
   pid_t pid = -1;
   bool exited = false;
   int status = 0;
+  int restarts = 0;
+};
+
+// A kill fault as the supervisor carries it out.
+struct PendingKill {
+  NodeKill kill;
+  bool killed = false, restarted = false;
+  Clock::time_point restart_at{};
 };
 
 std::string describe_exit(int status) {
@@ -77,6 +88,19 @@ BenchResult run_launch(const sim::scene::Scene& scene, const fs::path& scene_fil
   std::vector<std::string> cameras = o.bench.cameras;
   if (cameras.empty())
     for (const auto& c : scene.cameras) cameras.push_back(c.name);
+  const auto used = [&](const std::string& camera) {
+    return std::find(cameras.begin(), cameras.end(), camera) != cameras.end();
+  };
+  if (o.detections_only && !o.faults.cameras.empty())
+    throw core::InputError("launch: camera faults need camera nodes; --detections-only starts none");
+  for (const auto& [camera, f] : o.faults.cameras)
+    if (!used(camera)) throw core::InputError("launch: --fault names camera '" + camera + "', which this run does not use");
+  for (const NodeKill& k : o.faults.kills)
+    if (k.node != "fusion" && (o.detections_only || !used(k.node.substr(7))))
+      throw core::InputError("launch: --fault kills node '" + k.node + "', which this run does not start");
+  if (o.lockstep && o.faults.needs_pacing())
+    throw core::InputError("launch: kills, link faults and slow cameras need a paced run (--speed), not --lockstep: "
+                           "in lockstep the simulator waits for every capture to go through");
   const fs::path log_dir = o.log_dir.empty() ? fs::temp_directory_path() / ("mvskel-launch-" + std::to_string(::getpid()))
                                              : o.log_dir;
   fs::create_directories(log_dir);
@@ -91,7 +115,7 @@ BenchResult run_launch(const sim::scene::Scene& scene, const fs::path& scene_fil
     std::vector<std::string> argv = {program.string(), command};
     argv.insert(argv.end(), common.begin(), common.end());
     argv.insert(argv.end(), args.begin(), args.end());
-    Child c{name, log_dir / (name + ".log")};
+    Child c{name, argv, log_dir / (name + ".log")};
     c.pid = spawn_logged(argv, c.log);
     children.push_back(c);
   };
@@ -104,15 +128,22 @@ BenchResult run_launch(const sim::scene::Scene& scene, const fs::path& scene_fil
   if (o.fusion_rate_hz > 0) fusion_args.insert(fusion_args.end(), {"--rate-hz", std::to_string(o.fusion_rate_hz)});
   start("fusion", "fusion-node", fusion_args);
   std::string wait_for;
-  for (const std::string& cam : cameras) {
-    start("camera-" + cam, "camera-node", {"--camera", cam, "--backend", backend, "--expect-readers", "2"});
+  for (const std::string& cam : o.detections_only ? std::vector<std::string>{} : cameras) {
+    std::vector<std::string> args = {"--camera", cam, "--backend", backend, "--expect-readers", "2"};
+    if (!o.lockstep) args.insert(args.end(), {"--speed", std::to_string(o.speed)});
+    if (const auto f = o.faults.cameras.find(cam); f != o.faults.cameras.end())
+      for (const std::string& a : camera_node_args(f->second)) args.push_back(a);
+    start("camera-" + cam, "camera-node", args);
     wait_for += "camera:" + cam + ",";
   }
   wait_for += "fusion,monitor";
   std::vector<std::string> sim_args = {"--wait-for", wait_for, "--wait-s", std::to_string(o.start_timeout_s),
                                        "--ack-timeout-s", std::to_string(o.ack_timeout_s)};
   if (!o.lockstep) sim_args.insert(sim_args.end(), {"--speed", std::to_string(o.speed)});
-  if (backend == "simulated") sim_args.push_back("--frame-truth");
+  if (o.detections_only)
+    sim_args.push_back("--detections-only");
+  else if (backend == "simulated")
+    sim_args.push_back("--frame-truth");
   if (!o.bench.cameras.empty()) {
     std::string list;
     for (const std::string& c : o.bench.cameras) list += (list.empty() ? "" : ",") + c;
@@ -125,9 +156,36 @@ BenchResult run_launch(const sim::scene::Scene& scene, const fs::path& scene_fil
     stop_all(children, std::chrono::milliseconds(3000));
     throw core::InputError("launch: " + why);
   };
+  std::vector<PendingKill> kills;
+  for (const NodeKill& k : o.faults.kills) kills.push_back({k});
+  // Carries out the kill faults: SIGKILL at the scene time, the same command again after the delay.
+  const auto inject = [&] {
+    for (PendingKill& k : kills) {
+      const auto child = std::find_if(children.begin(), children.end(), [&](const Child& c) { return c.name == k.kill.node; });
+      if (child == children.end()) continue;
+      if (!k.killed && monitor.scene_time_s() >= k.kill.at_s && !child->exited) {
+        ::kill(child->pid, SIGKILL);
+        waitpid(child->pid, &child->status, 0);
+        child->exited = true;
+        k.killed = true;
+        k.restart_at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                          std::chrono::duration<double>(k.kill.restart_after_s));
+        monitor.note_kill(k.kill.node, network::wall_clock_s());
+      } else if (k.killed && !k.restarted && Clock::now() >= k.restart_at) {
+        ++child->restarts;
+        child->log = log_dir / (child->name + ".restart" + std::to_string(child->restarts) + ".log");
+        child->pid = spawn_logged(child->argv, child->log);
+        child->exited = false;
+        child->status = 0;
+        k.restarted = true;
+        monitor.note_restart(k.kill.node, network::wall_clock_s());
+      }
+    }
+  };
   const auto deadline_start = Clock::now() + std::chrono::duration<double>(o.start_timeout_s + 10.0);
   while (!monitor.finished()) {
     monitor.poll(std::chrono::milliseconds(50));
+    inject();
     if (const Child* c = reap(children))
       fail("node " + c->name + " " + describe_exit(c->status) + " (log: " + c->log.string() + ")");
     if (const auto f = monitor.board().failed()) fail("node " + f->node + " failed: " + f->detail);
@@ -152,7 +210,17 @@ BenchResult run_launch(const sim::scene::Scene& scene, const fs::path& scene_fil
   r.info["network"]["exits"] = exits;
   r.info["network"]["logs"] = log_dir.string();
   r.info["network"]["mode"] = o.lockstep ? "lockstep" : "paced";
-  if (!o.lockstep) r.info["network"]["speed"] = o.speed;
+  if (!o.lockstep) {
+    // Paced, a detection waits for the late window to pass in scene time, late_window_s / speed on
+    // the wall clock; what the latency has beyond that is what the network and the nodes add.
+    nlohmann::json& net = r.info["network"];
+    net["speed"] = o.speed;
+    const double window_ms = 1000.0 * fusion_settings(scene).late_window_s / o.speed;
+    const nlohmann::json& l = net["latency_capture_to_track_ms"];
+    net["late_window_wall_ms"] = window_ms;
+    net["latency_beyond_late_window_ms"] = {{"p50", l.value("p50", 0.0) - window_ms},
+                                            {"p99", l.value("p99", 0.0) - window_ms}};
+  }
   return r;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <optional>
 #include <utility>
 
 #include "mvskel/network/convert.hpp"
@@ -22,6 +23,29 @@ struct Truth {
   double stamp_s = 0.0;
   std::vector<core::PersonPose> people;
 };
+
+// A node the supervisor killed and restarted, and what it did after.
+struct Restart {
+  std::string node;
+  double killed_wall_s = 0.0, killed_scene_s = 0.0;
+  std::optional<double> restarted_wall_s, first_output_wall_s;
+  std::optional<double> first_track_stamp_s, reacquired_stamp_s;  // fusion: tracks again, every person tracked
+};
+
+// Whether every person of `truth` has a validated track whose chest is within `gate_m` of theirs.
+bool everyone_tracked(const std::vector<core::TrackEstimate>& tracks, const std::vector<core::PersonPose>& truth,
+                      double gate_m) {
+  for (const core::PersonPose& p : truth) {
+    const Eigen::Vector3d chest = p.p_world_m[static_cast<std::size_t>(core::Joint::Chest)];
+    bool found = false;
+    for (const core::TrackEstimate& t : tracks) {
+      const core::JointEstimate& j = t.joints[static_cast<std::size_t>(core::Joint::Chest)];
+      found = found || (t.validated && j.present && (j.p_world_m - chest).norm() <= gate_m);
+    }
+    if (!found) return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -50,6 +74,10 @@ struct Monitor::Impl {
   std::uint64_t raw_missing = 0;
   std::vector<double> latencies_ms;  // capture published -> its tracks received, wall clock
   double first_wall = 0.0, last_wall = 0.0;
+  double scene_now_s = 0.0;
+  std::vector<std::vector<double>> skeleton_stamps;  // per rig camera: the capture stamps that came
+  std::vector<std::uint64_t> missing_per_camera;
+  std::vector<Restart> restarts;
 
   Impl(const sim::scene::Scene& s, const BenchOptions& o, const std::string& backend,
        const network::DomainSettings& domain)
@@ -62,6 +90,8 @@ struct Monitor::Impl {
     result.backend = backend;
     waitset.attach(truth_reader);
     waitset.attach(tracks_reader);
+    skeleton_stamps.resize(rig.cameras.size());
+    missing_per_camera.resize(rig.cameras.size());
     for (const core::RigCamera& c : rig.cameras) {
       skeleton_readers.push_back(
           std::make_unique<network::Reader<msg::SkeletonArray>>(participant, topics::skeletons(c.name), topics::stream_qos()));
@@ -76,11 +106,20 @@ struct Monitor::Impl {
       const Key k{m.camera_index, m.frame_index};
       truth[k] = {m.stamp_s, network::people_of(m)};
       sequence[m.capture_sequence] = k;
+      scene_now_s = std::max(scene_now_s, m.stamp_s);
     });
     for (const auto& r : skeleton_readers)
       r->take([&](const msg::SkeletonArray& m) {
         ++skeleton_messages;
         core::Detection d = network::detection_of(m, r->topic());
+        const auto& name = d.camera_name;
+        for (Restart& x : restarts)
+          if (x.node == "camera-" + name && x.restarted_wall_s && !x.first_output_wall_s) x.first_output_wall_s = now;
+        // The truth's stamp of the capture: a camera's own stamps may be off (an injected clock fault).
+        const auto t = truth.find({d.camera_index, d.frame_index});
+        if (d.camera_index >= 0 && static_cast<std::size_t>(d.camera_index) < skeleton_stamps.size())
+          skeleton_stamps[static_cast<std::size_t>(d.camera_index)].push_back(t == truth.end() ? d.stamp_s
+                                                                                              : t->second.stamp_s);
         newest_frame[d.camera_index] = std::max(newest_frame[d.camera_index], d.frame_index);
         detections[{d.camera_index, d.frame_index}] = std::move(d);
       });
@@ -93,6 +132,8 @@ struct Monitor::Impl {
         return;
       }
       if (m.capture_wall_s > 0.0) latencies_ms.push_back(1000.0 * (now - m.capture_wall_s));
+      for (Restart& x : restarts)
+        if (x.node == "fusion" && x.restarted_wall_s && !x.first_output_wall_s) x.first_output_wall_s = now;
       track_queue.emplace_back(network::track_frame_of(m, tracks_reader.topic()), now);
     });
   }
@@ -107,6 +148,8 @@ struct Monitor::Impl {
         const auto newest = newest_frame.find(k.first);
         if (!final && (newest == newest_frame.end() || newest->second <= k.second)) return;
         ++raw_missing;
+        if (k.first >= 0 && static_cast<std::size_t>(k.first) < missing_per_camera.size())
+          ++missing_per_camera[static_cast<std::size_t>(k.first)];
       } else {
         const Truth& t = truth.at(k);
         scorer.add_detection(d->second, t.people);
@@ -124,6 +167,12 @@ struct Monitor::Impl {
       const auto t = truth.find({f.camera_index, f.frame_index});
       if (t == truth.end()) return;
       scorer.add_tracks(f.stamp_s, f.tracks, t->second.people);
+      for (Restart& x : restarts) {
+        if (x.node != "fusion" || !x.restarted_wall_s || track_queue.front().second < *x.restarted_wall_s) continue;
+        if (!x.first_track_stamp_s) x.first_track_stamp_s = t->second.stamp_s;
+        if (!x.reacquired_stamp_s && everyone_tracked(f.tracks, t->second.people, options.mot_gate_m))
+          x.reacquired_stamp_s = t->second.stamp_s;
+      }
       track_queue.pop_front();
     }
   }
@@ -159,6 +208,24 @@ bool Monitor::finished() const { return impl_->board.done("fusion") && impl_->tr
 
 const StatusBoard& Monitor::board() const { return impl_->board; }
 
+double Monitor::scene_time_s() const { return impl_->scene_now_s; }
+
+void Monitor::note_kill(const std::string& node, double wall_s) {
+  Restart r;
+  r.node = node;
+  r.killed_wall_s = wall_s;
+  r.killed_scene_s = impl_->scene_now_s;
+  impl_->restarts.push_back(r);
+}
+
+void Monitor::note_restart(const std::string& node, double wall_s) {
+  for (auto it = impl_->restarts.rbegin(); it != impl_->restarts.rend(); ++it)
+    if (it->node == node && !it->restarted_wall_s) {
+      it->restarted_wall_s = wall_s;
+      return;
+    }
+}
+
 BenchResult Monitor::result() {
   Impl& m = *impl_;
   m.take();
@@ -178,6 +245,10 @@ BenchResult Monitor::result() {
                    {"received", s.counters.received}, {"processed", s.counters.processed},
                    {"published", s.counters.published}, {"dropped", s.counters.dropped},
                    {"rejected", s.counters.rejected}};
+    if (s.role == "camera" && !s.detail.empty()) {
+      const nlohmann::json d = nlohmann::json::parse(s.detail, nullptr, false);
+      if (d.is_object()) nodes[name]["faults"] = d;
+    }
     if (s.role == "sim" && !s.detail.empty()) {
       const nlohmann::json d = nlohmann::json::parse(s.detail, nullptr, false);
       if (d.is_object()) {
@@ -191,7 +262,10 @@ BenchResult Monitor::result() {
       const nlohmann::json all = nlohmann::json::parse(s.detail, nullptr, false);
       if (all.is_object() && all.contains("fusion")) {
         const nlohmann::json& d = all["fusion"];
-        nodes[name]["clock_offsets_s"] = all.value("clock_offsets_s", nlohmann::json::object());
+        nodes[name]["cameras"] = all.value("cameras", nlohmann::json::object());
+        nodes[name]["clock"] = all.value("clock", "");
+        nodes[name]["handling_ms"] = all.value("handling_ms", nlohmann::json::object());
+        nodes[name]["skeleton_messages_per_s"] = all.value("skeleton_messages_per_s", 0.0);
 #define MVSKEL_FROM_JSON(f) r.fusion_stats.f = d.value(#f, decltype(r.fusion_stats.f){});
         MVSKEL_FROM_JSON(detections_received) MVSKEL_FROM_JSON(detections_applied)
         MVSKEL_FROM_JSON(detections_dropped_late) MVSKEL_FROM_JSON(skeletons_received)
@@ -204,6 +278,27 @@ BenchResult Monitor::result() {
 #undef MVSKEL_FROM_JSON
       }
     }
+  }
+  nlohmann::json cameras = nlohmann::json::object();
+  for (std::size_t i = 0; i < m.rig.cameras.size(); ++i) {
+    std::vector<double>& stamps = m.skeleton_stamps[i];
+    std::sort(stamps.begin(), stamps.end());
+    double gap = 0.0;
+    for (std::size_t k = 1; k < stamps.size(); ++k) gap = std::max(gap, stamps[k] - stamps[k - 1]);
+    cameras[m.rig.cameras[i].name] = {{"skeletons", stamps.size()}, {"captures_missing", m.missing_per_camera[i]},
+                                      {"longest_gap_s", gap}};
+  }
+  nlohmann::json restarts = nlohmann::json::array();
+  const auto after = [](const std::optional<double>& t, const std::optional<double>& from) -> nlohmann::json {
+    if (!t || !from) return nullptr;
+    return *t - *from;
+  };
+  for (const Restart& x : m.restarts) {
+    nlohmann::json j = {{"node", x.node}, {"killed_at_scene_s", x.killed_scene_s},
+                        {"restarted_after_s", after(x.restarted_wall_s, x.killed_wall_s)},
+                        {"first_output_after_restart_s", after(x.first_output_wall_s, x.restarted_wall_s)}};
+    if (x.node == "fusion") j["everyone_tracked_after_s"] = after(x.reacquired_stamp_s, x.first_track_stamp_s);
+    restarts.push_back(j);
   }
   const double span = m.last_wall - m.first_wall;
   r.cameras_used = m.options.cameras.empty() ? static_cast<int>(m.scene.cameras.size())
@@ -219,7 +314,9 @@ BenchResult Monitor::result() {
                        {"messages", {{"skeletons", m.skeleton_messages}, {"tracks", m.track_messages},
                                      {"timed_tracks", m.timed_outputs}, {"ground_truth", m.truth_messages}}},
                        {"track_messages_per_s", span > 0 ? static_cast<double>(m.track_messages) / span : 0.0},
-                       {"raw_detections_missing", m.raw_missing}};
+                       {"raw_detections_missing", m.raw_missing},
+                       {"cameras", cameras},
+                       {"restarts", restarts}};
   return std::move(r);
 }
 

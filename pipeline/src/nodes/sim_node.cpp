@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -14,6 +15,10 @@
 #include "mvskel/network/topics.hpp"
 #include "mvskel/pipeline/nodes/node.hpp"
 #include "mvskel/pipeline/nodes/status_board.hpp"
+#include "mvskel/pipeline/nodes/truth_detections.hpp"
+#include "mvskel/pipeline/scene_settings.hpp"
+#include "mvskel/sim/humans/human.hpp"
+#include "mvskel/sim/sensor/camera_clock.hpp"
 #include "mvskel/sim/simulator.hpp"
 
 namespace mvskel::pipeline::nodes {
@@ -31,21 +36,62 @@ struct CameraOut {
   std::unique_ptr<network::Writer<msg::CameraInfo>> colour_info, depth_info;
   std::unique_ptr<network::Writer<msg::CaptureInfo>> capture;
   std::unique_ptr<network::Writer<msg::FrameTruth>> truth;
+  std::unique_ptr<network::Writer<msg::SkeletonArray>> skeletons;  // --detections-only
   network::ImageOut colour_msg, depth_msg;
   network::CameraInfoOut info_msg;
   network::CaptureInfoOut capture_msg;
   network::FrameTruthOut truth_msg;
+  network::SkeletonArrayOut skeletons_msg;
   std::uint64_t published = 0;
+};
+
+// The captures of a detections-only run, without a renderer: every used camera's clock, merged,
+// and the people posed at each capture's colour stamp.
+class TruthOnlySource {
+ public:
+  TruthOnlySource(const sim::scene::Scene& scene, const std::vector<std::string>& cameras, double duration_s) {
+    std::vector<std::vector<sim::sensor::Capture>> per_camera;
+    for (std::size_t i = 0; i < scene.cameras.size(); ++i)
+      if (cameras.empty() || std::find(cameras.begin(), cameras.end(), scene.cameras[i].name) != cameras.end())
+        per_camera.push_back(
+            sim::sensor::CameraClock(scene.cameras[i].clock, scene.seed, static_cast<int>(i)).schedule(duration_s));
+    schedule_ = sim::sensor::merge_schedules(per_camera);
+    for (const sim::humans::PersonSpec& p : scene.people) humans_.push_back(sim::humans::make_human(p));
+  }
+  const sim::sensor::Capture* next() { return cursor_ < schedule_.size() ? &schedule_[cursor_++] : nullptr; }
+  std::vector<core::PersonPose> poses_at(double t_s) const {
+    std::vector<core::PersonPose> poses;
+    for (const sim::humans::Human& h : humans_) poses.push_back(sim::humans::pose_at(h, t_s));
+    return poses;
+  }
+
+ private:
+  std::vector<sim::sensor::Capture> schedule_;
+  std::size_t cursor_ = 0;
+  std::vector<sim::humans::Human> humans_;
 };
 
 }  // namespace
 
 SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions& o) {
   if (!(o.speed > 0.0)) throw core::InputError("sim-node: --speed must be > 0, got " + std::to_string(o.speed));
-  sim::SimulatorOptions sim_options;
-  sim_options.cameras = o.cameras;
-  if (o.duration_s > 0.0) sim_options.duration_s = o.duration_s;
-  sim::Simulator simulator(scene, sim_options);
+  const core::CameraRig true_rig = scene.true_rig();
+  for (const std::string& name : o.cameras)
+    if (!true_rig.find(name)) throw core::InputError("sim-node: unknown camera '" + name + "'");
+  // Rendering, or straight from the truth (no GL context at all then).
+  std::optional<sim::Simulator> simulator;
+  std::optional<TruthOnlySource> truth_only;
+  TruthDetectionModel model;
+  const double duration_s = o.duration_s > 0.0 ? o.duration_s : scene.duration_s;
+  if (o.detections_only) {
+    truth_only.emplace(scene, o.cameras, duration_s);
+    model.detector = detector_settings(scene).simulated;
+  } else {
+    sim::SimulatorOptions sim_options;
+    sim_options.cameras = o.cameras;
+    sim_options.duration_s = duration_s;
+    simulator.emplace(scene, sim_options);
+  }
   // What a calibrated driver would publish: the calibration the network is handed (with any
   // injected error), not the true one.
   const core::CameraRig rig = scene.tracker_rig();
@@ -59,6 +105,11 @@ SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions
     c.name = rig.cameras[i].name;
     c.frame_id = topics::colour_frame(c.name);
     if (!used.empty() && !used.count(c.name)) continue;
+    if (o.detections_only) {
+      c.skeletons = std::make_unique<network::Writer<msg::SkeletonArray>>(participant, topics::skeletons(c.name),
+                                                                          topics::stream_qos());
+      continue;
+    }
     c.colour = std::make_unique<network::Writer<msg::Image>>(participant, topics::colour_image(c.name), topics::image_qos());
     c.depth = std::make_unique<network::Writer<msg::Image>>(participant, topics::depth_image(c.name), topics::image_qos());
     c.colour_info = std::make_unique<network::Writer<msg::CameraInfo>>(participant, topics::colour_info(c.name),
@@ -81,6 +132,11 @@ SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions
   // symmetric in time): a camera node's inputs, the monitor's ground truth.
   const auto writers_matched = [&](const std::string& who) {
     if (who == "monitor") return truth_writer.matched_readers() > 0;
+    if (who == "fusion" && o.detections_only) {
+      for (const CameraOut& c : out)
+        if (c.skeletons && c.skeletons->matched_readers() == 0) return false;
+      return true;
+    }
     if (who.rfind("camera:", 0) != 0) return true;
     for (const CameraOut& c : out)
       if (c.name == who.substr(7) && c.capture)
@@ -115,11 +171,23 @@ SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions
   const auto start = Clock::now();
   sim::SimulatedCapture capture;
   std::uint64_t sequence = 0;
-  while (!stop_requested() && simulator.next(capture)) {
-    const core::RgbdFrame& f = capture.frame;
-    CameraOut& c = out.at(static_cast<std::size_t>(f.camera_index));
+  std::vector<core::PersonPose> poses;
+  for (;;) {
+    if (stop_requested()) break;
+    // The next capture: rendered, or only scheduled (detections-only).
+    sim::sensor::Capture cap;
+    if (simulator) {
+      if (!simulator->next(capture)) break;
+      const core::RgbdFrame& f = capture.frame;
+      cap = {f.camera_index, f.frame_index, f.stamp_s, f.colour_stamp_s};
+    } else {
+      const sim::sensor::Capture* next = truth_only->next();
+      if (!next) break;
+      cap = *next;
+    }
+    CameraOut& c = out.at(static_cast<std::size_t>(cap.camera_index));
     // A Kinect hands a capture over once both its images are taken.
-    const double ready_s = std::max(f.stamp_s, f.colour_stamp_s);
+    const double ready_s = std::max(cap.stamp_s, cap.colour_stamp_s);
     if (!o.lockstep) {
       const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(ready_s / o.speed));
       while (Clock::now() < due && !stop_requested()) std::this_thread::sleep_until(std::min(due, Clock::now() + std::chrono::milliseconds(50)));
@@ -128,34 +196,43 @@ SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions
       summary.max_lag_s = std::max(summary.max_lag_s, lag);
       lag_sum += lag;
     }
-    network::CaptureMeta meta{f.camera_name, f.camera_index, f.frame_index, f.stamp_s, f.colour_stamp_s, sequence++,
+    network::CaptureMeta meta{c.name, cap.camera_index, cap.frame_index, cap.stamp_s, cap.colour_stamp_s, sequence++,
                               network::wall_clock_s()};
-    // The registered depth is stamped with the colour capture it is registered to, so that a
-    // subscriber pairs the two images by their stamps (its depth instant is in the capture info).
-    c.capture->write(c.capture_msg.build(meta));
-    c.colour->write(c.colour_msg.build(f.colour_bgr, f.colour_stamp_s, c.frame_id));
-    c.colour_info->write(c.info_msg.build(rig.cameras[static_cast<std::size_t>(f.camera_index)].calib.colour,
-                                          f.colour_stamp_s, c.frame_id));
-    c.depth->write(c.depth_msg.build(f.registered_depth_m, f.colour_stamp_s, c.frame_id));
-    c.depth_info->write(c.info_msg.build(rig.cameras[static_cast<std::size_t>(f.camera_index)].calib.colour,
-                                         f.colour_stamp_s, c.frame_id));
-    if (c.truth) c.truth->write(c.truth_msg.build(capture.truth, c.frame_id));
-    truth_writer.write(truth_msg.build(meta, simulator.poses_at(f.colour_stamp_s)));
+    poses = simulator ? simulator->poses_at(cap.colour_stamp_s) : truth_only->poses_at(cap.colour_stamp_s);
+    if (simulator) {
+      const core::RgbdFrame& f = capture.frame;
+      const core::PinholeCamera& intrinsics = rig.cameras[static_cast<std::size_t>(f.camera_index)].calib.colour;
+      // The registered depth is stamped with the colour capture it is registered to, so that a
+      // subscriber pairs the two images by their stamps (its depth instant is in the capture info).
+      c.capture->write(c.capture_msg.build(meta));
+      c.colour->write(c.colour_msg.build(f.colour_bgr, f.colour_stamp_s, c.frame_id));
+      c.colour_info->write(c.info_msg.build(intrinsics, f.colour_stamp_s, c.frame_id));
+      c.depth->write(c.depth_msg.build(f.registered_depth_m, f.colour_stamp_s, c.frame_id));
+      c.depth_info->write(c.info_msg.build(intrinsics, f.colour_stamp_s, c.frame_id));
+      if (c.truth) c.truth->write(c.truth_msg.build(capture.truth, c.frame_id));
+    } else {
+      const auto ci = static_cast<std::size_t>(cap.camera_index);
+      model.depth = scene.cameras[ci].sensor.depth;
+      const core::Detection d = truth_detection(true_rig.cameras[ci], cap.camera_index, cap.frame_index,
+                                                cap.colour_stamp_s, poses, model, scene.seed);
+      c.skeletons->write(c.skeletons_msg.build(d, meta.published_wall_s));
+    }
+    truth_writer.write(truth_msg.build(meta, poses));
     clock_writer.write(msg::Clock{network::ros_time(ready_s)});
     ++c.published;
     ++summary.captures;
     counters.published = summary.captures;
-    counters.last_camera_index = f.camera_index;
-    counters.last_frame_index = f.frame_index;
+    counters.last_camera_index = cap.camera_index;
+    counters.last_frame_index = cap.frame_index;
     status.tick(NodeState::Running, counters);
     if (o.lockstep) {
       const auto ack_deadline = Clock::now() + std::chrono::duration<double>(o.ack_timeout_s);
-      while (!board.acknowledged("fusion", f.camera_index, f.frame_index)) {
+      while (!board.acknowledged("fusion", cap.camera_index, cap.frame_index)) {
         if (const auto failed = board.failed()) throw core::InputError("sim-node: node " + failed->node + " failed: " + failed->detail);
         if (stop_requested()) break;
         if (Clock::now() > ack_deadline)
-          throw core::InputError("sim-node: the fusion node did not take camera " + f.camera_name + " frame " +
-                                 std::to_string(f.frame_index) + " within " + std::to_string(o.ack_timeout_s) + " s");
+          throw core::InputError("sim-node: the fusion node did not take camera " + c.name + " frame " +
+                                 std::to_string(cap.frame_index) + " within " + std::to_string(o.ack_timeout_s) + " s");
         board.poll(std::chrono::milliseconds(20));
         status.tick(NodeState::Running, counters);
       }
@@ -165,15 +242,18 @@ SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions
   }
   summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   summary.mean_lag_s = summary.captures ? lag_sum / static_cast<double>(summary.captures) : 0.0;
-  summary.achieved_speed = summary.wall_s > 0 ? simulator.duration_s() / summary.wall_s : 0.0;
+  summary.achieved_speed = summary.wall_s > 0 ? duration_s / summary.wall_s : 0.0;
   nlohmann::json detail = {{"captures", summary.captures}, {"wall_s", summary.wall_s},
-                           {"renderer", simulator.renderer_description()}, {"duration_s", simulator.duration_s()},
+                           {"renderer", simulator ? simulator->renderer_description() : "none (detections only)"},
+                           {"duration_s", duration_s},
                            {"max_lag_s", summary.max_lag_s}, {"mean_lag_s", summary.mean_lag_s}};
   for (const CameraOut& c : out)
-    if (c.capture) detail["per_camera"][c.name] = c.published;
+    if (c.capture || c.skeletons) detail["per_camera"][c.name] = c.published;
   // Reliable data is delivered before the node says it is done: readers then know nothing is left.
-  for (const CameraOut& c : out)
+  for (const CameraOut& c : out) {
     if (c.capture) dds_wait_for_acks(c.capture->handle(), DDS_SECS(5));
+    if (c.skeletons) dds_wait_for_acks(c.skeletons->handle(), DDS_SECS(5));
+  }
   dds_wait_for_acks(truth_writer.handle(), DDS_SECS(5));
   status.publish(stop_requested() ? NodeState::Failed : NodeState::Done, counters,
                  stop_requested() ? "stopped" : detail.dump());

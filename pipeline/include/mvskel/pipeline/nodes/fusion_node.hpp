@@ -9,11 +9,16 @@
 //
 // A message that names a camera outside the rig, or whose stamp or joints are not finite, is
 // counted and dropped with one log line per camera, never fused. A node whose status names a
-// different set of cameras is reported.
+// different set of cameras is reported. A camera whose clock runs ahead of the fusion node's is
+// re-stamped (clock_guard.hpp), so that it cannot make the other cameras' detections late. The
+// status' detail has, per camera, what came, what was applied, refused as late, reordered and
+// re-stamped, and the camera's apparent clock offset.
+#include <optional>
 #include <string>
 
 #include "mvskel/core/rig.hpp"
 #include "mvskel/network/dds.hpp"
+#include "mvskel/pipeline/nodes/clock_guard.hpp"
 #include "mvskel/tracker/fusion/fusion.hpp"
 
 namespace mvskel::pipeline::nodes {
@@ -27,6 +32,10 @@ struct FusionNodeOptions {
   // input once the sim is done); a network without a simulator runs until stopped.
   double idle_s = 2.0;
   std::string name = "fusion";
+  // Cameras whose clocks run ahead (clock_guard.hpp): the tolerance defaults to half the late
+  // window, which leaves the other cameras at least the other half for their latency.
+  std::optional<double> clock_tolerance_s;
+  double clock_window_s = ClockGuardSettings{}.window_s;
 };
 
 struct FusionNodeSummary {

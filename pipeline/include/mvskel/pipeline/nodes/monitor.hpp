@@ -6,7 +6,9 @@
 // its stamp. In lockstep this is what `mvskel bench` computes, so the two reports agree.
 //
 // It also gathers the network's own figures: capture -> track latency on the wall clock,
-// messages per second per topic, and each node's CPU time, memory and drops from its status.
+// messages per second per topic, each node's CPU time, memory and drops from its status, each
+// camera's skeletons, missing captures and longest gap, and how the nodes the supervisor killed
+// came back.
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -40,6 +42,14 @@ class Monitor {
   // The fusion node is done and everything it sent is scored.
   bool finished() const;
   const StatusBoard& board() const;
+  // The newest scene time the run has reached (the latest ground truth's stamp).
+  double scene_time_s() const;
+
+  // A node the supervisor killed (at wall time `wall_s`) and started again: the report says how
+  // long it took to come back (its first skeletons or tracks) and, for the fusion node, to track
+  // every person again.
+  void note_kill(const std::string& node, double wall_s);
+  void note_restart(const std::string& node, double wall_s);
 
   // The run's figures: the bench's (scores, fusion counters, capture counts) with the network's in
   // info["network"]. Call once finished().

@@ -10,6 +10,9 @@
 // the node waits until the fusion node has taken the detection of it (its status acknowledges the
 // camera and frame), so the network sees the captures one at a time in the order `mvskel bench`
 // does, and gives its tracks exactly.
+//
+// With detections_only, the node plays every camera's clock and detector at once and publishes
+// skeletons, not images (for load tests of the fusion node: `--detections-only`).
 #include <string>
 #include <vector>
 
@@ -27,6 +30,10 @@ struct SimNodeOptions {
   // Publish each camera's FrameTruth with its label images (what the simulated 2D detector
   // reads). Heavy (1.5 MB per QHD capture): only when some camera node runs that backend.
   bool frame_truth = false;
+  // Publish each camera's skeletons (rt/<camera>/skeletons) made straight from the exact truth
+  // (truth_detections.hpp) instead of images: no renderer and no camera nodes, so a fusion node
+  // can be driven by dozens of cameras on one machine. Lockstep then waits for the fusion node.
+  bool detections_only = false;
   // The nodes to wait for before the first capture, as role or role:camera ("camera:C0",
   // "fusion", "monitor"). Lockstep needs at least each camera's node and the fusion node.
   std::vector<std::string> wait_for;
