@@ -53,36 +53,31 @@ void measure_row_sse2(const PixelSweep& s, const PixelRow& r) {
   for (; u < w; ++u) measure_scalar_pixel(s, r, u);
 }
 
-// Source indices 4 at a time in float arithmetic (exact below 2^24 pixels), then 4 loads.
+// Source pixels 4 at a time; a block where some ray moved redoes its lanes on the scalar path.
 void lateral_row_sse2(const LateralSweep& s, const LateralRow& r) {
   const int w = s.w;
   const float* m = s.measured;
   const std::size_t row = static_cast<std::size_t>(r.v) * static_cast<std::size_t>(w);
   const __m128 k4 = _mm_set1_ps(s.k), zero = _mm_setzero_ps(), inf = _mm_set1_ps(kMaxDepth_m);
-  const __m128 w_max = _mm_set1_ps(static_cast<float>(w - 1)), h_max = _mm_set1_ps(static_cast<float>(s.h - 1));
-  const __m128 width = _mm_set1_ps(static_cast<float>(w)), v4 = _mm_set1_ps(static_cast<float>(r.v));
   const __m128 magic = _mm_set1_ps(kRoundMagic), lim = _mm_set1_ps(60.0f), neg_lim = _mm_set1_ps(-60.0f);
-  const __m128 lane = _mm_set_ps(3.0f, 2.0f, 1.0f, 0.0f);
   int u = 0;
   for (; u + 4 <= w; u += 4) {
     const __m128 z0 = _mm_loadu_ps(r.z + u);
     const int valid = _mm_movemask_ps(_mm_and_ps(_mm_cmpgt_ps(z0, zero), _mm_cmplt_ps(z0, inf)));
     const __m128 sigma = _mm_div_ps(k4, z0);
-    const __m128 uf = _mm_add_ps(_mm_set1_ps(static_cast<float>(u)), lane);
-    // as round_small: clamp to +-60, then nearest
+    // as round_small: clamp to +-60, then nearest; a ray stays on its pixel when both rounded
+    // displacements are 0, i.e. |d| < 0.5 or d = +-0.5 (ties to even). Image borders clamp a
+    // displacement to the pixel itself as well, which the scalar redo handles.
     const __m128 du = _mm_max_ps(_mm_min_ps(_mm_mul_ps(sigma, _mm_loadu_ps(r.nx + u)), lim), neg_lim);
     const __m128 dv = _mm_max_ps(_mm_min_ps(_mm_mul_ps(sigma, _mm_loadu_ps(r.ny + u)), lim), neg_lim);
-    const __m128 su = _mm_max_ps(_mm_min_ps(_mm_add_ps(uf, _mm_sub_ps(_mm_add_ps(du, magic), magic)), w_max), zero);
-    const __m128 sv = _mm_max_ps(_mm_min_ps(_mm_add_ps(v4, _mm_sub_ps(_mm_add_ps(dv, magic), magic)), h_max), zero);
+    const __m128 du_r = _mm_sub_ps(_mm_add_ps(du, magic), magic), dv_r = _mm_sub_ps(_mm_add_ps(dv, magic), magic);
     // Most rays stay on their own pixel beyond ~1.5 m (sigma_px < 0.4): one vector copy then.
-    const int unshifted = _mm_movemask_ps(_mm_and_ps(_mm_cmpeq_ps(su, uf), _mm_cmpeq_ps(sv, v4)));
+    const int unshifted = _mm_movemask_ps(_mm_and_ps(_mm_cmpeq_ps(du_r, zero), _mm_cmpeq_ps(dv_r, zero)));
     if ((valid & unshifted) == 0xF) {
       _mm_storeu_ps(r.out + u, _mm_loadu_ps(m + row + u));
       continue;
     }
-    alignas(16) std::int32_t idx[4];
-    _mm_store_si128(reinterpret_cast<__m128i*>(idx), _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(sv, width), su)));
-    for (int l = 0; l < 4; ++l) r.out[u + l] = (valid >> l) & 1 ? m[idx[l]] : 0.0f;
+    for (int l = 0; l < 4; ++l) lateral_scalar_pixel(s, r, u + l);
   }
   for (; u < w; ++u) lateral_scalar_pixel(s, r, u);
 }
@@ -120,16 +115,21 @@ MVSKEL_TARGET_AVX2 void measure_row_avx2(const PixelSweep& s, const PixelRow& r)
   for (; u < w; ++u) measure_scalar_pixel(s, r, u);
 }
 
-// As lateral_row_sse2, 8 lanes, the shifted lanes read with a masked gather.
+// As lateral_row_sse2, 8 lanes: the true depth where each moved ray lands and, for the rays that
+// cross an edge, that pixel's measurement are read with masked gathers (integer indices, exact
+// for any image size).
 MVSKEL_TARGET_AVX2 void lateral_row_avx2(const LateralSweep& s, const LateralRow& r) {
   const int w = s.w;
   const float* m = s.measured;
-  const float *zr = r.z, *nx = r.nx, *ny = r.ny;
+  const float *zr = r.z, *nx = r.nx, *ny = r.ny, *z_base = s.z;
   float* out = r.out;
   const std::size_t row = static_cast<std::size_t>(r.v) * static_cast<std::size_t>(w);
   const __m256 k8 = _mm256_set1_ps(s.k), zero = _mm256_setzero_ps(), inf = _mm256_set1_ps(kMaxDepth_m);
+  const __m256 jump8 = _mm256_set1_ps(s.jump);
+  const __m256 abs_mask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
   const __m256 w_max = _mm256_set1_ps(static_cast<float>(w - 1)), h_max = _mm256_set1_ps(static_cast<float>(s.h - 1));
-  const __m256 width = _mm256_set1_ps(static_cast<float>(w)), v8 = _mm256_set1_ps(static_cast<float>(r.v));
+  const __m256i width = _mm256_set1_epi32(w), z_step = _mm256_set1_epi32(static_cast<int>(s.z_step));
+  const __m256 v8 = _mm256_set1_ps(static_cast<float>(r.v));
   const __m256 magic = _mm256_set1_ps(kRoundMagic), lim = _mm256_set1_ps(60.0f), neg_lim = _mm256_set1_ps(-60.0f);
   const __m256 lane = _mm256_set_ps(7.0f, 6.0f, 5.0f, 4.0f, 3.0f, 2.0f, 1.0f, 0.0f);
   int u = 0;
@@ -144,13 +144,22 @@ MVSKEL_TARGET_AVX2 void lateral_row_avx2(const LateralSweep& s, const LateralRow
         _mm256_max_ps(_mm256_min_ps(_mm256_add_ps(uf, _mm256_sub_ps(_mm256_add_ps(du, magic), magic)), w_max), zero);
     const __m256 sv =
         _mm256_max_ps(_mm256_min_ps(_mm256_add_ps(v8, _mm256_sub_ps(_mm256_add_ps(dv, magic), magic)), h_max), zero);
+    const __m256 own = _mm256_loadu_ps(m + row + u);
     const __m256 unshifted = _mm256_and_ps(_mm256_cmp_ps(su, uf, _CMP_EQ_OQ), _mm256_cmp_ps(sv, v8, _CMP_EQ_OQ));
     if (_mm256_movemask_ps(_mm256_and_ps(valid, unshifted)) == 0xFF) {
-      _mm256_storeu_ps(out + u, _mm256_loadu_ps(m + row + u));
+      _mm256_storeu_ps(out + u, own);
       continue;
     }
-    const __m256i idx = _mm256_cvttps_epi32(_mm256_add_ps(_mm256_mul_ps(sv, width), su));
-    _mm256_storeu_ps(out + u, _mm256_mask_i32gather_ps(zero, m, idx, valid, 4));
+    const __m256i su_i = _mm256_cvttps_epi32(su), sv_i = _mm256_cvttps_epi32(sv);
+    const __m256 zs = _mm256_mask_i32gather_ps(zero, z_base, _mm256_add_epi32(_mm256_mullo_epi32(sv_i, z_step), su_i),
+                                               valid, 4);
+    // as crosses_edge: the same surface is |zs - z0| <= jump with zs valid
+    const __m256 zs_ok = _mm256_and_ps(_mm256_cmp_ps(zs, zero, _CMP_GT_OS), _mm256_cmp_ps(zs, inf, _CMP_LT_OS));
+    const __m256 same = _mm256_and_ps(
+        valid, _mm256_and_ps(zs_ok, _mm256_cmp_ps(_mm256_and_ps(_mm256_sub_ps(zs, z0), abs_mask), jump8, _CMP_LE_OS)));
+    const __m256 edge = _mm256_andnot_ps(same, valid);
+    const __m256 far = _mm256_mask_i32gather_ps(zero, m, _mm256_add_epi32(_mm256_mullo_epi32(sv_i, width), su_i), edge, 4);
+    _mm256_storeu_ps(out + u, _mm256_blendv_ps(far, own, same));
   }
   for (; u < w; ++u) lateral_scalar_pixel(s, r, u);
 }

@@ -12,7 +12,9 @@ struct DepthNoiseParams {
   bool axial = true;
   double axial_a0_mm = 1.5, axial_a1_mm = -0.5, axial_a2_mm = 0.3, axial_a3_mm = 0.1;
   double axial_scale = 1.0;  // multiplies sigma_z (noise-model studies)
-  // Lateral noise: the pixel's depth is taken from a neighbour displaced by N(0, sigma_L).
+  // Lateral noise: a ray displaced by N(0, sigma_L) that crosses a depth edge (a true-depth jump
+  // above flying_edge_jump_m) returns the neighbour's depth; on a continuous surface the pixel
+  // keeps its own (the axial sigma already holds the slope's share, docs/noise-model.md).
   bool lateral = true;
   double lateral_sigma_mm = 1.6;
   bool quantise_mm = true;            // 16-bit millimetre output
@@ -28,7 +30,7 @@ struct DepthNoiseParams {
   double dark_ramp = 0.5;             // added: dropout probability falls from 1 at the threshold to 0
                                       // at threshold * (1 + dark_ramp) (soft edge, docs/noise-model.md)
   bool flying_pixels = true;          // mixed depths at discontinuities
-  double flying_edge_jump_m = 0.10;   // neighbour depth jump that makes an edge
+  double flying_edge_jump_m = 0.10;   // neighbour depth jump that makes an edge (flying and lateral)
   double flying_probability = 0.5;    // share of edge pixels that become mixed
   bool random_holes = true;
   double hole_probability = 0.002;    // per pixel
