@@ -44,6 +44,21 @@ TEST(DepthExr, RoundTripIsExactAndDeterministic) {
   EXPECT_EQ(bytes(d / "a.exr"), bytes(d / "b.exr"));
 }
 
+// OpenCV is what most users read the files with: cv::imread must see float metres, not the
+// all-zero image it returns for a channel it does not map (such as Z).
+TEST(DepthExr, OpenCvImreadReadsFloatMetres) {
+  const fs::path d = tmp_dir("exr_opencv");
+  const cv::Mat depth = ramp_depth();
+  write_depth_exr(d / "a.exr", depth);
+  const cv::Mat read = cv::imread((d / "a.exr").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(read.empty());
+  ASSERT_EQ(read.type(), CV_32FC1);
+  ASSERT_EQ(read.size(), depth.size());
+  EXPECT_EQ(cv::norm(read, depth, cv::NORM_INF), 0.0);
+  EXPECT_FLOAT_EQ(read.at<float>(423, 511), 0.5f + 0.001f * (423 + 511));
+  EXPECT_EQ(read.at<float>(10, 10), 0.0f);  // no return stays 0
+}
+
 TEST(DepthExr, MissingOrCorruptFileNamesIt) {
   const fs::path d = tmp_dir("exr_bad");
   try {

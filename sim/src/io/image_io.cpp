@@ -17,19 +17,26 @@
 namespace mvskel::sim {
 namespace fs = std::filesystem;
 
-void write_depth_exr(const fs::path& path, const cv::Mat& depth_m) {
+void write_depth_exr(const fs::path& path, const cv::Mat& depth_m, int zip_level) {
   if (depth_m.type() != CV_32FC1 || depth_m.empty())
     throw std::invalid_argument("write_depth_exr: expected a non-empty CV_32FC1 image for " + path.string());
+  if (zip_level < 0 || zip_level > 9) throw std::invalid_argument("write_depth_exr: zip_level must be in 0-9");
   const cv::Mat img = depth_m.isContinuous() ? depth_m : depth_m.clone();
   write_via_temp(path, [&](const fs::path& tmp) {
-    // ZIP compression is lossless and deterministic; one FLOAT channel named Z (depth convention).
+    // One FLOAT channel named Y (luminance): OpenCV's EXR reader maps only R, G, B (and Y) to
+    // image channels, so cv::imread(f, IMREAD_UNCHANGED) returns CV_32FC1 metres; a channel named
+    // Z (the depth convention of renderers) reads there as an all-zero image, without an error.
+    // Every OpenEXR tool reads any channel name. ZIP is lossless and deterministic; the level is
+    // set here so the bytes do not follow a library default.
     Imf::Header header(img.cols, img.rows);
     header.compression() = Imf::ZIP_COMPRESSION;
-    header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
+    header.zipCompressionLevel() = zip_level;
+    header.channels().insert(kDepthExrChannel, Imf::Channel(Imf::FLOAT));
     Imf::OutputFile file(tmp.c_str(), header);
     Imf::FrameBuffer fb;
-    fb.insert("Z", Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(img.ptr<float>())),
-                              sizeof(float), sizeof(float) * static_cast<std::size_t>(img.cols)));
+    fb.insert(kDepthExrChannel,
+              Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(img.ptr<float>())),
+                         sizeof(float), sizeof(float) * static_cast<std::size_t>(img.cols)));
     file.setFrameBuffer(fb);
     file.writePixels(img.rows);
   });
@@ -41,14 +48,14 @@ cv::Mat read_depth_exr(const fs::path& path) {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
     const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
-    if (!file.header().channels().findChannel("Z"))
-      throw InputError({path.string(), 0, 0}, "EXR has no 'Z' channel");
+    if (!file.header().channels().findChannel(kDepthExrChannel))
+      throw InputError({path.string(), 0, 0}, std::string("EXR has no '") + kDepthExrChannel + "' (depth) channel");
     cv::Mat depth(h, w, CV_32FC1, cv::Scalar(0));
     Imf::FrameBuffer fb;
     char* base = reinterpret_cast<char*>(depth.ptr<float>()) -
                  (static_cast<std::ptrdiff_t>(dw.min.x) + static_cast<std::ptrdiff_t>(dw.min.y) * w) *
                      static_cast<std::ptrdiff_t>(sizeof(float));
-    fb.insert("Z", Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<std::size_t>(w)));
+    fb.insert(kDepthExrChannel, Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<std::size_t>(w)));
     file.setFrameBuffer(fb);
     file.readPixels(dw.min.y, dw.max.y);
     return depth;
@@ -80,9 +87,10 @@ cv::Mat mm16_to_depth(const cv::Mat& depth_mm) {
   return out;
 }
 
-void write_png(const fs::path& path, const cv::Mat& image) {
-  // Compression level fixed so output bytes do not depend on OpenCV's defaults changing.
-  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 3};
+void write_png(const fs::path& path, const cv::Mat& image, int level) {
+  // The level is always passed so output bytes do not depend on OpenCV's defaults changing.
+  if (level < 0 || level > 9) throw std::invalid_argument("write_png: level must be in 0-9");
+  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, level};
   write_via_temp(path, [&](const fs::path& tmp) {
     if (!cv::imwrite(tmp.string(), image, params)) throw std::runtime_error("cannot write " + path.string());
   });
