@@ -24,8 +24,8 @@ struct DepthNoiseParams {
   double grazing_angle_deg = 80.0;    // ...ramping up from grazing_ramp_deg below it
   double grazing_ramp_deg = 10.0;
   bool dark_dropout = true;           // low-amplitude invalidation on dark surfaces
-  // albedo (0..1) / z[m]^2 below which: no return. 0.004 (was 0.06, which dropped a white wall
-  // beyond 3.6 m): black cloth (albedo 0.03) starts dropping beyond ~2.2 m (docs/noise-model.md).
+  // albedo (0..1) / z[m]^2 below which: no return. 0.004: black cloth (albedo 0.03) starts
+  // dropping beyond ~2.2 m, a white wall (0.8) returns over the whole range (docs/noise-model.md).
   double dark_albedo_threshold = 0.004;
   double dark_ramp = 0.5;             // added: dropout probability falls from 1 at the threshold to 0
                                       // at threshold * (1 + dark_ramp) (soft edge, docs/noise-model.md)
