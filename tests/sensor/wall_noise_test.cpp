@@ -149,7 +149,7 @@ TEST(WallNoiseEdges, PixelsFlyAtDepthEdgesOnlyAtThePresetsRate) {
   EXPECT_EQ(far_flying, 0);
   const double share = static_cast<double>(edge_flying) / static_cast<double>(edge_returns);
   std::printf("edge pixels flying: %.3f (%ld of %ld)\n", share, edge_flying, edge_returns);
-  // 0.53 with this scene and seeds.
+  // 0.49 with this scene and seeds.
   EXPECT_GT(share, 0.40);
   EXPECT_LT(share, 0.60);
 }

@@ -206,8 +206,6 @@ void measure_pixels(const DepthNoiseParams& d, double fx_px, const DepthView& vi
     LateralSweep lateral;
     lateral.k = static_cast<float>(d.lateral_sigma_mm * 1e-3 * fx_px);
     lateral.jump = static_cast<float>(d.flying_edge_jump_m);
-    lateral.z = z_base;
-    lateral.z_step = step;
     lateral.w = w;
     lateral.h = h;
     lateral.measured = measured.ptr<float>(0);  // continuous (scratch)

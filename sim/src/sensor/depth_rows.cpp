@@ -115,20 +115,19 @@ MVSKEL_TARGET_AVX2 void measure_row_avx2(const PixelSweep& s, const PixelRow& r)
   for (; u < w; ++u) measure_scalar_pixel(s, r, u);
 }
 
-// As lateral_row_sse2, 8 lanes: the true depth where each moved ray lands and, for the rays that
-// cross an edge, that pixel's measurement are read with masked gathers (integer indices, exact
-// for any image size).
+// As lateral_row_sse2, 8 lanes: the moved rays' neighbours are read with a masked gather
+// (integer indices, exact for any image size).
 MVSKEL_TARGET_AVX2 void lateral_row_avx2(const LateralSweep& s, const LateralRow& r) {
   const int w = s.w;
   const float* m = s.measured;
-  const float *zr = r.z, *nx = r.nx, *ny = r.ny, *z_base = s.z;
+  const float *zr = r.z, *nx = r.nx, *ny = r.ny;
   float* out = r.out;
   const std::size_t row = static_cast<std::size_t>(r.v) * static_cast<std::size_t>(w);
   const __m256 k8 = _mm256_set1_ps(s.k), zero = _mm256_setzero_ps(), inf = _mm256_set1_ps(kMaxDepth_m);
   const __m256 jump8 = _mm256_set1_ps(s.jump);
   const __m256 abs_mask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
   const __m256 w_max = _mm256_set1_ps(static_cast<float>(w - 1)), h_max = _mm256_set1_ps(static_cast<float>(s.h - 1));
-  const __m256i width = _mm256_set1_epi32(w), z_step = _mm256_set1_epi32(static_cast<int>(s.z_step));
+  const __m256i width = _mm256_set1_epi32(w);
   const __m256 v8 = _mm256_set1_ps(static_cast<float>(r.v));
   const __m256 magic = _mm256_set1_ps(kRoundMagic), lim = _mm256_set1_ps(60.0f), neg_lim = _mm256_set1_ps(-60.0f);
   const __m256 lane = _mm256_set_ps(7.0f, 6.0f, 5.0f, 4.0f, 3.0f, 2.0f, 1.0f, 0.0f);
@@ -144,22 +143,18 @@ MVSKEL_TARGET_AVX2 void lateral_row_avx2(const LateralSweep& s, const LateralRow
         _mm256_max_ps(_mm256_min_ps(_mm256_add_ps(uf, _mm256_sub_ps(_mm256_add_ps(du, magic), magic)), w_max), zero);
     const __m256 sv =
         _mm256_max_ps(_mm256_min_ps(_mm256_add_ps(v8, _mm256_sub_ps(_mm256_add_ps(dv, magic), magic)), h_max), zero);
-    const __m256 own = _mm256_loadu_ps(m + row + u);
+    const __m256 own = _mm256_and_ps(_mm256_loadu_ps(m + row + u), valid);
     const __m256 unshifted = _mm256_and_ps(_mm256_cmp_ps(su, uf, _CMP_EQ_OQ), _mm256_cmp_ps(sv, v8, _CMP_EQ_OQ));
     if (_mm256_movemask_ps(_mm256_and_ps(valid, unshifted)) == 0xFF) {
       _mm256_storeu_ps(out + u, own);
       continue;
     }
-    const __m256i su_i = _mm256_cvttps_epi32(su), sv_i = _mm256_cvttps_epi32(sv);
-    const __m256 zs = _mm256_mask_i32gather_ps(zero, z_base, _mm256_add_epi32(_mm256_mullo_epi32(sv_i, z_step), su_i),
-                                               valid, 4);
-    // as crosses_edge: the same surface is |zs - z0| <= jump with zs valid
-    const __m256 zs_ok = _mm256_and_ps(_mm256_cmp_ps(zs, zero, _CMP_GT_OS), _mm256_cmp_ps(zs, inf, _CMP_LT_OS));
-    const __m256 same = _mm256_and_ps(
-        valid, _mm256_and_ps(zs_ok, _mm256_cmp_ps(_mm256_and_ps(_mm256_sub_ps(zs, z0), abs_mask), jump8, _CMP_LE_OS)));
-    const __m256 edge = _mm256_andnot_ps(same, valid);
-    const __m256 far = _mm256_mask_i32gather_ps(zero, m, _mm256_add_epi32(_mm256_mullo_epi32(sv_i, width), su_i), edge, 4);
-    _mm256_storeu_ps(out + u, _mm256_blendv_ps(far, own, same));
+    const __m256i idx = _mm256_add_epi32(_mm256_mullo_epi32(_mm256_cvttps_epi32(sv), width), _mm256_cvttps_epi32(su));
+    const __m256 other = _mm256_mask_i32gather_ps(zero, m, idx, valid, 4);
+    // as lateral_value: own where |other - own| <= jump or own is 0 (also the invalid lanes), else other
+    const __m256 same = _mm256_or_ps(_mm256_cmp_ps(_mm256_and_ps(_mm256_sub_ps(other, own), abs_mask), jump8, _CMP_LE_OS),
+                                     _mm256_cmp_ps(own, zero, _CMP_EQ_OQ));
+    _mm256_storeu_ps(out + u, _mm256_blendv_ps(other, own, same));
   }
   for (; u < w; ++u) lateral_scalar_pixel(s, r, u);
 }

@@ -73,21 +73,22 @@ inline void measure_scalar_pixel(const PixelSweep& s, const PixelRow& r, int u) 
 void measure_row(SimdPath path, const PixelSweep& s, const PixelRow& r);
 
 // Lateral noise: the ray lands on a neighbour displaced by N(0, sigma_L / z * fx) pixels per axis
-// (Fankhauser et al. 2015's lateral sigma, measured as the jitter of a depth edge). Where the
-// displaced ray meets the same surface (true depths within `jump` of each other) the pixel keeps
-// its own measurement: on a continuous surface a lateral shift is only a depth change along the
-// slope, which Fankhauser's axial sigma already contains (it was fitted on tilted targets), so
-// shifting there would count that noise twice. Where it crosses a depth edge (or lands where
-// nothing returns) the pixel returns what that neighbour measured (nearest neighbour: edges
-// jitter instead of blurring into mixed depths). The displacement follows the depth the pixel's
-// own ray meets.
+// (Fankhauser et al. 2015's lateral sigma, measured as the jitter of a depth edge). Where what
+// the neighbour measured is within `jump` of what the pixel measured itself (the same surface),
+// the pixel keeps its own measurement: on a continuous surface a lateral shift is only a depth
+// change along the slope, which Fankhauser's axial sigma already contains (it was fitted on
+// tilted targets), so shifting there would count that noise twice. A pixel that returned nothing
+// (a dropout of its own surface) stays without a return. Where the two differ by more (a depth
+// edge, or the neighbour returned nothing) the pixel returns what the neighbour measured (nearest
+// neighbour: edges jitter instead of blurring into mixed depths). The displacement
+// follows the depth the pixel's own ray meets. Comparing the measurements, not the true depths,
+// keeps the sweep to one gather per moved block; the axial noise (millimetres) is far below the
+// 10 cm edge threshold.
 struct LateralSweep {
   float k = 0.0f;                   // sigma_px = k / z
-  float jump = 0.0f;                // true-depth difference that makes an edge (flying_edge_jump_m)
+  float jump = 0.0f;                // measured-depth difference that makes an edge (flying_edge_jump_m)
   int w = 0, h = 0;
   const float* measured = nullptr;  // the per-pixel sweep's output, w x h, continuous
-  const float* z = nullptr;         // true depth of the frame, row stride z_step floats
-  std::size_t z_step = 0;
 };
 
 struct LateralRow {
@@ -106,10 +107,10 @@ inline int round_small(float x) {
   return static_cast<int>((x + kRoundMagic) - kRoundMagic);
 }
 
-// True when a ray displaced from true depth z0 onto true depth zs crosses an edge: zs differs by
-// more than `jump`, or zs is no data. Written as the vector forms compute it (NaN compares false).
-inline bool crosses_edge(float z0, float zs, float jump) {
-  return !(std::fabs(zs - z0) <= jump && valid_depth(zs));
+// The lateral stage's value for a pixel that measured `own` and whose displaced ray landed on a
+// pixel that measured `other`. Written as the vector forms compute it.
+inline float lateral_value(float own, float other, float jump) {
+  return std::fabs(other - own) <= jump || own == 0.0f ? own : other;
 }
 
 inline void lateral_scalar_pixel(const LateralSweep& s, const LateralRow& r, int u) {
@@ -121,11 +122,9 @@ inline void lateral_scalar_pixel(const LateralSweep& s, const LateralRow& r, int
   const float sigma_px = s.k / z0;
   const int su = std::clamp(u + round_small(sigma_px * r.nx[u]), 0, s.w - 1);
   const int sv = std::clamp(r.v + round_small(sigma_px * r.ny[u]), 0, s.h - 1);
-  const float zs = s.z[static_cast<std::size_t>(sv) * s.z_step + static_cast<std::size_t>(su)];
   const std::size_t w = static_cast<std::size_t>(s.w);
-  const std::size_t own = static_cast<std::size_t>(r.v) * w + static_cast<std::size_t>(u);
-  const std::size_t src = static_cast<std::size_t>(sv) * w + static_cast<std::size_t>(su);
-  r.out[u] = s.measured[crosses_edge(z0, zs, s.jump) ? src : own];
+  const float own = s.measured[static_cast<std::size_t>(r.v) * w + static_cast<std::size_t>(u)];
+  r.out[u] = lateral_value(own, s.measured[static_cast<std::size_t>(sv) * w + static_cast<std::size_t>(su)], s.jump);
 }
 
 void lateral_row(SimdPath path, const LateralSweep& s, const LateralRow& r);

@@ -12,9 +12,10 @@ struct DepthNoiseParams {
   bool axial = true;
   double axial_a0_mm = 1.5, axial_a1_mm = -0.5, axial_a2_mm = 0.3, axial_a3_mm = 0.1;
   double axial_scale = 1.0;  // multiplies sigma_z (noise-model studies)
-  // Lateral noise: a ray displaced by N(0, sigma_L) that crosses a depth edge (a true-depth jump
-  // above flying_edge_jump_m) returns the neighbour's depth; on a continuous surface the pixel
-  // keeps its own (the axial sigma already holds the slope's share, docs/noise-model.md).
+  // Lateral noise: a ray displaced by N(0, sigma_L) that crosses a depth edge (measured depths
+  // differing by more than flying_edge_jump_m) returns the neighbour's depth; on a continuous
+  // surface the pixel keeps its own (the axial sigma already holds the slope's share,
+  // docs/noise-model.md).
   bool lateral = true;
   double lateral_sigma_mm = 1.6;
   bool quantise_mm = true;            // 16-bit millimetre output
