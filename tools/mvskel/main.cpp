@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   CLI::App app{"mvskel: multi-view 3D body-pose tracking for RGB-D camera networks, and the "
                "Kinect v2 network simulator that tests it"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "mvskel 0.1.0");
+  app.set_version_flag("--version", "mvskel " MVSKEL_VERSION);
 
   auto& commands = registry();
   std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
@@ -34,12 +34,14 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // A bad command line is bad input: exit 2 like every other (CLI11's own codes, 105 for a
+    // failed check, are its internals); --help and --version exit 0.
+    return app.exit(e) == 0 ? 0 : 2;
   }
   try {
     for (auto& [sub, action] : actions)
       if (sub->parsed()) return action();
-  } catch (const mvskel::InputError& e) {
+  } catch (const mvskel::core::InputError& e) {
     std::cerr << "mvskel: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

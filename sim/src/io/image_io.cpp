@@ -1,4 +1,4 @@
-#include "mvskel/sim/image_io.hpp"
+#include "mvskel/sim/io/image_io.hpp"
 
 #include <cmath>
 #include <vector>
@@ -11,10 +11,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "mvskel/core/atomic_file.hpp"
 #include "mvskel/core/error.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
 
-namespace mvskel::sim {
+namespace mvskel::sim::io {
 namespace fs = std::filesystem;
 
 void write_depth_exr(const fs::path& path, const cv::Mat& depth_m, int zip_level) {
@@ -22,7 +22,7 @@ void write_depth_exr(const fs::path& path, const cv::Mat& depth_m, int zip_level
     throw std::invalid_argument("write_depth_exr: expected a non-empty CV_32FC1 image for " + path.string());
   if (zip_level < 0 || zip_level > 9) throw std::invalid_argument("write_depth_exr: zip_level must be in 0-9");
   const cv::Mat img = depth_m.isContinuous() ? depth_m : depth_m.clone();
-  write_via_temp(path, [&](const fs::path& tmp) {
+  core::io::write_via_temp(path, [&](const fs::path& tmp) {
     // One FLOAT channel named Y (luminance): OpenCV's EXR reader maps only R, G, B (and Y) to
     // image channels, so cv::imread(f, IMREAD_UNCHANGED) returns CV_32FC1 metres; a channel named
     // Z (the depth convention of renderers) reads there as an all-zero image, without an error.
@@ -43,13 +43,13 @@ void write_depth_exr(const fs::path& path, const cv::Mat& depth_m, int zip_level
 }
 
 cv::Mat read_depth_exr(const fs::path& path) {
-  if (!fs::exists(path)) throw InputError({path.string(), 0, 0}, "depth file not found");
+  if (!fs::exists(path)) throw core::InputError({path.string(), 0, 0}, "depth file not found");
   try {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
     const int w = dw.max.x - dw.min.x + 1, h = dw.max.y - dw.min.y + 1;
     if (!file.header().channels().findChannel(kDepthExrChannel))
-      throw InputError({path.string(), 0, 0}, std::string("EXR has no '") + kDepthExrChannel + "' (depth) channel");
+      throw core::InputError({path.string(), 0, 0}, std::string("EXR has no '") + kDepthExrChannel + "' (depth) channel");
     cv::Mat depth(h, w, CV_32FC1, cv::Scalar(0));
     Imf::FrameBuffer fb;
     char* base = reinterpret_cast<char*>(depth.ptr<float>()) -
@@ -59,10 +59,10 @@ cv::Mat read_depth_exr(const fs::path& path) {
     file.setFrameBuffer(fb);
     file.readPixels(dw.min.y, dw.max.y);
     return depth;
-  } catch (const InputError&) {
+  } catch (const core::InputError&) {
     throw;
   } catch (const std::exception& e) {
-    throw InputError({path.string(), 0, 0}, std::string("cannot read EXR: ") + e.what());
+    throw core::InputError({path.string(), 0, 0}, std::string("cannot read EXR: ") + e.what());
   }
 }
 
@@ -87,27 +87,11 @@ cv::Mat mm16_to_depth(const cv::Mat& depth_mm) {
   return out;
 }
 
-void write_png(const fs::path& path, const cv::Mat& image, int level) {
-  // The level is always passed so output bytes do not depend on OpenCV's defaults changing.
-  if (level < 0 || level > 9) throw std::invalid_argument("write_png: level must be in 0-9");
-  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, level};
-  write_via_temp(path, [&](const fs::path& tmp) {
-    if (!cv::imwrite(tmp.string(), image, params)) throw std::runtime_error("cannot write " + path.string());
-  });
-}
-
-void write_jpeg(const fs::path& path, const cv::Mat& bgr, int quality) {
-  const std::vector<int> params = {cv::IMWRITE_JPEG_QUALITY, quality};
-  write_via_temp(path, [&](const fs::path& tmp) {
-    if (!cv::imwrite(tmp.string(), bgr, params)) throw std::runtime_error("cannot write " + path.string());
-  });
-}
-
 cv::Mat read_image(const fs::path& path, int flags) {
-  if (!fs::exists(path)) throw InputError({path.string(), 0, 0}, "image file not found");
+  if (!fs::exists(path)) throw core::InputError({path.string(), 0, 0}, "image file not found");
   cv::Mat img = cv::imread(path.string(), flags);
-  if (img.empty()) throw InputError({path.string(), 0, 0}, "cannot decode image");
+  if (img.empty()) throw core::InputError({path.string(), 0, 0}, "cannot decode image");
   return img;
 }
 
-}  // namespace mvskel::sim
+}  // namespace mvskel::sim::io
