@@ -1,5 +1,10 @@
 #pragma once
-// The GL matrices for a pinhole camera in OpenCV's convention.
+// The GL side of a view: the matrices and vectors the shaders take as uniforms, in GLM's types
+// (column-major, what glUniformMatrix4fv reads). They are computed in double and rounded to float
+// once; the geometry they come from (poses, intrinsics) stays Eigen, as everywhere else.
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
 #include <Eigen/Core>
 
 #include "mvskel/core/camera.hpp"
@@ -15,9 +20,12 @@ namespace mvskel::sim::render {
 // OpenCV row order without a flip. The mirror turns front faces clockwise (glFrontFace(GL_CW)).
 // Depth: the standard perspective mapping of [near_m, far_m] onto [-1, 1]; metric z is not read
 // from the depth buffer (see the plane output of the shaders), so its precision only orders hits.
-Eigen::Matrix4f clip_from_camera(const core::PinholeCamera& camera, double near_m, double far_m);
+glm::mat4 clip_from_camera(const core::PinholeCamera& camera, double near_m, double far_m);
 
 // The world -> camera matrix, T_world_camera.inverse(), computed in double and rounded once.
-Eigen::Matrix4f camera_from_world(const core::Isometry3& T_world_camera);
+glm::mat4 camera_from_world(const core::Isometry3& T_world_camera);
+
+// A direction or point as the shaders' vec3, rounded once.
+glm::vec3 to_glm(const Eigen::Vector3d& v);
 
 }  // namespace mvskel::sim::render

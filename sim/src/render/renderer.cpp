@@ -130,14 +130,11 @@ struct Renderer::Impl {
       gl.Disable(GL_CULL_FACE);
     }
     program.use();
-    const Eigen::Matrix4f camera_from_world = render::camera_from_world(T_world_camera);
-    const Eigen::Matrix4f clip_from_camera = render::clip_from_camera(view.lens.ideal, options.near_m, options.far_m);
     const Eigen::Matrix3d R_camera_world = T_world_camera.linear().transpose();
-    const Eigen::Vector3f key_light = (R_camera_world * kKeyLightWorld).cast<float>();
-    const Eigen::Vector3f fill_light = (R_camera_world * kFillLightWorld).cast<float>();
-    program.set_camera_from_world(camera_from_world.data());
-    program.set_clip_from_camera(clip_from_camera.data());
-    program.set_lights_camera(key_light.data(), fill_light.data());
+    program.set_camera_from_world(render::camera_from_world(T_world_camera));
+    program.set_clip_from_camera(render::clip_from_camera(view.lens.ideal, options.near_m, options.far_m));
+    program.set_lights_camera(render::to_glm(R_camera_world * kKeyLightWorld),
+                              render::to_glm(R_camera_world * kFillLightWorld));
     // People first: they are usually in front of the room, whose fragments behind them then
     // fail the early depth test before shading.
     for (const PersonMeshRef& p : people) {

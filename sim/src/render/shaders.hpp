@@ -1,6 +1,10 @@
 #pragma once
 // The renderer's GLSL programs: one vertex shader shared by a depth pass (plane of the surface, cos
 // of incidence, albedo, labels) and a colour pass (lit colour, plane, labels).
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
 #include "render/gl_functions.hpp"
 
 namespace mvskel::sim::render {
@@ -21,14 +25,18 @@ class ShaderProgram {
   ShaderProgram& operator=(const ShaderProgram&) = delete;
 
   void use() const { gl_.UseProgram(id_); }
-  // Column-major 4x4 matrices, as GL takes them.
-  void set_camera_from_world(const float* m) const { gl_.UniformMatrix4fv(camera_from_world_, 1, GL_FALSE, m); }
-  void set_clip_from_camera(const float* m) const { gl_.UniformMatrix4fv(clip_from_camera_, 1, GL_FALSE, m); }
+  // The view's matrices (gl_projection.hpp); GLM stores them column-major, as GL takes them.
+  void set_camera_from_world(const glm::mat4& m) const {
+    gl_.UniformMatrix4fv(camera_from_world_, 1, GL_FALSE, glm::value_ptr(m));
+  }
+  void set_clip_from_camera(const glm::mat4& m) const {
+    gl_.UniformMatrix4fv(clip_from_camera_, 1, GL_FALSE, glm::value_ptr(m));
+  }
   void set_instance_label(unsigned label) const { gl_.Uniform1ui(instance_label_, label); }
   // Unit directions towards the colour pass's key and fill lights, in the camera frame.
-  void set_lights_camera(const float* key_xyz, const float* fill_xyz) const {
-    if (key_light_ >= 0) gl_.Uniform3fv(key_light_, 1, key_xyz);
-    if (fill_light_ >= 0) gl_.Uniform3fv(fill_light_, 1, fill_xyz);
+  void set_lights_camera(const glm::vec3& key, const glm::vec3& fill) const {
+    if (key_light_ >= 0) gl_.Uniform3fv(key_light_, 1, glm::value_ptr(key));
+    if (fill_light_ >= 0) gl_.Uniform3fv(fill_light_, 1, glm::value_ptr(fill));
   }
 
  private:
