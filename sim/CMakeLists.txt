@@ -1,7 +1,8 @@
 # mvskel_sim: the simulated Kinect v2 network. Scene files (scene/), animated humans (humans/), the
-# OSMesa renderer (render/), the Kinect v2 sensor model and clocks (sensor/), exact ground truth
-# (truth/), rendered folders on disk (io/), and the Simulator that streams captures from a scene
-# (simulator.hpp). It links core only: it produces frames and truth, it never sees the tracker.
+# OpenGL renderer through OSMesa or EGL (render/), the Kinect v2 sensor model and clocks (sensor/),
+# exact ground truth (truth/), rendered folders on disk (io/), and the Simulator that streams
+# captures from a scene (simulator.hpp). It links core only: it produces frames and truth, it never
+# sees the tracker.
 file(GLOB_RECURSE MVSKEL_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(mvskel_sim STATIC ${MVSKEL_SIM_SOURCES})
 add_library(mvskel::sim ALIAS mvskel_sim)
@@ -10,7 +11,7 @@ target_include_directories(mvskel_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                               ${MESHOPTIMIZER_INCLUDE_DIR})
 target_link_libraries(mvskel_sim
   PUBLIC mvskel_core
-  PRIVATE mvskel_warnings assimp::assimp PkgConfig::OSMESA ${MESHOPTIMIZER_LIBRARY}
+  PRIVATE mvskel_warnings assimp::assimp PkgConfig::OSMESA OpenGL::EGL ${MESHOPTIMIZER_LIBRARY}
           opencv_imgproc opencv_imgcodecs OpenEXR::OpenEXR Threads::Threads)
 # Shipped rig maps (scenes/rigs/) and the assimp-testmodels folder that `assimp:` paths name.
 target_compile_definitions(mvskel_sim PRIVATE MVSKEL_SOURCE_DIR="${MVSKEL_SOURCE_DIR}"

@@ -8,6 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   # core libraries
   libeigen3-dev libopencv-dev libosmesa6-dev libgl-dev mesa-common-dev libassimp-dev libglm-dev
+  libegl-dev libegl-mesa0
   libopenexr-dev libimath-dev
   # the camera network: Cyclone DDS (C library and headers; idlc, its IDL compiler)
   cyclonedds-dev cyclonedds-tools

@@ -23,6 +23,8 @@ BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& option
   sim::SimulatorOptions sim_opts;
   sim_opts.cameras = options.cameras;
   sim_opts.duration_s = options.duration_s;
+  sim_opts.threads = options.sim_threads;
+  sim_opts.gl = options.gl;
   sim::Simulator simulator(scene, sim_opts);
 
   // The tracker is handed the calibration the scene gives it (with any injected error); the
@@ -100,6 +102,7 @@ BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& option
   r.info = {{"scene", scene.path.string()}, {"seed", scene.seed}, {"duration_s", simulator.duration_s()},
             {"cameras", r.cameras_used}, {"people", scene.people.size()}, {"backend", r.backend},
             {"captures", r.captures}, {"renderer", simulator.renderer_description()},
+            {"simulator_threads", simulator.threads()},
             {"gate_chi2", fusion.gate()}};
   return r;
 }

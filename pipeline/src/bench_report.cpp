@@ -57,6 +57,9 @@ std::string bench_summary(const BenchResult& r) {
   std::ostringstream out;
   out << "scene " << r.scene_name << ": " << r.cameras_used << " cameras, " << r.captures << " captures, backend "
       << r.backend << "\n";
+  if (r.info.contains("renderer"))
+    out << "renderer: " << r.info["renderer"].get<std::string>() << ", " << r.info.value("simulator_threads", 1)
+        << " simulator thread(s)\n";
   out << "method   MPJPE mm   PA-MPJPE mm   reproj C0 px   PCK@100   coverage\n";
   for (const auto& [method, acc] : r.pose.methods()) {
     const eval::metrics::PoseSummary& s = acc.summary();

@@ -8,6 +8,7 @@
 
 #include "mvskel/pipeline/bench.hpp"
 #include "mvskel/pipeline/bench_report.hpp"
+#include "mvskel/sim/render/gl_context.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "number_checks.hpp"
 #include "progress.hpp"
@@ -22,6 +23,8 @@ struct BenchArgs {
   double duration_s = 0;
   std::string backend;
   std::vector<std::string> cameras;
+  std::string gl = "auto";
+  int sim_threads = 0;
 };
 
 int run(const BenchArgs& a) {
@@ -30,6 +33,8 @@ int run(const BenchArgs& a) {
   if (a.duration_s > 0) opts.duration_s = a.duration_s;
   opts.backend = a.backend;
   opts.cameras = a.cameras;
+  opts.gl = sim::render::parse_gl_api(a.gl, "--gl");
+  opts.sim_threads = a.sim_threads;
 
   std::unique_ptr<cli::ProgressBar> progress;
   const pipeline::BenchResult r = pipeline::run_bench(scene, opts, [&](std::size_t done, std::size_t total) {
@@ -55,6 +60,10 @@ const cli::Registration reg{{"bench", "Simulate, detect, fuse and score a scene 
                    "posenet or openpose (needs the scene's detector.cnn.openpose files)")
         ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet", "openpose"}));
     app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names")->delimiter(',');
+    app.add_option("--gl", args->gl, "OpenGL context of the simulator: auto (a GPU through EGL if there is one, else OSMesa), osmesa, egl")
+        ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
+    app.add_option("--sim-threads", args->sim_threads, "Simulator worker threads (0: one per core)")
+        ->check(CLI::NonNegativeNumber);
     return [args] { return run(*args); };
   }}};
 

@@ -1,4 +1,5 @@
-// `mvskel render scene.yaml -o DIR [--frames N] [--cameras a,b]`: renders a scene into a folder of
+// `mvskel render scene.yaml -o DIR [--frames N] [--cameras a,b] [--gl auto|osmesa|egl] [--threads N]`:
+// renders a scene into a folder of
 // colour, depth (EXR metres and 16-bit PNG millimetres), registered depth, label images,
 // per-camera calibration (iai_kinect2 layout), the rig file and ground truth (JSON lines), with a
 // manifest.
@@ -10,6 +11,7 @@
 #include "mvskel/core/io/iai_kinect2.hpp"
 #include "mvskel/core/io/rig_file.hpp"
 #include "mvskel/sim/io/recorder.hpp"
+#include "mvskel/sim/render/gl_context.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "mvskel/sim/simulator.hpp"
 #include "number_checks.hpp"
@@ -36,6 +38,8 @@ struct RenderArgs {
   std::vector<std::string> cameras;
   double duration_s = 0;
   bool jpeg = false;
+  std::string gl = "auto";
+  int threads = 0;
 };
 
 int run_render(const RenderArgs& a) {
@@ -46,6 +50,8 @@ int run_render(const RenderArgs& a) {
   opts.cameras = a.cameras;
   opts.max_frames_per_camera = a.frames;
   if (a.duration_s > 0) opts.duration_s = a.duration_s;
+  opts.gl = sim::render::parse_gl_api(a.gl, "--gl");
+  opts.threads = a.threads;
   sim::Simulator simulator(scene, opts);
 
   std::vector<std::string> names;
@@ -78,13 +84,15 @@ int run_render(const RenderArgs& a) {
 
   sim::io::RecorderOptions ropts;
   ropts.jpeg_colour = a.jpeg;
+  ropts.writer_threads = a.threads;
   sim::io::Recorder recorder(a.out_dir, names, info, ropts);
-  cli::ProgressBar bar("render", simulator.capture_count());
+  cli::ProgressBar bar("render", simulator.capture_count(), "captures");
   sim::SimulatedCapture capture;
   while (g_stop_signal == 0 && simulator.next(capture)) {
-    recorder.write(capture);
+    recorder.write(std::move(capture));
     bar.update(simulator.delivered());
   }
+  recorder.flush();  // the captures queued for the writers are finished, also when interrupted
   if (g_stop_signal != 0) {
     std::cerr << "\ninterrupted after " << recorder.written() << " of " << simulator.capture_count()
               << " captures; " << a.out_dir << " holds only complete frames and no manifest\n";
@@ -106,6 +114,10 @@ const cli::Registration reg{{"render", "Render a scene into a folder of Kinect f
     app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names")->delimiter(',');
     app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(cli::positive_number());
     app.add_flag("--jpeg", args->jpeg, "Colour as JPEG (quality 95) instead of PNG");
+    app.add_option("--gl", args->gl, "OpenGL context: auto (a GPU through EGL if there is one, else OSMesa), osmesa, egl")->check(CLI::IsMember({"auto", "osmesa", "egl"}));
+    app.add_option("--threads", args->threads,
+                   "Simulator workers and file writers each (0: one per core; the output is the same for any)")
+        ->check(CLI::NonNegativeNumber);
     return [args] { return run_render(*args); };
   }}};
 

@@ -9,13 +9,15 @@ namespace mvskel::cli {
 
 class ProgressBar {
  public:
-  ProgressBar(std::string label, std::size_t total);
+  // rate_unit: when not empty, the bar also shows the mean rate so far, "12.3 <rate_unit>/s".
+  ProgressBar(std::string label, std::size_t total, std::string rate_unit = {});
   void update(std::size_t done);
   void finish();
 
  private:
   std::string label_;
   std::size_t total_;
+  std::string rate_unit_;
   std::chrono::steady_clock::time_point start_;
   bool tty_;
   int last_decile_ = -1;

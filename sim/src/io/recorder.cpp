@@ -1,7 +1,9 @@
 #include "mvskel/sim/io/recorder.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -9,6 +11,7 @@
 #include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/sim/io/image_io.hpp"
 #include "mvskel/sim/io/truth_jsonl.hpp"
+#include "thread_counts.hpp"
 
 namespace mvskel::sim::io {
 namespace fs = std::filesystem;
@@ -20,9 +23,8 @@ std::string frame_stem(std::uint64_t frame_index) {
   return buf;
 }
 
-void append_line(std::ofstream& out, const nlohmann::json& j, const fs::path& path) {
+void append_line(std::ofstream& out, const std::string& line, const fs::path& path) {
   // One write per line, flushed: a crash can at worst cut the last line, which readers reject.
-  const std::string line = j.dump() + "\n";
   out.write(line.data(), static_cast<std::streamsize>(line.size()));
   out.flush();
   if (!out) throw core::InputError({path.string()}, "cannot append to the file (disk full, or no permission?)");
@@ -33,6 +35,12 @@ void append_line(std::ofstream& out, const nlohmann::json& j, const fs::path& pa
 Recorder::Recorder(fs::path dir, std::vector<std::string> cameras, nlohmann::json scene_info, RecorderOptions options)
     : dir_(std::move(dir)), cameras_(std::move(cameras)), scene_info_(std::move(scene_info)), options_(options),
       per_camera_(cameras_.size(), 0) {
+  if (options_.png_level < 0 || options_.png_level > 9)
+    throw std::invalid_argument("Recorder: png_level = " + std::to_string(options_.png_level) + ": must be in 0-9");
+  if (options_.exr_zip_level < 0 || options_.exr_zip_level > 9)
+    throw std::invalid_argument("Recorder: exr_zip_level = " + std::to_string(options_.exr_zip_level) + ": must be in 0-9");
+  if (options_.writer_threads < 0)
+    throw std::invalid_argument("Recorder: writer_threads = " + std::to_string(options_.writer_threads) + ": must be >= 0");
   fs::create_directories(dir_);
   // A folder from an earlier run is replaced index-first, so stale frames are never listed.
   fs::remove(dir_ / "manifest.json");
@@ -40,39 +48,49 @@ Recorder::Recorder(fs::path dir, std::vector<std::string> cameras, nlohmann::jso
   truth_lines_.open(dir_ / "ground_truth.jsonl", std::ios::trunc);
   if (!frames_index_ || !truth_lines_)
     throw core::InputError({dir_.string()}, "cannot create the index files in this folder");
+  const int threads = detail::resolve_thread_count(options_.writer_threads);
+  if (threads > 1)
+    for (int i = 0; i < threads; ++i) writers_.emplace_back([this] { writer_loop(); });
 }
 
-void Recorder::write(const SimulatedCapture& c) {
+Recorder::~Recorder() {
+  try {
+    flush();
+  } catch (...) {
+    // A destructor cannot report it; the folder lists only the captures completed before it.
+  }
+  stop_writers();
+}
+
+Recorder::Encoded Recorder::encode(const SimulatedCapture& c) const {
   const core::RgbdFrame& f = c.frame;
-  if (f.camera_index < 0 || static_cast<std::size_t>(f.camera_index) >= cameras_.size())
-    throw std::invalid_argument("Recorder::write: camera index out of range");
   const fs::path cam = cameras_[static_cast<std::size_t>(f.camera_index)];
   const std::string stem = frame_stem(f.frame_index);
   nlohmann::json files;
 
   const fs::path colour = cam / "colour" / (stem + (options_.jpeg_colour ? ".jpg" : ".png"));
   if (options_.jpeg_colour) core::io::write_jpeg(dir_ / colour, f.colour_bgr);
-  else core::io::write_png(dir_ / colour, f.colour_bgr);
+  else core::io::write_png(dir_ / colour, f.colour_bgr, options_.png_level);
   files["colour"] = colour.string();
 
   const fs::path depth = cam / "depth" / (stem + ".exr");
-  write_depth_exr(dir_ / depth, f.depth_m);
+  write_depth_exr(dir_ / depth, f.depth_m, options_.exr_zip_level);
   files["depth"] = depth.string();
   if (options_.depth_png) {
     const fs::path mm = cam / "depth_mm" / (stem + ".png");
-    core::io::write_png(dir_ / mm, depth_to_mm16(f.depth_m));
+    core::io::write_png(dir_ / mm, depth_to_mm16(f.depth_m), options_.png_level);
     files["depth_mm"] = mm.string();
   }
   if (options_.registered && !f.registered_depth_m.empty()) {
     const fs::path reg = cam / "registered" / (stem + ".exr");
-    write_depth_exr(dir_ / reg, f.registered_depth_m);
+    write_depth_exr(dir_ / reg, f.registered_depth_m, options_.exr_zip_level);
     files["registered"] = reg.string();
   }
   if (options_.labels) {
     const auto label = [&](const char* name, const cv::Mat& img) {
       if (img.empty()) return;
       const fs::path p = cam / "labels" / (stem + "_" + name + ".png");
-      core::io::write_png(dir_ / p, img);
+      core::io::write_png(dir_ / p, img, options_.png_level);
       files[name] = p.string();
     };
     label("colour_instance", c.truth.instance_colour);
@@ -81,16 +99,109 @@ void Recorder::write(const SimulatedCapture& c) {
     label("depth_part", c.depth_part);
   }
 
-  append_line(truth_lines_, truth_to_json(c.truth, cam.string()), dir_ / "ground_truth.jsonl");
-  append_line(frames_index_,
-              {{"camera_index", f.camera_index}, {"camera_name", cam.string()}, {"frame_index", f.frame_index},
-               {"stamp_s", f.stamp_s}, {"colour_stamp_s", f.colour_stamp_s}, {"files", files}},
-              dir_ / "frames.jsonl");
-  ++per_camera_[static_cast<std::size_t>(f.camera_index)];
-  ++written_;
+  Encoded e;
+  e.camera_index = f.camera_index;
+  e.truth_line = truth_to_json(c.truth, cam.string()).dump() + "\n";
+  e.index_line = nlohmann::json{{"camera_index", f.camera_index}, {"camera_name", cam.string()},
+                                {"frame_index", f.frame_index}, {"stamp_s", f.stamp_s},
+                                {"colour_stamp_s", f.colour_stamp_s}, {"files", files}}
+                     .dump() +
+                 "\n";
+  return e;
+}
+
+void Recorder::commit(std::size_t sequence, Encoded encoded) {
+  done_.emplace_back(sequence, std::move(encoded));
+  // Append every capture that is next in write() order: an index line only after all its files.
+  for (;;) {
+    auto it = std::find_if(done_.begin(), done_.end(), [&](const auto& d) { return d.first == written_; });
+    if (it == done_.end()) return;
+    append_line(truth_lines_, it->second.truth_line, dir_ / "ground_truth.jsonl");
+    append_line(frames_index_, it->second.index_line, dir_ / "frames.jsonl");
+    ++per_camera_[static_cast<std::size_t>(it->second.camera_index)];
+    ++written_;
+    done_.erase(it);
+  }
+}
+
+void Recorder::write(SimulatedCapture&& c) {
+  const int camera = c.frame.camera_index;
+  if (camera < 0 || static_cast<std::size_t>(camera) >= cameras_.size())
+    throw std::invalid_argument("Recorder::write: camera index out of range");
+  if (writers_.empty()) {
+    {
+      std::lock_guard lock(mutex_);
+      if (error_) std::rethrow_exception(error_);
+    }
+    Encoded e = encode(c);
+    std::lock_guard lock(mutex_);
+    commit(submitted_++, std::move(e));
+    return;
+  }
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return error_ || queue_.size() < detail::kCapturesQueuedPerWriter * writers_.size(); });
+  if (error_) std::rethrow_exception(error_);
+  queue_.push_back(Job{submitted_++, std::move(c)});
+  changed_.notify_all();
+}
+
+void Recorder::writer_loop() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock lock(mutex_);
+      changed_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+      if (queue_.empty()) return;  // stopping, nothing left
+      job = std::move(queue_.front());
+      queue_.pop_front();
+      ++in_flight_;
+    }
+    std::exception_ptr error;
+    Encoded e;
+    try {
+      e = encode(job.capture);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    std::lock_guard lock(mutex_);
+    --in_flight_;
+    try {
+      if (!error && !error_) commit(job.sequence, std::move(e));
+    } catch (...) {
+      error = std::current_exception();
+    }
+    if (error && !error_) {
+      error_ = error;
+      queue_.clear();  // nothing after a failed capture is listed
+    }
+    changed_.notify_all();
+  }
+}
+
+void Recorder::flush() {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return error_ || (queue_.empty() && in_flight_ == 0); });
+  if (error_) std::rethrow_exception(error_);
+}
+
+void Recorder::stop_writers() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  for (std::thread& t : writers_) t.join();
+  writers_.clear();
+}
+
+std::size_t Recorder::written() const {
+  std::lock_guard lock(mutex_);
+  return written_;
 }
 
 void Recorder::finish() {
+  flush();
+  std::lock_guard lock(mutex_);
   nlohmann::json counts = nlohmann::json::object();
   for (std::size_t i = 0; i < cameras_.size(); ++i) counts[cameras_[i]] = per_camera_[i];
   nlohmann::json manifest = {{"format", "mvskel-render/1"}, {"complete", true}, {"captures", written_},

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -50,6 +53,33 @@ TEST(Recorder, WritesEveryFileAndReadsTheFramesBack) {
   EXPECT_FLOAT_EQ(f.depth_m.at<float>(3, 3), 1.6f);
   EXPECT_FLOAT_EQ(f.registered_depth_m.at<float>(3, 3), 2.0f);
   EXPECT_DOUBLE_EQ(f.colour_stamp_s, 0.034);
+}
+
+// Writer threads encode captures in parallel; the folder is the same, file by file and byte for
+// byte, as one written on the caller's thread (index lines in write() order).
+TEST(Recorder, WriterThreadsWriteTheSameBytes) {
+  const fs::path root = fs::temp_directory_path() / "mvskel_recorder_threads";
+  fs::remove_all(root);
+  for (int threads : {1, 3}) {
+    Recorder rec(root / std::to_string(threads), {"k0", "k1"}, {{"name", "test"}},
+                 RecorderOptions{.writer_threads = threads});
+    for (std::uint64_t f = 0; f < 8; ++f) rec.write(make_capture(static_cast<int>(f % 2), f / 2, 0.0167 * f));
+    rec.finish();
+    EXPECT_EQ(rec.written(), 8u);
+  }
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(root / "1"))
+    if (e.is_regular_file()) files.push_back(fs::relative(e.path(), root / "1"));
+  ASSERT_EQ(files.size(), 3u + 8u * 6u);  // manifest, index, truth; colour, 2 depth, registered, 2 labels each
+  const auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  for (const fs::path& f : files) EXPECT_EQ(bytes(root / "1" / f), bytes(root / "3" / f)) << f;
+  const auto entries = read_frame_index(root / "3");
+  ASSERT_EQ(entries.size(), 8u);
+  for (std::size_t i = 0; i < entries.size(); ++i) EXPECT_EQ(entries[i].frame_index, i / 2);
+  fs::remove_all(root);
 }
 
 TEST(Recorder, ABadIndexLineIsAnErrorNamingTheLine) {

@@ -92,6 +92,45 @@ TEST(Renderer, RendersAreByteIdenticalAcrossCallsAndContexts) {
   EXPECT_GT(cv::countNonZero(c1.instance == 2), 2000);
 }
 
+// Mesa's EGL surfaceless platform runs the same llvmpipe as OSMesa: every view, depth and colour,
+// comes out byte-identical (the GL calls, shaders and rasteriser are the same; only how the
+// context is made differs). CI has no GPU, so the EGL device platform is checked only where
+// there is one.
+TEST(Renderer, EglSurfacelessDrawsTheSameBytesAsOsMesa) {
+  const core::RigCamera cam = corner_camera();
+  const auto room = build_room_meshes(furnished_room());
+  const TriangleMesh a = person_box({0.3, 0.2, 0.85}, {40, 90, 170}, core::BodyPart::Torso);
+  const PersonMeshRef people[] = {{0, &a}};
+  Renderer osmesa(RendererOptions{}, create_osmesa_context());
+  Renderer egl(RendererOptions{}, create_egl_context(EglPlatform::Surfaceless));
+  EXPECT_THAT(osmesa.context_description(), HasSubstr("OSMesa: llvmpipe"));
+  EXPECT_THAT(egl.context_description(), HasSubstr("EGL surfaceless: llvmpipe"));
+  osmesa.set_scene_meshes(room);
+  egl.set_scene_meshes(room);
+  const DepthView d1 = osmesa.render_depth(cam, people), d2 = egl.render_depth(cam, people);
+  EXPECT_TRUE(identical(d1.depth_m, d2.depth_m));
+  EXPECT_TRUE(identical(d1.cos_incidence, d2.cos_incidence));
+  EXPECT_TRUE(identical(d1.albedo, d2.albedo));
+  EXPECT_TRUE(identical(d1.instance, d2.instance));
+  EXPECT_TRUE(identical(d1.part, d2.part));
+  const ColourView c1 = osmesa.render_colour(cam, people), c2 = egl.render_colour(cam, people);
+  EXPECT_TRUE(identical(c1.bgr, c2.bgr));
+  EXPECT_TRUE(identical(c1.depth_m, c2.depth_m));
+  EXPECT_TRUE(identical(c1.instance, c2.instance));
+  EXPECT_GT(cv::countNonZero(d1.instance == 1), 1000);
+  if (egl_device_available()) {
+    Renderer device(RendererOptions{}, create_egl_context(EglPlatform::Device));
+    device.set_scene_meshes(room);
+    EXPECT_THAT(device.context_description(), HasSubstr("EGL device"));
+    EXPECT_EQ(device.render_depth(cam, people).depth_m.size(), d1.depth_m.size());
+  } else {
+    EXPECT_THROW(create_egl_context(EglPlatform::Device), std::runtime_error);
+  }
+  EXPECT_EQ(parse_gl_api("egl", "--gl"), GlApi::Egl);
+  EXPECT_EQ(parse_gl_api("auto", "--gl"), GlApi::Auto);
+  EXPECT_THROW(parse_gl_api("vulkan", "--gl"), core::InputError);
+}
+
 TEST(Renderer, AContextCanBeCreatedAgainAfterOneIsDestroyed) {
   const core::RigCamera cam = corner_camera();
   const auto room = build_room_meshes(scene::Room{});

@@ -29,6 +29,24 @@ void expect_same_truth(const core::FrameTruth& a, const core::FrameTruth& b) {
   }
 }
 
+void expect_same_capture(const SimulatedCapture& a, const SimulatedCapture& b) {
+  EXPECT_EQ(a.frame.camera_index, b.frame.camera_index);
+  EXPECT_EQ(a.frame.frame_index, b.frame.frame_index);
+  EXPECT_EQ(a.frame.stamp_s, b.frame.stamp_s);
+  EXPECT_EQ(a.frame.colour_stamp_s, b.frame.colour_stamp_s);
+  ASSERT_FALSE(a.frame.colour_bgr.empty());
+  ASSERT_FALSE(a.frame.depth_m.empty());
+  ASSERT_FALSE(a.frame.registered_depth_m.empty());
+  EXPECT_TRUE(same_bytes(a.frame.colour_bgr, b.frame.colour_bgr));
+  EXPECT_TRUE(same_bytes(a.frame.depth_m, b.frame.depth_m));
+  EXPECT_TRUE(same_bytes(a.frame.registered_depth_m, b.frame.registered_depth_m));
+  EXPECT_TRUE(same_bytes(a.truth.instance_colour, b.truth.instance_colour));
+  EXPECT_TRUE(same_bytes(a.truth.part_colour, b.truth.part_colour));
+  EXPECT_TRUE(same_bytes(a.depth_instance, b.depth_instance));
+  EXPECT_TRUE(same_bytes(a.depth_part, b.depth_part));
+  expect_same_truth(a.truth, b.truth);
+}
+
 TEST(SimulatorDeterminism, SameSceneAndSeedGiveByteIdenticalCaptures) {
   const scene::Scene scene = test::TinyScene{}.parse();
   const auto first = test::run_all(scene, three_frames());
@@ -37,23 +55,29 @@ TEST(SimulatorDeterminism, SameSceneAndSeedGiveByteIdenticalCaptures) {
   ASSERT_EQ(first.size(), second.size());
   for (std::size_t i = 0; i < first.size(); ++i) {
     SCOPED_TRACE("capture " + std::to_string(i));
-    const SimulatedCapture& a = first[i];
-    const SimulatedCapture& b = second[i];
-    EXPECT_EQ(a.frame.camera_index, b.frame.camera_index);
-    EXPECT_EQ(a.frame.frame_index, b.frame.frame_index);
-    EXPECT_EQ(a.frame.stamp_s, b.frame.stamp_s);
-    EXPECT_EQ(a.frame.colour_stamp_s, b.frame.colour_stamp_s);
-    ASSERT_FALSE(a.frame.colour_bgr.empty());
-    ASSERT_FALSE(a.frame.depth_m.empty());
-    ASSERT_FALSE(a.frame.registered_depth_m.empty());
-    EXPECT_TRUE(same_bytes(a.frame.colour_bgr, b.frame.colour_bgr));
-    EXPECT_TRUE(same_bytes(a.frame.depth_m, b.frame.depth_m));
-    EXPECT_TRUE(same_bytes(a.frame.registered_depth_m, b.frame.registered_depth_m));
-    EXPECT_TRUE(same_bytes(a.truth.instance_colour, b.truth.instance_colour));
-    EXPECT_TRUE(same_bytes(a.truth.part_colour, b.truth.part_colour));
-    EXPECT_TRUE(same_bytes(a.depth_instance, b.depth_instance));
-    EXPECT_TRUE(same_bytes(a.depth_part, b.depth_part));
-    expect_same_truth(a.truth, b.truth);
+    expect_same_capture(first[i], second[i]);
+  }
+}
+
+// Worker threads compute captures ahead, each with its own GL context: the captures, and their
+// order, are those of one thread, byte for byte.
+TEST(SimulatorDeterminism, ThreadCountDoesNotChangeAByte) {
+  const scene::Scene scene = test::TinyScene{}.parse();
+  SimulatorOptions one = three_frames();
+  one.threads = 1;
+  const auto reference = test::run_all(scene, one);
+  ASSERT_EQ(reference.size(), 6u);
+  for (int threads : {2, 3}) {
+    SimulatorOptions o = three_frames();
+    o.threads = threads;
+    const Simulator probe(scene, o);
+    EXPECT_EQ(probe.threads(), threads);
+    const auto run = test::run_all(scene, o);
+    ASSERT_EQ(run.size(), reference.size());
+    for (std::size_t i = 0; i < run.size(); ++i) {
+      SCOPED_TRACE("threads " + std::to_string(threads) + ", capture " + std::to_string(i));
+      expect_same_capture(reference[i], run[i]);
+    }
   }
 }
 

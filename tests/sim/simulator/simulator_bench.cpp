@@ -8,7 +8,9 @@
 //   scene_s_per_s    seconds of scene time advanced per second: the real-time factor (>= 1 is
 //                    real time)
 // Each iteration pulls 30 captures (about 0.25 s of scene); CPU time is the process's (llvmpipe's
-// workers included), so CPU / 30 is the cost of one capture on a free core. The simulator is built
+// workers included), so CPU / 30 is the cost of one capture on a free core. The argument is
+// SimulatorOptions::threads (1: the caller's thread; 2: two workers, each with its own GL
+// context): compare the two rows' captures_per_s within one run (the machine's load moves both). The simulator is built
 // once and warmed up by one capture, outside the timing (loading clips, creating the GL context
 // and compiling shaders are start-up, not per-capture cost).
 #include <memory>
@@ -25,7 +27,9 @@ constexpr int kCapturesPerIteration = 30;
 
 void BM_SimulatorDefaultScene(benchmark::State& state) {
   const scene::Scene scene = scene::load_scene(std::filesystem::path(MVSKEL_SOURCE_DIR) / "scenes" / "default.yaml");
-  auto simulator = std::make_unique<Simulator>(scene);
+  SimulatorOptions options;
+  options.threads = static_cast<int>(state.range(0));
+  auto simulator = std::make_unique<Simulator>(scene, options);
   SimulatedCapture capture;
   simulator->next(capture);  // untimed warm-up: the first draw compiles llvmpipe's shaders
   double scene_start_s = capture.frame.stamp_s;  // stamp reached at the start of the current simulator's run
@@ -37,7 +41,7 @@ void BM_SimulatorDefaultScene(benchmark::State& state) {
       if (!simulator->next(capture)) {  // the 10 s scene ran out: start again, untimed
         state.PauseTiming();
         scene_s += last_stamp_s - scene_start_s;
-        simulator = std::make_unique<Simulator>(scene);
+        simulator = std::make_unique<Simulator>(scene, options);
         scene_start_s = last_stamp_s = 0.0;
         state.ResumeTiming();
         simulator->next(capture);
@@ -54,7 +58,7 @@ void BM_SimulatorDefaultScene(benchmark::State& state) {
   state.counters["people"] = static_cast<double>(scene.people.size());
   state.SetLabel(simulator->renderer_description());
 }
-BENCHMARK(BM_SimulatorDefaultScene)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()
+BENCHMARK(BM_SimulatorDefaultScene)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()
     ->Iterations(3);
 
 }  // namespace

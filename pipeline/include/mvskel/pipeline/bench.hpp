@@ -16,6 +16,7 @@
 
 #include "mvskel/eval/metrics/mot.hpp"
 #include "mvskel/eval/metrics/pose_accumulator.hpp"
+#include "mvskel/sim/render/gl_context.hpp"
 #include "mvskel/sim/scene/scene.hpp"
 #include "mvskel/tracker/fusion/fusion.hpp"
 
@@ -27,6 +28,8 @@ struct BenchOptions {
   std::string backend;                // override the scene's detector backend ("simulated", "movenet", "posenet")
   double mot_gate_m = 0.5;            // centroid gate for GT-to-track matching (docs/metrics.md)
   bool keep_samples = true;           // per-joint samples for the plots
+  int sim_threads = 0;                // sim::SimulatorOptions::threads (0: one worker per core)
+  sim::render::GlApi gl = sim::render::GlApi::Auto;// the simulator's GL contexts
 };
 
 // Wall-clock compute time per stage (the only wall-clock figures: they never feed results).

@@ -10,9 +10,19 @@
 //   <camera>/labels/NNNNNN_{colour,depth}_{instance,part}.png
 // Every file is written atomically and a capture's line is appended to frames.jsonl only after all
 // its files exist, so an interrupted run leaves no half-written frame: a reader trusts the index.
+//
+// Encoding (PNG, zip EXR) costs more CPU than simulating a capture, so writer threads encode
+// captures while the caller simulates the next ones; the index lines are appended in the order
+// write() was called, and every file's bytes depend only on the capture, so a folder is
+// byte-identical whatever the thread count.
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -26,19 +36,53 @@ struct RecorderOptions {
   bool labels = true;
   bool registered = true;
   bool depth_png = true;
+  // zlib levels (0-9) of the PNG and of the EXR files' ZIP blocks: docs/renderer.md measures each
+  // file type's encoding time and size against the level; 1 keeps encoding below the simulator's
+  // own cost per capture at a few percent more bytes than 6.
+  int png_level = 1;
+  int exr_zip_level = 1;
+  // Threads encoding captures (0: one per core; 1: encode on the caller's thread in write()).
+  int writer_threads = 0;
 };
 
 class Recorder {
  public:
   // `cameras`: the names, in camera-index order. `scene_info` goes into the manifest as is.
+  // Throws InputError when the folder's files cannot be created, std::invalid_argument for a
+  // compression level outside 0-9 or writer_threads < 0.
   Recorder(std::filesystem::path dir, std::vector<std::string> cameras, nlohmann::json scene_info,
            RecorderOptions options = {});
-  void write(const SimulatedCapture& capture);
-  // Writes the manifest (atomically) with the counts; call once at the end.
+  // Waits for the captures being encoded (their lines are appended), without a manifest.
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  // Queues the capture for encoding (moved from; blocks while 2 per writer thread are queued).
+  // Rethrows a writer's failure (InputError or std::runtime_error: a file could not be written) here or in
+  // flush() / finish(); std::invalid_argument for a camera index outside `cameras`.
+  void write(SimulatedCapture&& capture);
+  void write(const SimulatedCapture& capture) { write(SimulatedCapture(capture)); }
+  // Blocks until every queued capture's files exist and its lines are appended.
+  void flush();
+  // flush(), then writes the manifest (atomically) with the counts; call once at the end.
   void finish();
-  std::size_t written() const { return written_; }
+  // Captures whose files and lines are complete.
+  std::size_t written() const;
 
  private:
+  struct Job {
+    std::size_t sequence = 0;
+    SimulatedCapture capture;
+  };
+  struct Encoded {
+    std::string truth_line, index_line;
+    int camera_index = 0;
+  };
+  Encoded encode(const SimulatedCapture& capture) const;
+  void commit(std::size_t sequence, Encoded encoded);  // appends in sequence order; mutex held
+  void writer_loop();
+  void stop_writers();
+
   std::filesystem::path dir_;
   std::vector<std::string> cameras_;
   nlohmann::json scene_info_;
@@ -47,6 +91,15 @@ class Recorder {
   std::ofstream truth_lines_;
   std::vector<std::size_t> per_camera_;
   std::size_t written_ = 0;
+
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Job> queue_;
+  std::vector<std::pair<std::size_t, Encoded>> done_;  // encoded ahead of an earlier capture
+  std::size_t submitted_ = 0, in_flight_ = 0;
+  std::exception_ptr error_;
+  bool stopping_ = false;
+  std::vector<std::thread> writers_;
 };
 
 // Reading a rendered folder back (for `mvskel detect DIR`): the captures listed in frames.jsonl.
