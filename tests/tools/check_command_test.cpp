@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "mvskel/core/io/read_file.hpp"
+#include "mvskel/sim/memory_estimate.hpp"
 #include "sim/scene/scene_test_util.hpp"
 
 namespace mvskel::cli {
@@ -118,6 +119,30 @@ TEST_F(CheckCli, TrackerDetectorSectionsAndRigMapsAreChecked) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("RightForeArmX"), std::string::npos) << r.err;
   std::filesystem::remove_all(dir);
+}
+
+// A render's expected memory is printed, and a warning goes to stderr exactly when it exceeds this
+// machine's (exit code 0 either way: the scene is valid). Six 8192x8192 colour cameras with
+// distinct intrinsics need over 33 GB of renderer buffers per worker (docs/renderer.md, "Memory").
+TEST_F(CheckCli, WarnsWhenARenderNeedsMoreMemoryThanTheMachine) {
+  std::string text = "duration_s: 1\ncameras:\n";
+  for (int i = 0; i < 6; ++i)
+    text += "  - name: C" + std::to_string(i) + "\n    pose: {position: [-2, -2, 2], look_at: [0, 0, 1]}\n" +
+            "    model:\n      colour: {width_px: 8192, height_px: 8192, fx_px: " + std::to_string(4000 + i) +
+            ", fy_px: 4000, cx_px: 4096, cy_px: 4096}\n" +
+            "      depth: {width_px: 512, height_px: 424, fx_px: 365.456, fy_px: 365.456, cx_px: 254.878, "
+            "cy_px: 205.395}\n";
+  const std::filesystem::path dir = scratch_dir();
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "huge.yaml") << text;
+  const CheckRun r = run_check(dir / "huge.yaml");
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("memory of a render:"), std::string::npos) << r.out;
+  const std::uint64_t need = sim::estimate_memory(sim::scene::test::parse(text), 0, 0).total_bytes();
+  EXPECT_GT(need, 33ull * 1000 * 1000 * 1000);
+  EXPECT_EQ(r.err.find("warning: ") != std::string::npos, need > sim::physical_memory_bytes()) << r.err;
+  EXPECT_NE(r.out.find("\nOK\n"), std::string::npos);
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 // `mvskel check scene.yaml`: loads a scene with every check the loader makes, reads what a run
 // would read first (the tracker: and detector: sections; each person's clip, rig map and body),
 // and prints what it holds (cameras, people, duration) and how much of the floor the cameras
-// cover. A bad scene is one error line `file:LINE:COL: message` and exit code 2 (main.cpp prints
-// InputError).
+// cover, and the memory a render of it is expected to need (sim/memory_estimate.hpp), with a
+// warning on stderr when that exceeds the machine's. A bad scene is one error line
+// `file:LINE:COL: message` and exit code 2 (main.cpp prints InputError).
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -13,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "mvskel/sim/humans/human.hpp"
+#include "mvskel/sim/memory_estimate.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "mvskel/tracker/detector/detector_settings.hpp"
 #include "mvskel/tracker/fusion/fusion_settings.hpp"
@@ -103,6 +105,19 @@ void print_summary(const Scene& s, std::ostream& out) {
     out << fmt::format("  {:<22} {:>7.1f}% {:>7.1f}% {:>7.1f}%\n",
                        fmt::format("{:.2f} m{}", r.height_m, r.height_m > 0 ? " (chest)" : " (floor)"),
                        100 * r.share(1), 100 * r.share(2), 100 * r.share(3));
+
+  // `mvskel render` with its default threads (one simulator worker and one writer per core).
+  const mvskel::sim::MemoryEstimate memory = mvskel::sim::estimate_memory(s, 0, 0);
+  const std::uint64_t machine = mvskel::sim::physical_memory_bytes();
+  const auto gib = [](std::uint64_t b) { return static_cast<double>(b) / (1ull << 30); };
+  out << fmt::format("memory of a render: {:.2f} GiB expected ({} renderer(s) of {:.2f} GiB, {} captures of {:.2f} GiB "
+                     "in flight); this machine has {:.1f} GiB\n",
+                     gib(memory.total_bytes()), memory.workers, gib(memory.renderer_bytes), memory.captures_in_flight,
+                     gib(memory.capture_bytes), gib(machine));
+  if (machine > 0 && memory.total_bytes() > machine)
+    std::cerr << fmt::format("warning: {}: a render of this scene is expected to need {:.1f} GiB, more than this "
+                             "machine's {:.1f} GiB; render fewer threads (--threads 1) or smaller cameras\n",
+                             s.path.string(), gib(memory.total_bytes()), gib(machine));
   out << "OK\n";
 }
 
