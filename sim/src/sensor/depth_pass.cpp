@@ -204,6 +204,7 @@ void measure_pixels(const DepthNoiseParams& d, double fx_px, const render::Depth
   if (d.lateral) {
     LateralSweep lateral;
     lateral.k = static_cast<float>(d.lateral_sigma_mm * 1e-3 * fx_px);
+    lateral.jump = static_cast<float>(d.flying_edge_jump_m);
     lateral.w = w;
     lateral.h = h;
     lateral.measured = measured.ptr<float>(0);  // continuous (scratch)
