@@ -4,6 +4,8 @@
 # conversions between them and core's types. It links core only: it carries what the in-memory
 # pipeline passes and never changes a result.
 find_package(CycloneDDS REQUIRED)
+# Zstandard (Debian's libzstd-dev) compresses MCAP chunks: every MCAP reader supports it.
+find_package(zstd CONFIG REQUIRED)
 file(GLOB MVSKEL_NETWORK_IDL CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/idl/*.idl)
 idlc_generate(TARGET mvskel_network_types FILES ${MVSKEL_NETWORK_IDL} DEFAULT_EXTENSIBILITY final
               INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/idl)
@@ -20,5 +22,5 @@ target_include_directories(mvskel_network PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mvskel_network
   PUBLIC mvskel_core mvskel_network_msgs
-  PRIVATE mvskel_warnings)
+  PRIVATE mvskel_warnings zstd::libzstd_shared)
 mvskel_use_pch(mvskel_network)

@@ -11,6 +11,8 @@ packages=(
   libopenexr-dev libimath-dev
   # the camera network: Cyclone DDS (C library and headers; idlc, its IDL compiler)
   cyclonedds-dev cyclonedds-tools
+  # recordings: Zstandard for MCAP chunks
+  libzstd-dev
   # well-kept helpers
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libmeshoptimizer-dev
   # tests and benchmarks
