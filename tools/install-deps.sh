@@ -33,8 +33,12 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# The independent MCAP reader of the recording tests (npm @mcap/core), into ~/.cache/mvskel/npm.
+npm_cache() { bash "$(dirname "$0")/mcap-check/install.sh"; }
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
+  npm_cache
   exit 0
 fi
 
@@ -44,3 +48,4 @@ echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+npm_cache
