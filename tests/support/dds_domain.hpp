@@ -17,6 +17,8 @@ enum DomainSlot : int {
   kSlotNodesBadInput,
   kSlotNodesPaced,
   kSlotNodesRigMismatch,
+  kSlotRawTopic,
+  kSlotRecordReplay,
   kSlotCount
 };
 static_assert(kSlotCount <= 22, "at most 22 slots per group");

@@ -1,0 +1,3 @@
+bool present
+geometry_msgs/Point position
+int32 samples
