@@ -80,11 +80,15 @@ RecordSummary record(const std::filesystem::path& out, const RecordOptions& o) {
       const bool is_status = subs[i].spec.dds_topic == topics::kStatus;
       for (const RawSample& s : samples) {
         if (is_status) {
-          const Decoded<msg::NodeStatus> status(s.cdr);
-          if (status->role && std::string(status->role) == "sim" && status->state == kStateDone) sim_done = true;
-          if (o.cameras.empty() && status->rig)
-            for (const std::string& c : split_names(status->rig))
-              if (cameras.insert(c).second) new_cameras.push_back(c);
+          try {
+            const Decoded<msg::NodeStatus> status(s.cdr);
+            if (status->role && std::string(status->role) == "sim" && status->state == kStateDone) sim_done = true;
+            if (o.cameras.empty() && status->rig)
+              for (const std::string& c : split_names(status->rig))
+                if (cameras.insert(c).second) new_cameras.push_back(c);
+          } catch (const CdrError&) {
+            // Not a status this recorder can read (another program's writer): recorded as it came.
+          }
         }
         if (subs[i].recorded)
           writer.write(subs[i].spec, s.cdr, wall_ns(), s.source_time_ns > 0 ? static_cast<mcap::Timestamp>(s.source_time_ns) : 0);

@@ -23,7 +23,7 @@ struct RecordOptions {
   // ROS topic names to record ("/mvskel/tracks"); empty: every topic of docs/network.md.
   std::vector<std::string> topics;
   // Once the sim node's status says done, stop after this long without a message (s).
-  double after_done_s = 1.0;
+  double after_done_s = 2.0;  // the nodes publish their status at least once a second
   double max_duration_s = 0.0;  // 0: no limit
   mcap::WriterOptions mcap;
   std::function<bool()> stop;      // polled every 50 ms: true ends the recording (SIGINT, SIGTERM)
