@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -63,9 +64,11 @@ std::vector<std::vector<std::uint8_t>> track_outputs(const Reader& r) {
   return out;
 }
 
-class RecordReplay : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
+// A lockstep launch of ci_tiny recorded by `mvskel record`, then each check in turn: one test, as
+// ctest runs every test in a process of its own and the checks share the recording and the domain.
+class RecordReplay {
+ public:
+  void record_launch() {
     dir_ = fresh_dir("launch");
     domain_ = std::to_string(test::dds_domain_for(test::kSlotRecordReplay));
     test::OwnedProcess recorder;
@@ -81,13 +84,16 @@ class RecordReplay : public ::testing::Test {
     EXPECT_EQ(exit_code(recorder.wait(30s)), 0) << test::read_text(log);
     record_log_ = test::read_text(log);
   }
-  static fs::path dir_;
-  static std::string domain_, record_log_;
-};
-fs::path RecordReplay::dir_;
-std::string RecordReplay::domain_, RecordReplay::record_log_;
+  void the_recording_holds_every_topic_of_the_run();
+  bool foxgloves_reader_reads_it_back_whole();  // false: no Node.js here
+  void replayed_skeletons_give_the_recorded_tracks();
 
-TEST_F(RecordReplay, TheRecordingHoldsEveryTopicOfTheRun) {
+ private:
+  fs::path dir_;
+  std::string domain_, record_log_;
+};
+
+void RecordReplay::the_recording_holds_every_topic_of_the_run() {
   ASSERT_TRUE(fs::exists(dir_ / "run.mcap")) << record_log_;
   const Reader r(dir_ / "run.mcap");
   r.verify();
@@ -113,29 +119,31 @@ TEST_F(RecordReplay, TheRecordingHoldsEveryTopicOfTheRun) {
   EXPECT_FALSE(track_outputs(r).empty());
 }
 
-TEST_F(RecordReplay, FoxglovesReaderReadsItBackWhole) {
-  if (std::system("command -v node >/dev/null 2>&1") != 0) GTEST_SKIP() << "Node.js is not installed: no independent reader";
+bool RecordReplay::foxgloves_reader_reads_it_back_whole() {
+  if (std::system("command -v node >/dev/null 2>&1") != 0) return false;
   const fs::path check = fs::path(MVSKEL_SOURCE_DIR) / "tools" / "mcap-check" / "check.cjs";
   const std::string cmd = "node " + test::shell_arg(check) + " " + test::shell_arg(dir_ / "run.mcap") + " 2>&1";
   std::string out;
   FILE* pipe = popen(cmd.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
+  EXPECT_NE(pipe, nullptr);
+  if (!pipe) return true;
   char buf[4096];
   while (const std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
   const int status = pclose(pipe);
-  ASSERT_EQ(WEXITSTATUS(status), 0) << out << "\n(tools/install-deps.sh installs @mcap/core into ~/.cache/mvskel/npm)";
+  EXPECT_EQ(WEXITSTATUS(status), 0) << out << "\n(tools/install-deps.sh installs @mcap/core into ~/.cache/mvskel/npm)";
+  if (WEXITSTATUS(status) != 0) return true;
   const nlohmann::json j = nlohmann::json::parse(out);
   const Reader r(dir_ / "run.mcap");
   EXPECT_EQ(j["profile"], "ros2");
   EXPECT_EQ(j["library"], r.header().library);
-  ASSERT_EQ(j["schemas"].size(), r.schemas().size());
+  EXPECT_EQ(j["schemas"].size(), r.schemas().size());
   for (const auto& s : j["schemas"]) {
     const network::mcap::Schema& mine = r.schemas().at(s["id"].get<std::uint16_t>());
     EXPECT_EQ(s["name"], mine.name);
     EXPECT_EQ(s["encoding"], "ros2msg");
     EXPECT_EQ(s["data"], mine.data);
   }
-  ASSERT_EQ(j["channels"].size(), r.channels().size());
+  EXPECT_EQ(j["channels"].size(), r.channels().size());
   for (const auto& c : j["channels"]) {
     const network::mcap::Channel& mine = r.channels().at(c["id"].get<std::uint16_t>());
     EXPECT_EQ(c["topic"], mine.topic);
@@ -150,9 +158,10 @@ TEST_F(RecordReplay, FoxglovesReaderReadsItBackWhole) {
   EXPECT_EQ(j["chunks"], r.chunk_indexes().size());
   EXPECT_EQ(j["log_time_ordered"], true);
   EXPECT_EQ(j["data_section_crc_ok"], true);
+  return true;
 }
 
-TEST_F(RecordReplay, ReplayedSkeletonsGiveTheRecordedTracks) {
+void RecordReplay::replayed_skeletons_give_the_recorded_tracks() {
   const fs::path dir = fresh_dir("replay");
   std::string topics = "/mvskel/status";
   for (const std::string& c : kCameras) topics += ",/mvskel/" + c + "/skeletons";
@@ -167,7 +176,7 @@ TEST_F(RecordReplay, ReplayedSkeletonsGiveTheRecordedTracks) {
   // status reader.
   const test::CommandResult replay =
       test::run("replay " + test::shell_arg(dir_ / "run.mcap") + " --topics " + topics + " --domain " + domain_ +
-                " --loopback --expect-readers " + std::to_string(kCameras.size() + 2));
+                " --loopback --speed 0.5 --expect-readers " + std::to_string(kCameras.size() + 2));
   ASSERT_EQ(replay.exit_code, 0) << replay.output;
   EXPECT_EQ(exit_code(fusion.wait(30s)), 0) << test::read_text(dir / "fusion.log");
   EXPECT_EQ(exit_code(recorder.wait(30s)), 0) << test::read_text(dir / "record.log");
@@ -177,8 +186,19 @@ TEST_F(RecordReplay, ReplayedSkeletonsGiveTheRecordedTracks) {
   for (std::size_t k = 0; k < recorded.size(); ++k) EXPECT_EQ(replayed[k], recorded[k]) << "track output " << k;
 }
 
-TEST_F(RecordReplay, BadInputIsAnInputErrorNamingTheFile) {
+TEST(RecordReplay, ALaunchIsRecordedReadBackWholeAndReplayedToTheSameTracks) {
+  RecordReplay r;
+  r.record_launch();
+  if (::testing::Test::HasFatalFailure()) return;
+  r.the_recording_holds_every_topic_of_the_run();
+  const bool node = r.foxgloves_reader_reads_it_back_whole();
+  r.replayed_skeletons_give_the_recorded_tracks();
+  if (!node) GTEST_SKIP() << "Node.js is not installed: the recording was not read by the independent reader";
+}
+
+TEST(RecordReplay, BadInputIsAnInputErrorNamingTheFile) {
   const fs::path dir = fresh_dir("bad");
+  const std::string domain_ = std::to_string(test::dds_domain_for(test::kSlotRecordReplay));
   std::ofstream(dir / "junk.mcap") << std::string(100, 'x');
   const test::CommandResult r = test::run("replay " + test::shell_arg(dir / "junk.mcap") + " --domain " + domain_ + " --loopback");
   EXPECT_EQ(r.exit_code, 2) << r.output;

@@ -49,7 +49,7 @@ struct ReplayOptions {
   // Before the first message, wait until this many readers have matched the writers of the
   // replayed topics (summed over topics), or wait_s passes; then wait settle_s for the rest.
   int expect_readers = 1;
-  double wait_s = 10.0, settle_s = 0.3;
+  double wait_s = 10.0, settle_s = 1.0;
   std::function<bool()> stop;
 };
 
