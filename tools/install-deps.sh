@@ -14,6 +14,8 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   # batch work across hosts: GNU parallel runs `mvskel sweep --jobs-file` lists
   parallel
+  # recordings: Zstandard for MCAP chunks
+  libzstd-dev
   # well-kept helpers
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libmeshoptimizer-dev
   # tests and benchmarks
@@ -34,8 +36,12 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# The independent MCAP reader of the recording tests (npm @mcap/core), into ~/.cache/mvskel/npm.
+npm_cache() { bash "$(dirname "$0")/mcap-check/install.sh"; }
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
+  npm_cache
   exit 0
 fi
 
@@ -45,3 +51,4 @@ echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+npm_cache

@@ -25,6 +25,8 @@ enum DomainSlot : int {
   kSlotFaultLink,
   kSlotFaultSlow,
   kSlotNodesDetectionsOnly,
+  kSlotRawTopic,
+  kSlotRecordReplay,
   kSlotCount
 };
 static_assert(kSlotCount <= 22, "at most 22 slots per group");
