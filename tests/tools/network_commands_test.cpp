@@ -20,6 +20,7 @@
 #include "mvskel/pipeline/nodes/status_board.hpp"
 #include "support/cli_run.hpp"
 #include "support/dds_domain.hpp"
+#include "support/owned_process.hpp"
 
 namespace mvskel::cli {
 namespace {
@@ -35,27 +36,7 @@ using test::read_json;
 
 fs::path fresh_dir(const std::string& name) { return test::fresh_output_dir("network", name); }
 
-// A child process the test owns: killed and reaped however the test ends.
-struct OwnedProcess {
-  pid_t pid = -1;
-  ~OwnedProcess() { stop(); }
-  int stop(int signal = SIGTERM, std::chrono::seconds grace = 5s) {
-    if (pid <= 0) return -1;
-    ::kill(pid, signal);
-    int status = 0;
-    const auto end = std::chrono::steady_clock::now() + grace;
-    while (waitpid(pid, &status, WNOHANG) == 0) {
-      if (std::chrono::steady_clock::now() > end) {
-        ::kill(pid, SIGKILL);
-        waitpid(pid, &status, 0);
-        break;
-      }
-      std::this_thread::sleep_for(20ms);
-    }
-    pid = -1;
-    return status;
-  }
-};
+using test::OwnedProcess;
 
 // bench and a lockstep launch of the same scene give the same pose and tracking figures, the same
 // fusion counters and the same samples, byte for byte.

@@ -63,6 +63,9 @@ std::string network_summary(const nlohmann::json& net) {
     }
     out << "\n";
   }
+  if (net.contains("recording"))
+    out << "  recorded " << net["recording"].value("messages", 0) << " messages on " << net["recording"].value("topics", 0)
+        << " topics into " << net["recording"].value("file", "") << "\n";
   for (const nlohmann::json& x : net["restarts"]) {
     const auto secs = [&](const char* key) {
       return x.contains(key) && x[key].is_number() ? std::to_string(x[key].get<double>()) + " s" : std::string("never");
@@ -107,6 +110,8 @@ const cli::Registration reg{{"launch", "Run the camera network on this machine (
     app.add_option("--backend", a->backend, "Override the detector backend: simulated, cnn, movenet, posenet, openpose")
         ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet", "openpose"}));
     app.add_option("--cameras", a->cameras, "Only these cameras, comma-separated names")->delimiter(',');
+    app.add_option("--record", a->o.record_path, "Record every topic of the run into this MCAP file "
+                   "(docs/recording.md)");
     app.add_flag("--detections-only", a->o.detections_only, "No rendering and no camera nodes: the sim node "
                  "publishes every camera's skeletons from the truth (for many cameras; sim-node --help)");
     app.add_option("--fault", a->faults, "Inject a fault (repeatable): clock:CAM=OFFSET_S, clock:CAM=JUMP_S@T_S, "

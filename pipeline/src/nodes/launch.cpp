@@ -1,14 +1,19 @@
 #include "mvskel/pipeline/nodes/launch.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <csignal>
+#include <exception>
+#include <optional>
 #include <thread>
+#include <utility>
 
 #include <sys/wait.h>
 
 #include "mvskel/core/error.hpp"
 #include "mvskel/network/convert.hpp"
+#include "mvskel/network/record_replay.hpp"
 #include "mvskel/pipeline/child_process.hpp"
 #include "mvskel/pipeline/nodes/monitor.hpp"
 #include "mvskel/pipeline/nodes/node.hpp"
@@ -28,6 +33,43 @@ struct Child {
   bool exited = false;
   int status = 0;
   int restarts = 0;
+};
+
+// `launch --record`: the recorder in a thread of this process, subscribed before any node starts,
+// stopped (and its file closed) once every node has exited, or when the run fails.
+class RecordingThread {
+ public:
+  RecordingThread(const fs::path& out, network::recording::RecordOptions options) {
+    options.stop = [this] { return stop_.load(); };
+    options.on_ready = [this] { ready_ = true; };
+    thread_ = std::thread([this, out, options] {
+      try {
+        summary_ = network::recording::record(out, options);
+      } catch (...) {
+        error_ = std::current_exception();
+      }
+      ready_ = true;
+    });
+    while (!ready_) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (error_) std::rethrow_exception(error_);
+  }
+  ~RecordingThread() {  // on a failed run: the file is closed, an error of the recorder's is dropped
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+  // Stops the recorder and returns what it wrote; rethrows its error.
+  const network::recording::RecordSummary& finish() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+    return summary_;
+  }
+
+ private:
+  std::atomic<bool> stop_{false}, ready_{false};
+  std::thread thread_;
+  std::exception_ptr error_;
+  network::recording::RecordSummary summary_;
 };
 
 // A kill fault as the supervisor carries it out.
@@ -101,6 +143,13 @@ BenchResult run_launch(const sim::scene::Scene& scene, const fs::path& scene_fil
   if (o.lockstep && o.faults.needs_pacing())
     throw core::InputError("launch: kills, link faults and slow cameras need a paced run (--speed), not --lockstep: "
                            "in lockstep the simulator waits for every capture to go through");
+  std::optional<RecordingThread> recorder;
+  if (!o.record_path.empty()) {
+    network::recording::RecordOptions ro;
+    ro.domain = o.domain;
+    ro.cameras = cameras;
+    recorder.emplace(o.record_path, ro);
+  }
   const fs::path log_dir = o.log_dir.empty() ? fs::temp_directory_path() / ("mvskel-launch-" + std::to_string(::getpid()))
                                              : o.log_dir;
   fs::create_directories(log_dir);
@@ -205,6 +254,11 @@ BenchResult run_launch(const sim::scene::Scene& scene, const fs::path& scene_fil
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   stop_all(children, std::chrono::milliseconds(3000));
+  if (recorder) {
+    const network::recording::RecordSummary& rec = recorder->finish();
+    r.info["network"]["recording"] = {{"file", o.record_path.string()}, {"messages", rec.messages},
+                                      {"bytes", rec.bytes}, {"chunks", rec.chunks}, {"topics", rec.message_counts.size()}};
+  }
   nlohmann::json exits = nlohmann::json::object();
   for (const Child& c : children) exits[c.name] = describe_exit(c.status);
   r.info["network"]["exits"] = exits;

@@ -1,5 +1,5 @@
-// `mvskel record` and `mvskel replay` end to end, as processes over DDS on loopback: a recording
-// of a lockstep `mvskel launch` of scenes/ci_tiny.yaml is read back whole by mvskel's reader and
+// Recording and replay end to end, as processes over DDS on loopback: a recording made by
+// `mvskel launch scenes/ci_tiny.yaml --lockstep --record` is read back whole by mvskel's reader and
 // by an independent one (Foxglove's @mcap/core under Node: every channel, schema and message
 // count, every CRC), and replaying its skeletons into a fresh fusion node gives the recorded
 // tracks, byte for byte. One DDS domain of its own; every process it starts is stopped.
@@ -71,18 +71,12 @@ class RecordReplay {
   void record_launch() {
     dir_ = fresh_dir("launch");
     domain_ = std::to_string(test::dds_domain_for(test::kSlotRecordReplay));
-    test::OwnedProcess recorder;
-    const fs::path log = dir_ / "record.log";
-    recorder.pid = pipeline::spawn_logged({test::kMvskelBinary, "record", "-o", (dir_ / "run.mcap").string(), "--scene",
-                                           kTinyScene, "--domain", domain_, "--loopback"},
-                                          log);
-    ASSERT_TRUE(log_says(log, "record: recording into")) << test::read_text(log);
     const test::CommandResult launch = test::run("launch " + test::shell_arg(kTinyScene) + " --lockstep --domain " +
-                                                 domain_ + " -o " + test::shell_arg(dir_ / "launch"));
+                                                 domain_ + " --record " + test::shell_arg(dir_ / "run.mcap") + " -o " +
+                                                 test::shell_arg(dir_ / "launch"));
     ASSERT_EQ(launch.exit_code, 0) << launch.output;
-    // The recorder ends by itself once the sim node has said it is done.
-    EXPECT_EQ(exit_code(recorder.wait(30s)), 0) << test::read_text(log);
-    record_log_ = test::read_text(log);
+    record_log_ = launch.output;
+    report_ = test::read_json(dir_ / "launch" / "report.json");
   }
   void the_recording_holds_every_topic_of_the_run();
   bool foxgloves_reader_reads_it_back_whole();  // false: no Node.js here
@@ -91,13 +85,15 @@ class RecordReplay {
  private:
   fs::path dir_;
   std::string domain_, record_log_;
+  nlohmann::json report_;
 };
 
 void RecordReplay::the_recording_holds_every_topic_of_the_run() {
   ASSERT_TRUE(fs::exists(dir_ / "run.mcap")) << record_log_;
   const Reader r(dir_ / "run.mcap");
   r.verify();
-  EXPECT_NE(record_log_.find("the sim node finished"), std::string::npos) << record_log_;
+  EXPECT_NE(record_log_.find("recorded "), std::string::npos) << record_log_;
+  EXPECT_EQ(report_["info"]["network"]["recording"]["messages"], r.statistics().message_count);
   for (const std::string& c : kCameras)
     for (const std::string& topic : {"/" + c + "/color/image_raw", "/" + c + "/depth_registered/image_raw",
                                      "/" + c + "/color/camera_info", "/mvskel/" + c + "/capture",

@@ -27,6 +27,9 @@ struct LaunchOptions {
   // The sim node publishes every camera's skeletons from the truth (sim_node.hpp); no camera
   // nodes, no rendering: for runs with many cameras.
   bool detections_only = false;
+  // Record every topic of the run into this MCAP file (network/record_replay.hpp), written
+  // atomically once the nodes have exited; empty: no recording.
+  std::filesystem::path record_path;
 };
 
 // Runs the network on `scene` (loaded from `scene_file`, which the children load too) with the
