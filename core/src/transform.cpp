@@ -23,6 +23,8 @@ Isometry3 look_at(const Eigen::Vector3d& position, const Eigen::Vector3d& target
 }
 
 Isometry3 isometry_from_matrix(const Eigen::Matrix4d& m, double tolerance) {
+  // Checked first: a NaN compares false with every tolerance below and would pass them.
+  if (!m.allFinite()) throw InputError("4x4 pose: holds a number that is not finite (nan or inf)");
   const Eigen::Matrix3d R = m.topLeftCorner<3, 3>();
   if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > tolerance ||
       std::abs(R.determinant() - 1.0) > tolerance)

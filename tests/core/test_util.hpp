@@ -1,13 +1,27 @@
 #pragma once
-// Helpers shared by the core tests: a scratch directory removed at the end of the test.
+// Helpers shared by the core tests: a scratch directory removed at the end of the test, and the
+// message of the InputError a call throws.
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include "mvskel/core/error.hpp"
+
 namespace mvskel::core::test {
+
+// What `f` throws as an InputError, or "no error".
+inline std::string input_error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
 
 class ScratchDir {
  public:

@@ -1,4 +1,5 @@
 // Rigid transforms: look_at frames (OpenCV camera axes in a z-up world), 4x4 matrix import.
+#include <limits>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -80,6 +81,22 @@ TEST(IsometryFromMatrix, RejectsScaleShearReflectionAndABadLastRow) {
     FAIL() << "accepted a last row of 0 0 0 2";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("last row"), std::string::npos) << e.what();
+  }
+}
+
+// A NaN compares false with every tolerance, so without its own check it would pass them all.
+TEST(IsometryFromMatrix, RejectsEntriesThatAreNotFinite) {
+  for (int entry : {3, 7, 11, 0, 5}) {  // the translation, then the rotation
+    for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+      Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+      m(entry / 4, entry % 4) = bad;
+      try {
+        isometry_from_matrix(m);
+        ADD_FAILURE() << "accepted " << bad << " at entry " << entry;
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("not finite"), std::string::npos) << e.what();
+      }
+    }
   }
 }
 

@@ -1,5 +1,8 @@
 #include "mvskel/core/io/iai_kinect2.hpp"
 
+#include <cmath>
+#include <cstdio>
+#include <optional>
 #include <string>
 #include <system_error>
 
@@ -12,9 +15,18 @@
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/core/transform.hpp"
+#include "io/opencv_matrix.hpp"
 
 namespace mvskel::core::io {
 namespace {
+
+// A number in a message: "1e+300", "-23.75", "nan".
+std::string number_text(double x) {
+  if (std::isnan(x)) return "nan";  // printf may write "-nan"
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
 
 // One opened calibration file; every failure names the file and the field.
 class CalibFile {
@@ -36,9 +48,17 @@ class CalibFile {
     throw InputError({path_.string()}, "field '" + field + "': " + message);
   }
 
+  // The top-level `field`; a file whose document is not a mapping is an InputError.
+  cv::FileNode field_node(const std::string& field) const {
+    const std::optional<cv::FileNode> node = top_level_field(fs_, field);
+    if (!node) throw InputError({path_.string()}, "not a mapping of fields (" + field + ", ...)");
+    return *node;
+  }
+
   cv::Mat matrix(const std::string& field) const {
-    const cv::FileNode node = fs_[field];
+    const cv::FileNode node = field_node(field);
     if (node.empty() || node.isNone()) fail(field, "missing");
+    if (auto problem = matrix_header_problem(node)) fail(field, *problem);
     cv::Mat m;
     try {
       node >> m;
@@ -48,6 +68,7 @@ class CalibFile {
     if (m.empty()) fail(field, "not an OpenCV matrix (!!opencv-matrix with rows, cols, dt, data)");
     cv::Mat d;
     m.convertTo(d, CV_64F);
+    if (!cv::checkRange(d)) fail(field, "holds a number that is not finite (.nan or .inf)");
     return d;
   }
 
@@ -60,10 +81,12 @@ class CalibFile {
   }
 
   double number(const std::string& field) const {
-    const cv::FileNode node = fs_[field];
+    const cv::FileNode node = field_node(field);
     if (node.empty() || node.isNone()) fail(field, "missing");
     if (!node.isReal() && !node.isInt()) fail(field, "expected a number");
-    return static_cast<double>(node);
+    const double x = static_cast<double>(node);
+    if (!std::isfinite(x)) fail(field, "expected a finite number, got " + number_text(x));
+    return x;
   }
 
  private:
@@ -82,6 +105,11 @@ PinholeCamera read_camera(const std::filesystem::path& path, int width_px, int h
   cam.cx_px = K.at<double>(0, 2);
   cam.cy_px = K.at<double>(1, 2);
   if (!(cam.fx_px > 0) || !(cam.fy_px > 0)) f.fail("cameraMatrix", "focal lengths must be > 0");
+  // As a scene's own intrinsics (docs/scene-format.md): the principal point lies in the image.
+  if (!(cam.cx_px >= 0 && cam.cx_px < width_px) || !(cam.cy_px >= 0 && cam.cy_px < height_px))
+    f.fail("cameraMatrix", "principal point (" + number_text(cam.cx_px) + ", " + number_text(cam.cy_px) +
+                               ") is outside the " + std::to_string(width_px) + "x" + std::to_string(height_px) +
+                               " image the file is for");
   if (K.at<double>(0, 1) != 0 || K.at<double>(1, 0) != 0 || K.at<double>(2, 0) != 0 || K.at<double>(2, 1) != 0 ||
       K.at<double>(2, 2) != 1)
     f.fail("cameraMatrix", "expected [fx 0 cx; 0 fy cy; 0 0 1] (skew is not supported)");
@@ -97,6 +125,10 @@ PinholeCamera read_camera(const std::filesystem::path& path, int width_px, int h
     if (d(i) != 0)
       f.fail("distortionCoefficients", "coefficient " + std::to_string(i) +
                                            " is not zero: only k1 k2 p1 p2 k3 (the Brown model) are supported");
+  for (int i = 0; i < 5; ++i)
+    if (!(std::abs(d(i)) <= CalibrationLimits::kMaxDistortion))
+      f.fail("distortionCoefficients", "coefficient " + std::to_string(i) + " is " + number_text(d(i)) +
+                                           ", beyond +-" + number_text(CalibrationLimits::kMaxDistortion));
   cam.distortion = {d(0), d(1), d(2), d(3), d(4)};
   return cam;
 }
@@ -186,8 +218,17 @@ KinectCalibration read_iai_kinect2(const std::filesystem::path& dir, const IaiKi
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(c.T_colour_depth.linear(), Eigen::ComputeFullU | Eigen::ComputeFullV);
   c.T_colour_depth.linear() = svd.matrixU() * svd.matrixV().transpose();
 
+  if (!(c.T_colour_depth.translation().norm() <= CalibrationLimits::kMaxColourDepthBaseline_m))
+    pose.fail("translation", "the colour and IR cameras are " + number_text(c.T_colour_depth.translation().norm()) +
+                                 " m apart, more than " + number_text(CalibrationLimits::kMaxColourDepthBaseline_m) +
+                                 " m (a Kinect v2's are 0.052 m; the file stores metres)");
+
   const CalibFile depth(dir / "calib_depth.yaml");
-  c.depth_shift_m = depth.number("depthShift") / 1000.0;  // the file stores millimetres
+  const double shift_mm = depth.number("depthShift");  // the file stores millimetres
+  if (!(std::abs(shift_mm) <= 1000.0 * CalibrationLimits::kMaxDepthShift_m))
+    depth.fail("depthShift", "must be in [-1000, 1000] mm (a scene's depth_shift_m is limited to [-1, 1] m), got " +
+                                 number_text(shift_mm));
+  c.depth_shift_m = shift_mm / 1000.0;
   return c;
 }
 

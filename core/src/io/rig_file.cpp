@@ -1,18 +1,26 @@
 #include "mvskel/core/io/rig_file.hpp"
 
+#include <cctype>
+
 #include <opencv2/core.hpp>
 #include <opencv2/core/eigen.hpp>
 
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/io/atomic_file.hpp"
+#include "io/opencv_matrix.hpp"
 
 namespace mvskel::core::io {
 namespace {
 
 SourceMark mark(const std::filesystem::path& file) { return SourceMark{file.string(), 0, 0}; }
 
+// The world frame of a network is its room or building; a camera beyond this is a corrupt pose
+// (tracks' world positions are bounded the same way, JsonlLimits::kMaxWorldDistance_m).
+constexpr double kMaxCameraDistance_m = 10000.0;
+
 template <int R, int C>
 Eigen::Matrix<double, R, C> read_matrix(const cv::FileNode& n, const std::filesystem::path& file, const std::string& what) {
+  if (auto problem = matrix_header_problem(n)) throw InputError(mark(file), what + ": " + *problem);
   cv::Mat m;
   try {
     n >> m;
@@ -28,6 +36,17 @@ Eigen::Matrix<double, R, C> read_matrix(const cv::FileNode& n, const std::filesy
 }
 
 }  // namespace
+
+std::optional<std::string> name_problem(std::string_view name) {
+  if (name.empty()) return "name must not be empty";
+  if (name.size() > kMaxNameBytes)
+    return "name of " + std::to_string(name.size()) + " characters is longer than " + std::to_string(kMaxNameBytes);
+  if (name == "." || name == "..") return "name '" + std::string(name) + "' names a folder";
+  for (char ch : name)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
+      return "name '" + std::string(name) + "' may hold only letters, digits, '_', '-' and '.'";
+  return std::nullopt;
+}
 
 void write_rig_file(const std::filesystem::path& file, const CameraRig& rig) {
   write_via_temp(file, [&](const std::filesystem::path& temp) {
@@ -56,7 +75,9 @@ CameraRig read_rig_file(const std::filesystem::path& file) {
   } catch (const cv::Exception& e) {
     throw InputError(mark(file), "not a valid OpenCV YAML file (" + e.msg + ")");
   }
-  const cv::FileNode cams = fs["cameras"];
+  const std::optional<cv::FileNode> found = top_level_field(fs, "cameras");
+  if (!found) throw InputError(mark(file), "not a mapping of fields (a rig file holds 'cameras')");
+  const cv::FileNode cams = *found;
   if (cams.empty() || !cams.isSeq()) throw InputError(mark(file), "'cameras' must be a non-empty list");
   CameraRig rig;
   int i = 0;
@@ -68,9 +89,10 @@ CameraRig read_rig_file(const std::filesystem::path& file) {
       if (key != "name" && key != "T_world_colour" && key != "colour_width_px" && key != "colour_height_px" &&
           key != "colour_K" && key != "colour_distortion")
         throw InputError(mark(file), where + ": unknown key '" + key + "'");
-    if (!n["name"].isString() || n["name"].string().empty()) throw InputError(mark(file), where + ".name must be a non-empty string");
+    if (!n["name"].isString()) throw InputError(mark(file), where + ".name must be a string");
     RigCamera cam;
     cam.name = n["name"].string();
+    if (auto problem = name_problem(cam.name)) throw InputError(mark(file), where + ".name: " + *problem);
     if (rig.find(cam.name)) throw InputError(mark(file), where + ": duplicate camera name '" + cam.name + "'");
     if (n["T_world_colour"].empty()) throw InputError(mark(file), where + ".T_world_colour is missing");
     const Eigen::Matrix4d T = read_matrix<4, 4>(n["T_world_colour"], file, where + ".T_world_colour");
@@ -79,6 +101,9 @@ CameraRig read_rig_file(const std::filesystem::path& file) {
     } catch (const InputError& e) {
       throw InputError(mark(file), where + ".T_world_colour: " + e.message());
     }
+    if (!(cam.T_world_colour.translation().norm() <= kMaxCameraDistance_m))
+      throw InputError(mark(file), where + ".T_world_colour: the camera is farther than " +
+                                       std::to_string(static_cast<int>(kMaxCameraDistance_m)) + " m from the world origin");
     cam.calib = kinect_v2_preset();
     const bool has_any = !n["colour_K"].empty() || !n["colour_width_px"].empty() || !n["colour_height_px"].empty();
     if (has_any) {

@@ -181,6 +181,68 @@ TEST(IaiKinect2Import, MalformedFieldsAreErrors) {
   EXPECT_NE(error_of(dir.path() / "c").find("calib_color.yaml"), std::string::npos);
 }
 
+// An imported calibration is held to what a scene may say itself (docs/scene-format.md): every
+// number finite, depthShift within [-1, 1] m, the two cameras of one unit less than 1 m apart, the
+// principal point in the image. Each case edits one field of the real unit.
+TEST(IaiKinect2Import, ValuesNoSceneMaySayAreRefusedLikeTheScenesOwn) {
+  struct Case {
+    const char* file;
+    const char* from;
+    const char* to;
+    const char* error;  // expected in the message, after the file name
+  };
+  const Case cases[] = {
+      {"calib_depth.yaml", "-2.3750166734104035e+01", ".Nan", "field 'depthShift': expected a finite number, got nan"},
+      {"calib_depth.yaml", "-2.3750166734104035e+01", "1e300",
+       "field 'depthShift': must be in [-1000, 1000] mm (a scene's depth_shift_m is limited to [-1, 1] m), got 1e+300"},
+      {"calib_pose.yaml", "-5.0322817050817453e-02", ".Nan",
+       "field 'translation': holds a number that is not finite (.nan or .inf)"},
+      {"calib_pose.yaml", "-5.0322817050817453e-02", "-2.5", "field 'translation': the colour and IR cameras are 2.50001 m"},
+      {"calib_pose.yaml", "9.9997005839575603e-01", ".Inf", "field 'rotation': holds a number that is not finite"},
+      {"calib_color.yaml", "1.0664507059299046e+03", ".Nan", "field 'cameraMatrix': holds a number that is not finite"},
+      {"calib_ir.yaml", "2.5718811161971558e+02", "3000.", "field 'cameraMatrix': principal point (3000, "},
+  };
+  for (const Case& c : cases) {
+    test::ScratchDir dir;
+    copy_unit(dir.path());
+    std::string text = read_text(dir.path() / c.file);
+    const std::size_t at = text.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.file << " has no " << c.from;
+    text.replace(at, std::string(c.from).size(), c.to);
+    write_text(dir.path() / c.file, text);
+    const std::string e = error_of(dir.path());
+    EXPECT_NE(e.find((dir.path() / c.file).string() + ": " + c.error), std::string::npos) << c.file << " " << c.to << ": " << e;
+  }
+}
+
+// Found by fuzz_calibration: OpenCV allocates rows x cols elements as the header says before it
+// finds the data too short, so a header of 2e9 columns took 48 GB. The header is checked first.
+TEST(IaiKinect2Import, AMatrixHeaderBeyondACalibrationsSizeIsRefusedBeforeOpenCVAllocates) {
+  for (const char* bad : {"cols: 2000000000", "cols: -1", "cols: x"}) {
+    test::ScratchDir dir;
+    copy_unit(dir.path());
+    std::string text = read_text(dir.path() / "calib_ir.yaml");
+    text.replace(text.find("cols: 3"), 7, bad);
+    write_text(dir.path() / "calib_ir.yaml", text);
+    const std::string e = error_of(dir.path());
+    EXPECT_NE(e.find((dir.path() / "calib_ir.yaml").string() + ": field 'cameraMatrix': "), std::string::npos) << e;
+    EXPECT_NE(e.find(std::string(bad) == "cols: x" ? "'cols' must be an integer" : "not in [1, 16]"), std::string::npos)
+        << bad << ": " << e;
+  }
+}
+
+// Found by fuzz_calibration: a file whose document is not a mapping (a list, a bare number) made
+// OpenCV's FileStorage::operator[] fail an assertion, a cv::Exception instead of an InputError.
+TEST(IaiKinect2Import, ADocumentThatIsNotAMappingIsAnInputError) {
+  for (const char* text : {"%YAML:1.0\n---\n- 1\n- 2\n", "%YAML:1.0\n---\n42\n", "%YAML:1.0\n"}) {
+    test::ScratchDir dir;
+    copy_unit(dir.path());
+    write_text(dir.path() / "calib_depth.yaml", text);
+    const std::string e = error_of(dir.path());
+    EXPECT_NE(e.find((dir.path() / "calib_depth.yaml").string() + ": "), std::string::npos) << text << ": " << e;
+  }
+}
+
 TEST(IaiKinect2Import, NotADirectory) {
   const std::string e = error_of(kUnit / "calib_ir.yaml");
   EXPECT_NE(e.find("not a directory"), std::string::npos) << e;

@@ -7,12 +7,14 @@
 #include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/core/io/jsonl.hpp"
 #include "mvskel/core/io/rig_file.hpp"
+#include "core/test_util.hpp"
 #include "support/synthetic.hpp"
 
 namespace mvskel::core::io {
 namespace {
 
 namespace fs = std::filesystem;
+namespace synthetic = ::mvskel::test::synthetic;
 
 fs::path temp_dir(const std::string& name) {
   const fs::path d = fs::path(MVSKEL_BINARY_DIR) / "test_tmp" / name;
@@ -21,23 +23,16 @@ fs::path temp_dir(const std::string& name) {
   return d;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string error_of(const std::function<void()>& f) { return core::test::input_error_of(f); }
 
 std::vector<Detection> sample_detections(double false_positives = 0.5) {
-  test::synthetic::Walker p;
+  synthetic::Walker p;
   p.velocity_mps = {0.5, 0.1};
   p.joint_valid = [](Joint j, double) { return j != Joint::LAnkle; };
-  test::synthetic::Options o;
+  synthetic::Options o;
   o.duration_s = 0.5;
   o.false_positives_per_frame = false_positives;
-  return test::synthetic::generate(test::synthetic::ring_rig(2), {p}, o);
+  return synthetic::generate(synthetic::ring_rig(2), {p}, o);
 }
 
 TEST(DetectionJsonl, RoundTripIsExactAndByteIdentical) {
@@ -118,7 +113,7 @@ TEST(DetectionJsonl, FileReaderCountsLinesAndWriterIsAtomic) {
 
 TEST(RigFile, RoundTripKeepsNamesPosesAndIntrinsics) {
   const fs::path dir = temp_dir("rig");
-  CameraRig rig = test::synthetic::ring_rig(3);
+  CameraRig rig = synthetic::ring_rig(3);
   rig.cameras[1].calib.colour.distortion.k1 = 0.05;
   write_rig_file(dir / "rig.yaml", rig);
   const CameraRig back = read_rig_file(dir / "rig.yaml");
@@ -149,6 +144,27 @@ TEST(RigFile, BadFilesAreInputErrorsNamingFileAndCamera) {
   scaled.replace(scaled.find("[1,"), 3, "[2,");
   EXPECT_NE(write("cameras:\n   -\n      name: a\n" + scaled).find(f + ": cameras[0].T_world_colour: "), std::string::npos);
   EXPECT_EQ(write("nothing: 1\n"), f + ": 'cameras' must be a non-empty list");
+  EXPECT_EQ(write("- 1\n- 2\n"), f + ": not a mapping of fields (a rig file holds 'cameras')");
+  // Names are folder names of a rendered run (name_problem), poses finite and on this planet.
+  EXPECT_EQ(write("cameras:\n   -\n      name: " + std::string(65, 'a') + "\n" + T),
+            f + ": cameras[0].name: name of 65 characters is longer than 64");
+  EXPECT_EQ(write("cameras:\n   -\n      name: \"a/b\"\n" + T),
+            f + ": cameras[0].name: name 'a/b' may hold only letters, digits, '_', '-' and '.'");
+  std::string nan = T;
+  nan.replace(nan.find("0, 0, 0, 1]"), 11, "0, .Nan, 0, 1]");
+  EXPECT_EQ(write("cameras:\n   -\n      name: a\n" + nan), f + ": cameras[0].T_world_colour: non-finite entries");
+  std::string far = T;
+  far.replace(far.find("1, 0, 0, 0, 0, 1"), 16, "1, 0, 0, 2e4, 0, 1");
+  EXPECT_EQ(write("cameras:\n   -\n      name: a\n" + far),
+            f + ": cameras[0].T_world_colour: the camera is farther than 10000 m from the world origin");
+}
+
+TEST(NameRule, CamerasAndPeopleAreNamedLikeFolders) {
+  EXPECT_FALSE(name_problem("C0"));
+  EXPECT_FALSE(name_problem("kinect_2.left-a"));
+  EXPECT_FALSE(name_problem(std::string(kMaxNameBytes, 'x')));
+  EXPECT_TRUE(name_problem(std::string(kMaxNameBytes + 1, 'x')));
+  for (const char* bad : {"", ".", "..", "a b", "a/b", "k\xc3\xa9"}) EXPECT_TRUE(name_problem(bad)) << bad;
 }
 
 }  // namespace

@@ -14,8 +14,8 @@ using Isometry3 = Eigen::Isometry3d;
 Isometry3 look_at(const Eigen::Vector3d& position, const Eigen::Vector3d& target,
                   const Eigen::Vector3d& up = Eigen::Vector3d::UnitZ());
 
-// A 4x4 matrix as a rigid transform; throws InputError if its rotation part is not orthonormal to
-// within `tolerance` or its last row is not (0 0 0 1).
+// A 4x4 matrix as a rigid transform; throws InputError if an entry is not finite, its rotation
+// part is not orthonormal to within `tolerance` or its last row is not (0 0 0 1).
 Isometry3 isometry_from_matrix(const Eigen::Matrix4d& m, double tolerance = 1e-6);
 
 // Rotation error (angle of R_a^T R_b, radians) and translation error (metres) between two poses.

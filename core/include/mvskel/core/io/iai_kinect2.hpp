@@ -16,6 +16,19 @@
 
 namespace mvskel::core::io {
 
+// The limits a Kinect v2 calibration is held to wherever it comes from (a scene's own values, an
+// iai_kinect2 folder, a rig file), so an imported calibration cannot pass what a scene may not say.
+struct CalibrationLimits {
+  // kinect2_calibration's depthShift is a few centimetres (-2.4 cm for the shipped unit); beyond
+  // a metre every registered depth image is wrong (docs/scene-format.md, depth_shift_m).
+  static constexpr double kMaxDepthShift_m = 1.0;
+  // The colour and IR cameras of one Kinect v2 are 5.2 cm apart.
+  static constexpr double kMaxColourDepthBaseline_m = 1.0;
+  static constexpr int kMaxImageSide_px = 8192;
+  // Brown coefficients of real lenses are below 1 in magnitude; 100 leaves room for odd fits.
+  static constexpr double kMaxDistortion = 100.0;
+};
+
 struct IaiKinect2ReadOptions {
   // The image sizes the files' intrinsics refer to.
   int colour_width_px = 1920, colour_height_px = 1080;
@@ -25,9 +38,10 @@ struct IaiKinect2ReadOptions {
   ColourResolution colour_resolution = ColourResolution::Full1080p;
 };
 
-// Reads the four files of `dir`. A missing file, a missing or malformed field, a non-positive
-// focal length, a skewed camera matrix, an unsupported distortion model or a rotation that is not
-// one is an InputError naming the file and the field.
+// Reads the four files of `dir`. A missing file, a missing or malformed field, a number that is
+// not finite, a non-positive focal length, a principal point outside the image, a skewed camera
+// matrix, an unsupported distortion model, a rotation that is not one, or a value past
+// CalibrationLimits is an InputError naming the file and the field.
 KinectCalibration read_iai_kinect2(const std::filesystem::path& dir, const IaiKinect2ReadOptions& options = {});
 
 // Writes the four files into `dir` (created if missing), each atomically (temporary file in the
