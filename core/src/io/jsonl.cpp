@@ -2,17 +2,20 @@
 // another tool version or by hand fails loudly at its line rather than feeding zeros downstream.
 #include "mvskel/core/io/jsonl.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
-#include <fstream>
+#include <limits>
 #include <initializer_list>
+#include <optional>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
 
 #include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/core/io/read_file.hpp"
 
 namespace mvskel::core::io {
 namespace {
@@ -63,6 +66,11 @@ class Field {
     if (!v_.is_number_integer()) fail("expected an integer");
     return v_.get<std::int64_t>();
   }
+  std::int64_t integer_in(std::int64_t lo, std::int64_t hi) const {
+    const std::int64_t x = integer();
+    if (x < lo || x > hi) fail("value " + v_.dump() + " out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return x;
+  }
   std::uint64_t unsigned_integer() const {
     if (!v_.is_number_unsigned()) fail("expected a non-negative integer");
     return v_.get<std::uint64_t>();
@@ -75,13 +83,27 @@ class Field {
     if (!v_.is_string()) fail("expected a string");
     return v_.get<std::string>();
   }
+  // An array of N numbers, each with |x| <= max_abs.
   template <int N>
-  Eigen::Matrix<double, N, 1> vec() const {
+  Eigen::Matrix<double, N, 1> vec(double max_abs) const {
     if (array_size() != N) fail("expected an array of " + std::to_string(N) + " numbers");
     Eigen::Matrix<double, N, 1> out;
-    for (int i = 0; i < N; ++i) out[i] = at(static_cast<std::size_t>(i)).number();
+    for (int i = 0; i < N; ++i) out[i] = at(static_cast<std::size_t>(i)).number_in(-max_abs, max_abs);
     return out;
   }
+  // A point within max_norm of the frame's origin.
+  Eigen::Vector3d point(double max_norm) const {
+    const Eigen::Vector3d p = vec<3>(max_norm);
+    if (!(p.norm() <= max_norm)) fail("point " + v_.dump() + " is farther than " + json(max_norm).dump() + " m");
+    return p;
+  }
+  // An array of at most `limit` elements.
+  std::size_t array_size_at_most(std::size_t limit) const {
+    const std::size_t n = array_size();
+    if (n > limit) fail(std::to_string(n) + " entries, more than the limit of " + std::to_string(limit));
+    return n;
+  }
+  double stamp() const { return number_in(0.0, JsonlLimits::kMaxStamp_s); }
   const std::string& path() const { return path_; }
 
  private:
@@ -92,12 +114,79 @@ class Field {
   const SourceMark& where_;
 };
 
-json parse_json(const std::string& line, const SourceMark& where) {
-  try {
-    return json::parse(line);
-  } catch (const json::parse_error& e) {
-    throw InputError(where, std::string("not valid JSON: ") + e.what());
+// Repeated keys, which nlohmann::json would resolve silently (the last one wins), found while
+// parsing: a stack of the open objects and arrays gives the repeated key's path.
+class DuplicateKeyCheck {
+ public:
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    using E = json::parse_event_t;
+    switch (event) {
+      case E::object_start:
+      case E::array_start:
+        count_element();
+        open_.push_back({event == E::object_start, {}, {}, 0});
+        break;
+      case E::object_end:
+      case E::array_end: open_.pop_back(); break;
+      case E::key: {
+        Open& o = open_.back();
+        const std::string& key = parsed.get_ref<const std::string&>();
+        if (std::find(o.keys.begin(), o.keys.end(), key) != o.keys.end()) {
+          duplicate_ = path() + (open_.size() > 1 ? "." : "") + key;
+          return false;  // stops nothing (nlohmann keeps parsing), but drops the value
+        }
+        o.keys.push_back(key);
+        o.key = key;
+        break;
+      }
+      case E::value: count_element(); break;
+    }
+    return true;
   }
+  const std::optional<std::string>& duplicate() const { return duplicate_; }
+
+ private:
+  struct Open {
+    bool object;
+    std::vector<std::string> keys;  // a line's objects have at most 15 keys: a scan beats a set
+    std::string key;
+    std::size_t elements;
+  };
+  void count_element() {
+    if (!open_.empty() && !open_.back().object) ++open_.back().elements;
+  }
+  std::string path() const {
+    std::string p;
+    for (std::size_t i = 1; i < open_.size(); ++i) {
+      const Open& parent = open_[i - 1];
+      if (parent.object) p += (p.empty() ? "" : ".") + parent.key;
+      else p += "[" + std::to_string(parent.elements - 1) + "]";
+    }
+    return p;
+  }
+  std::vector<Open> open_;
+  std::optional<std::string> duplicate_;
+};
+
+// nlohmann's messages start with "[json.exception.parse_error.101] "; the reader's own prefix
+// ("not valid JSON") says the same.
+std::string json_message(const json::exception& e) {
+  const std::string what = e.what();
+  const std::size_t end = what.find("] ");
+  return what.rfind("[json.exception.", 0) == 0 && end != std::string::npos ? what.substr(end + 2) : what;
+}
+
+json parse_json(const std::string& line, const SourceMark& where) {
+  DuplicateKeyCheck check;
+  json doc;
+  try {
+    doc = json::parse(line, std::ref(check));
+  } catch (const json::exception& e) {
+    // Syntax errors, and numbers past a double's range (1e999: out_of_range.406).
+    throw InputError(where, "not valid JSON: " + json_message(e));
+  }
+  if (check.duplicate()) throw InputError(where, "field '" + *check.duplicate() + "' appears twice");
+  return doc;
 }
 
 template <class V>
@@ -154,18 +243,19 @@ std::string format_detection_line(const Detection& d) {
 }
 
 Detection parse_detection_line(const std::string& line, const SourceMark& where) {
+  using L = JsonlLimits;
   const json doc = parse_json(line, where);
   const Field root(doc, "", where);
   root.only({"camera_index", "camera_name", "frame_index", "stamp_s", "skeletons"});
   Detection d;
   const std::int64_t ci = root.at("camera_index").integer();
-  if (ci < 0 || ci > 1'000'000) root.at("camera_index").fail("must be >= 0");
+  if (ci < 0 || ci > 1'000'000) root.at("camera_index").fail("must be in [0, 1000000]");
   d.camera_index = static_cast<int>(ci);
   d.camera_name = root.at("camera_name").string();
   d.frame_index = root.at("frame_index").unsigned_integer();
-  d.stamp_s = root.at("stamp_s").number();
+  d.stamp_s = root.at("stamp_s").stamp();
   const Field skeletons = root.at("skeletons");
-  const std::size_t n = skeletons.array_size();
+  const std::size_t n = skeletons.array_size_at_most(L::kMaxSkeletonsPerDetection);
   d.skeletons.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Field s = skeletons.at(k);
@@ -178,10 +268,11 @@ Detection parse_detection_line(const std::string& line, const SourceMark& where)
       const Field j(it.value(), joints.path() + "." + it.key(), where);
       j.only({"p_camera_m", "uv_px", "confidence", "valid"});
       DetectedJoint& dj = out.joints[index(joint)];
-      dj.p_camera_m = j.at("p_camera_m").vec<3>();
-      dj.uv_px = j.at("uv_px").vec<2>();
+      dj.p_camera_m = j.at("p_camera_m").point(L::kMaxCameraDistance_m);
+      dj.uv_px = j.at("uv_px").vec<2>(L::kMaxPixel_px);
       dj.confidence = static_cast<float>(j.at("confidence").number_in(0.0, 1.0));
       dj.valid = j.at("valid").boolean();
+      // In front of the camera (OpenCV frame: z forward); an invalid joint's point is not used.
       if (dj.valid && !(dj.p_camera_m.z() > 0.0)) j.at("p_camera_m").fail("a valid joint needs z > 0");
     }
   }
@@ -236,15 +327,18 @@ std::string format_track_line(const TrackFrame& f) {
 }
 
 TrackFrame parse_track_line(const std::string& line, const SourceMark& where) {
+  using L = JsonlLimits;
   const json doc = parse_json(line, where);
   const Field root(doc, "", where);
   root.only({"stamp_s", "camera_index", "frame_index", "tracks"});
   TrackFrame f;
-  f.stamp_s = root.at("stamp_s").number();
-  f.camera_index = static_cast<int>(root.at("camera_index").integer());
+  f.stamp_s = root.at("stamp_s").stamp();
+  const std::int64_t ci = root.at("camera_index").integer();
+  if (ci < -1 || ci > 1'000'000) root.at("camera_index").fail("must be in [-1, 1000000]");
+  f.camera_index = static_cast<int>(ci);
   f.frame_index = root.at("frame_index").unsigned_integer();
   const Field tracks = root.at("tracks");
-  f.tracks.resize(tracks.array_size());
+  f.tracks.resize(tracks.array_size_at_most(L::kMaxTracksPerLine));
   for (std::size_t k = 0; k < f.tracks.size(); ++k) {
     const Field t = tracks.at(k);
     t.only({"id", "created_s", "last_seen_s", "age_s", "detections", "validated", "centroid_xy_m",
@@ -252,13 +346,13 @@ TrackFrame parse_track_line(const std::string& line, const SourceMark& where) {
     TrackEstimate& e = f.tracks[k];
     e.stamp_s = f.stamp_s;
     e.id = t.at("id").unsigned_integer();
-    e.created_s = t.at("created_s").number();
-    e.last_seen_s = t.at("last_seen_s").number();
+    e.created_s = t.at("created_s").stamp();
+    e.last_seen_s = t.at("last_seen_s").stamp();
     t.at("age_s").number();  // derived (stamp_s - created_s); checked, not stored
-    e.detections = static_cast<int>(t.at("detections").integer());
+    e.detections = static_cast<int>(t.at("detections").integer_in(0, std::numeric_limits<int>::max()));
     e.validated = t.at("validated").boolean();
-    e.centroid_xy_m = t.at("centroid_xy_m").vec<2>();
-    e.centroid_v_xy_mps = t.at("centroid_v_xy_mps").vec<2>();
+    e.centroid_xy_m = t.at("centroid_xy_m").vec<2>(L::kMaxWorldDistance_m);
+    e.centroid_v_xy_mps = t.at("centroid_v_xy_mps").vec<2>(L::kMaxSpeed_mps);
     const Field joints = t.at("joints");
     for (auto it = joints.object().begin(); it != joints.object().end(); ++it) {
       const Joint joint = joint_key(joints, it.key(), where);
@@ -266,19 +360,19 @@ TrackFrame parse_track_line(const std::string& line, const SourceMark& where) {
       j.only({"p_world_m", "v_world_mps", "cov_p_m2", "confidence", "last_seen_s"});
       JointEstimate& je = e.joints[index(joint)];
       je.present = true;
-      je.p_world_m = j.at("p_world_m").vec<3>();
-      je.v_world_mps = j.at("v_world_mps").vec<3>();
-      const Eigen::Matrix<double, 9, 1> c = j.at("cov_p_m2").vec<9>();
+      je.p_world_m = j.at("p_world_m").point(L::kMaxWorldDistance_m);
+      je.v_world_mps = j.at("v_world_mps").vec<3>(L::kMaxSpeed_mps);
+      const Eigen::Matrix<double, 9, 1> c = j.at("cov_p_m2").vec<9>(L::kMaxVariance_m2);
       je.cov_p_m2 = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(c.data());
       je.confidence = j.at("confidence").number_in(0.0, 1.0);
-      je.last_seen_s = j.at("last_seen_s").number();
+      je.last_seen_s = j.at("last_seen_s").stamp();
     }
     const Field baselines = t.at("baselines");
     for (auto it = baselines.object().begin(); it != baselines.object().end(); ++it) {
       const Field b(it.value(), baselines.path() + "." + it.key(), where);
       const std::string& name = it.key();
       int window = 0;
-      if (name.size() < 4 || name.compare(0, 3, "maf") != 0 ||
+      if (name.size() < 4 || name.size() > 9 || name.compare(0, 3, "maf") != 0 ||
           std::sscanf(name.c_str() + 3, "%d", &window) != 1 || window < 1 || "maf" + std::to_string(window) != name)
         b.fail("baseline names are maf<k>");
       BaselineEstimate be;
@@ -289,8 +383,8 @@ TrackFrame parse_track_line(const std::string& line, const SourceMark& where) {
         j.only({"p_world_m", "samples"});
         BaselineJoint& bj = be.joints[index(joint)];
         bj.present = true;
-        bj.p_world_m = j.at("p_world_m").vec<3>();
-        bj.samples = static_cast<int>(j.at("samples").integer());
+        bj.p_world_m = j.at("p_world_m").point(L::kMaxWorldDistance_m);
+        bj.samples = static_cast<int>(j.at("samples").integer_in(0, window));
       }
       e.baselines.push_back(be);
     }
@@ -301,15 +395,12 @@ TrackFrame parse_track_line(const std::string& line, const SourceMark& where) {
 namespace {
 
 template <class F>
-void for_each_line(const std::filesystem::path& file, F&& f) {
-  std::ifstream in(file);
-  if (!in) throw InputError(SourceMark{file.string(), 0, 0}, "cannot open file");
+void for_each_line(const std::filesystem::path& file, std::size_t max_line_bytes, F&& f) {
+  LineReader in(file, max_line_bytes);
   std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    f(line, SourceMark{file.string(), n, 0});
+  while (in.next(line)) {
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    f(line, SourceMark{file.string(), in.line_number(), 0});
   }
 }
 
@@ -317,7 +408,8 @@ void for_each_line(const std::filesystem::path& file, F&& f) {
 
 void for_each_detection(const std::filesystem::path& file,
                         const std::function<void(Detection&&, const SourceMark&)>& sink) {
-  for_each_line(file, [&](const std::string& line, const SourceMark& where) { sink(parse_detection_line(line, where), where); });
+  for_each_line(file, JsonlLimits::kMaxDetectionLineBytes,
+                [&](const std::string& line, const SourceMark& where) { sink(parse_detection_line(line, where), where); });
 }
 
 std::vector<Detection> read_detections(const std::filesystem::path& file) {
@@ -328,7 +420,8 @@ std::vector<Detection> read_detections(const std::filesystem::path& file) {
 
 std::vector<TrackFrame> read_tracks(const std::filesystem::path& file) {
   std::vector<TrackFrame> out;
-  for_each_line(file, [&](const std::string& line, const SourceMark& where) { out.push_back(parse_track_line(line, where)); });
+  for_each_line(file, JsonlLimits::kMaxTrackLineBytes,
+                [&](const std::string& line, const SourceMark& where) { out.push_back(parse_track_line(line, where)); });
   return out;
 }
 

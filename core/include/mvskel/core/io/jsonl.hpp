@@ -1,7 +1,8 @@
 #pragma once
 // JSON-lines files of the tracker (docs/formats.md): detections (the detector's output, the fusion
 // node's input) and tracks (the fusion node's output). One JSON object per line; readers are
-// strict (unknown or missing fields, wrong types are an InputError naming file:line and field).
+// strict: unknown, missing or repeated fields, wrong types, numbers no sensor can produce and lines
+// past the limits below are an InputError naming file:line and the field.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -15,6 +16,30 @@
 #include "mvskel/core/track.hpp"
 
 namespace mvskel::core::io {
+
+// What the readers accept (docs/formats.md, "Limits"). They bound the memory one line can take
+// (a parsed line needs about six times its text) and keep out values no Kinect network produces.
+struct JsonlLimits {
+  // One detection holds the people one camera sees in one frame: the CNN backends report at most
+  // 96 (tracker/detector/cnn); the simulated one a scene's people (at most 256) and its false
+  // positives (Poisson, mean at most 20). A written skeleton is about 2.7 kB.
+  static constexpr std::size_t kMaxSkeletonsPerDetection = 512;
+  static constexpr std::size_t kMaxDetectionLineBytes = 2u << 20;  // 2 MiB
+  // One tracks line holds every live track: the fusion's max_tracks is at most 10000
+  // (tracker/fusion/fusion_settings), and a written track is at most about 6 kB.
+  static constexpr std::size_t kMaxTracksPerLine = 10000;
+  static constexpr std::size_t kMaxTrackLineBytes = 64u << 20;  // 64 MiB
+  // A camera-frame point: a Kinect v2 measures depth to 4.5 m (8 m unreliably); a lifted joint
+  // farther than 100 m from its camera, or behind it, is a corrupt value.
+  static constexpr double kMaxCameraDistance_m = 100.0;
+  // World-frame points and ground-plane centroids: a building or a campus, not a planet.
+  static constexpr double kMaxWorldDistance_m = 10000.0;
+  static constexpr double kMaxSpeed_mps = 1000.0;
+  static constexpr double kMaxVariance_m2 = 1e8;  // (10 km)^2
+  static constexpr double kMaxPixel_px = 1e5;     // |u|, |v|: ten times the widest camera image
+  // Stamps: seconds from the scene start, or a Unix time (1.7e9 s in 2024) on a real network.
+  static constexpr double kMaxStamp_s = 1e10;
+};
 
 // One line of a tracks file: the tracks at stamp_s. Written after applying the detection of
 // (camera_index, frame_index), or on a fixed output grid, then camera_index = -1, frame_index = 0.
