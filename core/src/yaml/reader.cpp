@@ -5,7 +5,11 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <string_view>
+
+#include <yaml-cpp/depthguard.h>
 
 #include "mvskel/core/io/read_file.hpp"
 
@@ -58,6 +62,81 @@ std::string child_path(const std::string& parent, std::string_view key) {
   return parent.empty() ? std::string(key) : parent + "." + std::string(key);
 }
 
+// How deep a document may nest. mvskel's files need fewer than 10 levels (a scene's
+// cameras[i].model.colour.distortion is 5); yaml-cpp recurses once per level and gives up at 2000
+// with "bad file" at a position past the document, so the depth is checked before it parses.
+constexpr int kMaxNestingDepth = 64;
+
+// The first place in `text` nested deeper than kMaxNestingDepth, or nothing. Counts block levels
+// (distinct indentations, and each "- " that opens a sequence entry on a line) and flow levels
+// ('[' and '{' outside quotes and comments); block scalars (| and >) are skipped. It is a bound on
+// the depth, not a YAML parser: a document it lets through is parsed (and checked) by yaml-cpp.
+std::optional<SourceMark> too_deep(const std::string& text, const std::string& file) {
+  std::vector<int> indents;            // indentation of the open block levels
+  int flow = 0;                        // open '[' and '{'
+  char quote = 0;                      // inside a quoted scalar: its quote character
+  int block_scalar_indent = -1;        // inside a | or > scalar: the indentation of its key's line
+  int line_no = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t eol = std::min(text.find('\n', pos), text.size());
+    const std::string_view line(text.data() + pos, eol - pos);
+    ++line_no;
+    pos = eol + 1;
+    const std::size_t first = line.find_first_not_of(' ');
+    if (first == std::string_view::npos) continue;  // blank lines say nothing about structure
+    const int indent = static_cast<int>(first);
+    if (block_scalar_indent >= 0) {
+      if (indent > block_scalar_indent) continue;  // the scalar's text
+      block_scalar_indent = -1;
+    }
+    std::size_t i = first;
+    int depth_here = 0;
+    if (flow == 0 && quote == 0) {
+      if (line[i] == '#') continue;
+      while (!indents.empty() && indents.back() > indent) indents.pop_back();
+      if (indents.empty() || indents.back() < indent) indents.push_back(indent);
+      // "- - - x": each dash opens one more level on the same line.
+      while (i + 1 < line.size() && line[i] == '-' && line[i + 1] == ' ') {
+        ++depth_here;
+        i = line.find_first_not_of(' ', i + 1);
+        if (i == std::string_view::npos) i = line.size();
+        if (static_cast<int>(indents.size()) + depth_here > kMaxNestingDepth)
+          return SourceMark{file, line_no, static_cast<int>(i) + 1};
+      }
+    }
+    const int block = static_cast<int>(indents.size()) + depth_here;
+    if (block > kMaxNestingDepth) return SourceMark{file, line_no, indent + 1};
+    for (; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quote) {
+        if (c == '\\' && quote == '"') ++i;
+        else if (c == quote) quote = 0;
+        continue;
+      }
+      if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) break;
+      if (c == '"' || c == '\'') {
+        if (i == 0 || std::string_view(" \t[{,:-").find(line[i - 1]) != std::string_view::npos) quote = c;
+        continue;
+      }
+      if (c == '[' || c == '{') {
+        if (block + ++flow > kMaxNestingDepth) return SourceMark{file, line_no, static_cast<int>(i) + 1};
+      } else if ((c == ']' || c == '}') && flow > 0) {
+        --flow;
+      }
+    }
+    // "key: |" or "key: >-": the lines indented below it are text, whatever they hold.
+    if (flow == 0 && quote == 0 && line.find_last_of("|>") != std::string_view::npos) {
+      const std::string_view tail = line.substr(0, line.find(" #"));
+      const std::size_t bar = tail.find_last_of("|>");
+      if (tail.find_first_not_of("+-0123456789 \t", bar + 1) == std::string_view::npos &&
+          (bar == 0 || tail[bar - 1] == ' '))
+        block_scalar_indent = indent;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 // ---- Range ----
@@ -87,9 +166,16 @@ SourceMark mark_of(const YAML::Node& node, const std::string& file, const Source
 }
 
 YAML::Node parse_document(const std::string& text, const std::string& file) {
+  if (auto deep = too_deep(text, file))
+    throw InputError(*deep, "nested more than " + std::to_string(kMaxNestingDepth) +
+                                " levels deep (mvskel's files need fewer than 10; the parser would recurse once a level)");
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // What the scan above does not count (e.g. nesting through aliases) still stops here.
+    throw InputError({file, e.mark.line + 1, e.mark.column + 1},
+                     "nested too deeply for the YAML parser (it stops at " + std::to_string(e.depth()) + " levels)");
   } catch (const YAML::ParserException& e) {
     throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {

@@ -172,6 +172,34 @@ TEST(YamlReader, SyntaxErrorsEmptyAndMultipleDocuments) {
             std::string::npos);
 }
 
+// Deep nesting: yaml-cpp recurses once a level and, past its own limit, says only "bad file" at a
+// place after the document; the reader names the first line past its limit and says why.
+TEST(YamlReader, NestingTooDeepNamesTheLineAndSaysWhy) {
+  std::string flow = "a: ";
+  for (int i = 0; i < 10000; ++i) flow += "[";
+  EXPECT_EQ(error_of([&] { parse_document(flow + "\n", "t.yaml"); }),
+            "t.yaml:1:67: nested more than 64 levels deep (mvskel's files need fewer than 10; the parser would "
+            "recurse once a level)");
+  std::string block = "top:\n";
+  for (int i = 1; i < 100; ++i) block += std::string(static_cast<std::size_t>(2 * i), ' ') + "k" + std::to_string(i) + ":\n";
+  const std::string e = error_of([&] { parse_document(block, "t.yaml"); });
+  EXPECT_EQ(e.rfind("t.yaml:65:", 0), 0u) << e;
+  EXPECT_NE(e.find("nested more than 64 levels deep"), std::string::npos) << e;
+  std::string dashes = "x:\n";
+  for (int i = 0; i < 100; ++i) dashes += "- ";
+  dashes += "1\n";
+  EXPECT_NE(error_of([&] { parse_document(dashes, "t.yaml"); }).find("t.yaml:2:"), std::string::npos);
+  // Brackets in quoted strings, comments and block scalars are text, not nesting.
+  std::string text = "s: \"" + std::string(200, '[') + "\"\nc: 1 # " + std::string(200, '{') + "\nb: |\n  " +
+                     std::string(200, '[') + "\nn: [[1, 2], [3]]\n";
+  EXPECT_EQ(error_of([&] { parse_document(text, "t.yaml"); }), "");
+  // 60 levels, within the limit, parse.
+  std::string ok = "a: ";
+  for (int i = 0; i < 60; ++i) ok += "[";
+  for (int i = 0; i < 60; ++i) ok += "]";
+  EXPECT_EQ(error_of([&] { parse_document(ok + "\n", "t.yaml"); }), "");
+}
+
 TEST(YamlReader, SequencesNameTheirElements) {
   const std::vector<Value> items = root("xs:\n  - 1\n  - oops\n").as_map({"xs"}).get("xs").as_sequence();
   ASSERT_EQ(items.size(), 2u);
