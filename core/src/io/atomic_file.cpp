@@ -1,6 +1,7 @@
 #include "mvskel/core/io/atomic_file.hpp"
 
 #include <atomic>
+#include <cstring>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -38,7 +39,59 @@ void write_encoded(const fs::path& path, const cv::Mat& image, const std::string
   write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
+// The list of pending temporaries: fixed slots, so that a signal handler can walk it without a
+// lock or an allocation. A slot is Free, being Filled by a writer, Listed (its path complete), or
+// Claimed by the handler (which then owns it until the process ends).
+enum SlotState : int { kFree = 0, kFilling = 1, kListed = 2, kClaimed = 3 };
+constexpr std::size_t kSlots = 256, kPathBytes = 4096;
+struct Slot {
+  std::atomic<int> state{kFree};
+  char path[kPathBytes];
+};
+Slot g_slots[kSlots];
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
+
+// Lists a temporary for its lifetime.
+class PendingTemporary {
+ public:
+  explicit PendingTemporary(const fs::path& tmp) {
+    const std::string& name = tmp.native();
+    if (name.size() >= kPathBytes) return;
+    for (std::size_t i = 0; i < kSlots; ++i) {
+      int expected = kFree;
+      if (!g_slots[i].state.compare_exchange_strong(expected, kFilling)) continue;
+      std::memcpy(g_slots[i].path, name.c_str(), name.size() + 1);
+      g_slots[i].state.store(kListed, std::memory_order_release);
+      slot_ = static_cast<int>(i);
+      return;
+    }
+  }
+  ~PendingTemporary() {
+    if (slot_ < 0) return;
+    int expected = kListed;  // a slot the handler claimed stays claimed: the process is ending
+    if (g_slots[slot_].state.compare_exchange_strong(expected, kFilling)) g_slots[slot_].state.store(kFree);
+  }
+  PendingTemporary(const PendingTemporary&) = delete;
+  PendingTemporary& operator=(const PendingTemporary&) = delete;
+
+ private:
+  int slot_ = -1;
+};
+
 }  // namespace
+
+void remove_pending_temporaries() noexcept {
+  for (Slot& slot : g_slots) {
+    int expected = kListed;
+    if (slot.state.compare_exchange_strong(expected, kClaimed)) ::unlink(slot.path);
+  }
+}
+
+std::size_t pending_temporaries() noexcept {
+  std::size_t n = 0;
+  for (const Slot& slot : g_slots) n += slot.state.load() == kListed ? 1 : 0;
+  return n;
+}
 
 fs::path atomic_temp_path(const fs::path& path) {
   static std::atomic<unsigned> counter{0};
@@ -57,6 +110,7 @@ fs::path atomic_temp_path(const fs::path& path) {
 void write_via_temp(const fs::path& path, const std::function<void(const fs::path&)>& write) {
   ensure_parent(path);
   const fs::path tmp = atomic_temp_path(path);
+  const PendingTemporary listed(tmp);
   try {
     write(tmp);
     if (!fs::exists(tmp)) throw write_error(path, "the writer produced no file");
@@ -91,15 +145,16 @@ void write_jpeg(const fs::path& path, const cv::Mat& bgr, int quality) {
 }
 
 struct AtomicLineWriter::Impl {
-  fs::path path, temp;
+  Impl(const fs::path& target) : path(target), temp(atomic_temp_path(target)), listed(temp) {}
+  fs::path path, temp;  // temp: unique, so two writers of one target cannot collide
+  PendingTemporary listed;
   std::ofstream out;
   bool committed = false;
 };
 
-AtomicLineWriter::AtomicLineWriter(const fs::path& path) : impl_(std::make_unique<Impl>()) {
+AtomicLineWriter::AtomicLineWriter(const fs::path& path) {
   ensure_parent(path);
-  impl_->path = path;
-  impl_->temp = atomic_temp_path(path);  // unique: two writers of one target cannot collide
+  impl_ = std::make_unique<Impl>(path);
   impl_->out.open(impl_->temp, std::ios::binary | std::ios::trunc);
   if (!impl_->out) throw write_error(path, "cannot open for writing");
 }

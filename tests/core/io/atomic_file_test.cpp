@@ -52,6 +52,30 @@ TEST(AtomicFile, FailedWriterKeepsOldContentAndLeavesNoTemporary) {
   EXPECT_EQ(files, 1);
 }
 
+// The temporaries a signal handler removes are exactly those open now: listed while written,
+// unlisted once renamed into place, and removed (file and listing) by remove_pending_temporaries.
+TEST(AtomicFile, PendingTemporariesAreListedWhileWrittenAndRemovedOnRequest) {
+  const fs::path dir = fresh_dir("pending");
+  EXPECT_EQ(io::pending_temporaries(), 0u);
+  std::size_t while_written = 0;
+  io::write_via_temp(dir / "a.txt", [&](const fs::path& tmp) {
+    std::ofstream(tmp) << "a";
+    while_written = io::pending_temporaries();
+  });
+  EXPECT_EQ(while_written, 1u);
+  EXPECT_EQ(io::pending_temporaries(), 0u);
+  {
+    io::AtomicLineWriter w(dir / "lines.jsonl");
+    w.write_line("{}");
+    EXPECT_EQ(io::pending_temporaries(), 1u);
+    EXPECT_EQ(names_in(dir).size(), 2u) << "a.txt and the writer's temporary";
+    io::remove_pending_temporaries();
+    EXPECT_EQ(io::pending_temporaries(), 0u);
+    EXPECT_EQ(names_in(dir), (std::vector<std::string>{"a.txt"}));
+  }
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"a.txt"}));
+}
+
 TEST(AtomicFile, TemporaryKeepsTheExtension) {
   const fs::path dir = fresh_dir("ext");
   fs::path seen;

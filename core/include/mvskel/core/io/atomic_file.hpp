@@ -7,6 +7,7 @@
 //
 // Failures (a folder that cannot be created, a full disk, a file in the way) are an InputError
 // naming the target file: they are the user's to fix. The target's parent folders are created.
+#include <cstddef>
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
@@ -59,5 +60,15 @@ void write_jpeg(const std::filesystem::path& path, const cv::Mat& bgr, int quali
 // the target's folder (so the final rename stays on one file system), with the target's extension
 // (for encoders that choose the format by extension).
 std::filesystem::path atomic_temp_path(const std::filesystem::path& path);
+
+// Every temporary the writers above hold open is listed, process-wide, until it is renamed into
+// place or removed. A process ended by a signal runs no destructors, so its signal handler calls
+// remove_pending_temporaries(), which unlinks the listed ones: only atomics and unlink(2), both
+// async-signal-safe (POSIX.1-2017, 2.4.3). Up to 256 temporaries at once are listed (the program's
+// writers hold a handful); one past that, or a name longer than 4095 bytes, is still removed on
+// any error, only not from a signal handler.
+void remove_pending_temporaries() noexcept;
+// How many temporaries are listed now (tests).
+std::size_t pending_temporaries() noexcept;
 
 }  // namespace mvskel::core::io
