@@ -1,8 +1,7 @@
 #include "scene/camera_parser.hpp"
 
-#include <cctype>
-
 #include "mvskel/core/io/iai_kinect2.hpp"
+#include "mvskel/core/io/rig_file.hpp"
 #include "mvskel/core/transform.hpp"
 #include "mvskel/sim/sensor/sensor_presets.hpp"
 #include "scene/room_parser.hpp"
@@ -27,14 +26,16 @@ core::ColourResolution parse_resolution(MapReader& r) {
 core::PinholeCamera parse_intrinsics(const Value& value) {
   MapReader r = value.as_map({"width_px", "height_px", "fx_px", "fy_px", "cx_px", "cy_px", "distortion"});
   core::PinholeCamera c;
-  c.width_px = static_cast<int>(r.get("width_px").as_integer(1, 8192));
-  c.height_px = static_cast<int>(r.get("height_px").as_integer(1, 8192));
+  const int max_side_px = core::io::CalibrationLimits::kMaxImageSide_px;
+  c.width_px = static_cast<int>(r.get("width_px").as_integer(1, max_side_px));
+  c.height_px = static_cast<int>(r.get("height_px").as_integer(1, max_side_px));
   c.fx_px = r.number("fx_px", Range::positive());
   c.fy_px = r.number("fy_px", Range::positive());
   c.cx_px = r.number("cx_px", Range::half_open(0.0, c.width_px));
   c.cy_px = r.number("cy_px", Range::half_open(0.0, c.height_px));
   if (auto d = r.find("distortion")) {
-    const std::vector<double> k = d->as_numbers(5);
+    const double max_k = core::io::CalibrationLimits::kMaxDistortion;
+    const std::vector<double> k = d->as_numbers(5, Range::closed(-max_k, max_k));
     c.distortion = {k[0], k[1], k[2], k[3], k[4]};
   }
   return c;
@@ -98,8 +99,14 @@ core::KinectCalibration parse_model(const Value& value, const std::filesystem::p
       } catch (const core::InputError& e) {
         t->fail(e.message());
       }
+      const double baseline_m = calib.T_colour_depth.translation().norm();
+      if (baseline_m > core::io::CalibrationLimits::kMaxColourDepthBaseline_m)
+        t->fail("the colour and depth cameras are " + std::to_string(baseline_m) +
+                " m apart, more than 1 m (a Kinect v2's are 0.052 m)");
     }
-    calib.depth_shift_m = r.number_or("depth_shift_m", 0.0, Range::closed(-1.0, 1.0));
+    using Limits = core::io::CalibrationLimits;
+    calib.depth_shift_m =
+        r.number_or("depth_shift_m", 0.0, Range::closed(-Limits::kMaxDepthShift_m, Limits::kMaxDepthShift_m));
   }
   r.finish();  // e.g. colour_resolution next to explicit intrinsics has no effect: say so
   return calib;
@@ -161,10 +168,7 @@ CameraDefaults::CameraDefaults()
     : calib(core::kinect_v2_preset(core::ColourResolution::QHD540p)), sensor(*sensor::sensor_preset("kinect_v2")) {}
 
 void check_name(const Value& value, const std::string& name) {
-  if (name.empty()) value.fail("name must not be empty");
-  for (char ch : name)
-    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
-      value.fail("name '" + name + "' may hold only letters, digits, '_', '-' and '.'");
+  if (auto problem = core::io::name_problem(name)) value.fail(*problem);
 }
 
 CameraDefaults parse_camera_defaults(const Value& value, const std::filesystem::path& base_dir) {
@@ -185,6 +189,9 @@ SceneCamera parse_camera(const Value& value, const CameraDefaults& defaults, con
   const Value name = r.get("name");
   cam.name = name.as_string();
   check_name(name, cam.name);
+  // A camera's folder of a rendered run sits beside the run's own files (docs/formats.md).
+  for (const char* file : {"manifest.json", "frames.jsonl", "ground_truth.jsonl", "rig.yaml", "detections.jsonl"})
+    if (cam.name == file) name.fail("camera name '" + cam.name + "' is the name of a file of a rendered folder");
   cam.calib = defaults.calib;
   if (auto m = r.find("model")) cam.calib = parse_model(*m, base_dir);
   cam.T_world_colour = parse_pose(r.get("pose"), room);

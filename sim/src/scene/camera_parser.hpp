@@ -20,7 +20,8 @@ CameraDefaults parse_camera_defaults(const core::yaml::Value& value, const std::
 // `room` is used for the position check (camera inside the room, not in a wall).
 SceneCamera parse_camera(const core::yaml::Value& value, const CameraDefaults& defaults, const Room& room,
                          const std::filesystem::path& base_dir);
-// Names end up in file names and in `--cameras a,b` lists: letters, digits, '_', '-', '.'.
+// Names end up in file names and in `--cameras a,b` lists: core::io::name_problem's rule (1 to 64
+// letters, digits, '_', '-', '.'); a name it refuses is an InputError at `value`.
 void check_name(const core::yaml::Value& value, const std::string& name);
 
 }  // namespace mvskel::sim::scene

@@ -35,8 +35,7 @@ Scene parse_root(const YAML::Node& root, const std::string& file, const std::fil
   MapReader r = doc.as_map(
       {"duration_s", "seed", "room", "camera_defaults", "cameras", "people", "detector", "tracker"});
   Scene s;
-  // One hour: scenes are simulated frame by frame; longer runs belong in several scenes.
-  s.duration_s = r.number_or("duration_s", s.duration_s, Range{0.0, 3600.0, false, true});
+  s.duration_s = r.number_or("duration_s", s.duration_s, Range::left_open(0.0, kMaxSceneDuration_s));
   s.seed = r.unsigned_or("seed", s.seed);
   s.room = scene::parse_room(r.find("room").value_or(Value()));
 
@@ -55,7 +54,11 @@ Scene parse_root(const YAML::Node& root, const std::string& file, const std::fil
   }
 
   if (auto people = r.find("people")) {
-    for (const Value& p : people->as_sequence()) {
+    const std::vector<Value> person_values = people->as_sequence();
+    if (person_values.size() > kMaxScenePeople)
+      people->fail(std::to_string(person_values.size()) + " people, more than the limit of " +
+                   std::to_string(kMaxScenePeople));
+    for (const Value& p : person_values) {
       humans::PersonSpec person = scene::parse_person(p, static_cast<int>(s.people.size()), s.room, base_dir);
       for (const auto& other : s.people)
         if (other.name == person.name)

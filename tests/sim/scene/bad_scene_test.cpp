@@ -181,6 +181,21 @@ const std::vector<BadScene>& bad_scenes() {
       {"detector_not_a_map", std::string(kCamera) + "detector: openpose\n", 4, 11,
        "detector: expected a mapping of settings"},
       {"tracker_not_a_map", std::string(kCamera) + "tracker: [1, 2]\n", 4, 10, "tracker: expected a mapping of settings"},
+      // Limits: names are folder names of a rendered run, people bounded, nesting bounded.
+      {"camera_name_too_long",
+       "cameras:\n  - name: " + std::string(65, 'C') + "\n    pose: {position: [-2, -2, 2], look_at: [0, 0, 1]}\n", 2, 11,
+       "name of 65 characters is longer than 64"},
+      {"camera_named_like_a_render_file",
+       "cameras:\n  - name: rig.yaml\n    pose: {position: [-2, -2, 2], look_at: [0, 0, 1]}\n", 2, 11,
+       "camera name 'rig.yaml' is the name of a file of a rendered folder"},
+      {"too_many_people", std::string(kCamera) + "people: [" + [] {
+         std::string items;
+         for (int i = 0; i < 257; ++i) items += "p, ";
+         return items;
+       }() + "]\n",
+       4, 9, "257 people, more than the limit of 256"},
+      {"nested_too_deep", std::string(kCamera) + "room: " + std::string(100, '[') + "\n", 4, 70,
+       "nested more than 64 levels deep"},
   };
   return cases;
 }

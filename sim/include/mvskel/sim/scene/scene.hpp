@@ -1,5 +1,6 @@
 #pragma once
 // A scene: the simulator's main input (docs/scene-format.md describes the YAML field by field).
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -42,6 +43,13 @@ struct SceneCamera {
   sensor::CalibrationErrorParams calibration_error;     // what the tracker is handed differs by this
   core::SourceMark mark;
 };
+
+// One hour: scenes are simulated frame by frame, and longer runs belong in several scenes. The
+// loader holds `duration_s` to it and the command line's --duration options too.
+inline constexpr double kMaxSceneDuration_s = 3600.0;
+// A room of people; the detections format holds at most 512 skeletons a line (core/io/jsonl.hpp),
+// which leaves room for the simulated detector's false positives.
+inline constexpr std::size_t kMaxScenePeople = 256;
 
 struct Scene {
   std::filesystem::path path;  // the file it was loaded from (empty when built in code)
