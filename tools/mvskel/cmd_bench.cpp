@@ -50,7 +50,8 @@ const cli::Registration reg{{"bench", "Simulate, detect, fuse and score a scene 
     auto args = std::make_shared<BenchArgs>();
     app.add_option("scene", args->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
     app.add_option("-o,--out", args->out_dir, "Write the report (JSON, CSV, Markdown, PNG) into this folder");
-    app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(cli::positive_number());
+    app.add_option("--duration", args->duration_s, "Override the scene's duration (s, at most 3600)")
+        ->check(cli::scene_duration());
     app.add_option("--backend", args->backend, "Override the detector backend: simulated, cnn (the scene's CNN model), movenet, "
                    "posenet or openpose (needs the scene's detector.cnn.openpose files)")
         ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet", "openpose"}));

@@ -120,11 +120,12 @@ const cli::Registration reg{{"calibrate-offsets",
   [](CLI::App& app) -> std::function<int()> {
     auto a = std::make_shared<CalibrateArgs>();
     app.add_option("scene", a->scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
-    app.add_option("--duration", a->duration_s, "Seconds of the scene to simulate (default 3)")->check(cli::positive_number());
+    app.add_option("--duration", a->duration_s, "Seconds of the scene to simulate (default 3, at most 3600)")
+        ->check(cli::scene_duration());
     app.add_option("--sensor", a->sensor, "Replace every camera's sensor model by this preset (ideal, kinect_v2, ...)");
     app.add_option("--max-offset", a->max_abs_offset_m,
                    "Samples farther than this (m) from the surface are rejected (wrong surface), default 0.3")
-        ->check(cli::positive_number());
+        ->check(cli::positive_at_most(1.0, "a joint lies within a metre of the body's surface"));
     app.add_option("-o,--output", a->output, "Write the YAML snippet here (default: print it)");
     return [a] { return run_calibrate(*a); };
   }}};

@@ -1,8 +1,8 @@
-// `mvskel check scene.yaml`: loads a scene with every check the loader makes, reads what a run
-// would read first (the tracker: and detector: sections; each person's clip, rig map and body),
-// and prints what it holds (cameras, people, duration) and how much of the floor the cameras
-// cover. A bad scene is one error line `file:LINE:COL: message` and exit code 2 (main.cpp prints
-// InputError).
+// `mvskel check scene.yaml`: loads a scene with every check the loader makes, runs what a render
+// runs before its first capture (the tracker: and detector: sections; the simulator's set-up:
+// each person's clip, rig map and body, each camera's sensor, registration and clock), and prints
+// what it holds (cameras, people, duration) and how much of the floor the cameras cover. A bad
+// scene is one error line `file:LINE:COL: message` and exit code 2 (main.cpp prints InputError).
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "mvskel/sim/humans/human.hpp"
+#include "mvskel/sim/simulator.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "mvskel/tracker/detector/detector_settings.hpp"
 #include "mvskel/tracker/fusion/fusion_settings.hpp"
@@ -112,11 +113,13 @@ const cli::Registration reg{{"check", "Validate a scene file and print a summary
     app.add_option("scene", *file, "scene file (YAML, docs/scene-format.md)")->required();
     return [file] {
       const Scene scene = sim::scene::load_scene(*file);
-      // The sections the loader keeps as YAML for the tracker's parsers, and the people as the
-      // simulator builds them (a bad rig map or body asset is otherwise found at render time).
+      // The sections the loader keeps as YAML for the tracker's parsers.
       pipeline::fusion_settings(scene);
       pipeline::detector_settings(scene);
-      for (const auto& person : scene.people) sim::humans::make_human(person);
+      // The simulator's set-up, the one `render` and `bench` run before their first capture: every
+      // person's clip, rig map and body, the room's meshes, each camera's sensor model,
+      // registration and clock schedule. So a scene check passes, render does not refuse.
+      const sim::Simulator simulator(scene);
       print_summary(scene, std::cout);
       return 0;
     };

@@ -1,8 +1,11 @@
 // `mvskel fuse`: the fusion node on a file of detections (docs/formats.md) -> a file of tracks.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <optional>
+
+#include <fmt/format.h>
 
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/io/atomic_file.hpp"
@@ -12,6 +15,7 @@
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "mvskel/tracker/fusion/fusion.hpp"
 #include "number_checks.hpp"
+#include "stamp_screen.hpp"
 #include "subcommand.hpp"
 
 namespace mvskel::cli {
@@ -63,6 +67,10 @@ int run(const Options& o) {
   }
   fusion.set_hooks(hooks);
 
+  // Stamps far ahead of the stream are quarantined before they reach the node (stamp_screen.hpp);
+  // the window spans a few frames of every camera.
+  StampScreen screen(std::max<std::size_t>(9, 4 * rig.cameras.size() + 1), settings.late_window_s,
+                     [&](const core::Detection& d) { fusion.push(d); });
   core::io::for_each_detection(o.detections, [&](core::Detection&& d, const core::SourceMark& where) {
     if (d.camera_index >= static_cast<int>(rig.cameras.size()))
       throw core::InputError(where, "camera_index " + std::to_string(d.camera_index) + " is not in the rig " +
@@ -71,16 +79,22 @@ int run(const Options& o) {
     if (!d.camera_name.empty() && d.camera_name != expected)
       throw core::InputError(where, "camera_name '" + d.camera_name + "' but the rig's camera " +
                                   std::to_string(d.camera_index) + " is '" + expected + "'");
-    fusion.push(d);
+    screen.push(std::move(d), where);
   });
+  screen.flush();
   fusion.flush();
   if (o.rate_hz > 0.0 && std::isfinite(last_applied))
     emit_grid_before(std::nextafter(last_applied, std::numeric_limits<double>::infinity()));
   out.commit();
 
+  for (const auto& [camera, q] : screen.quarantined())
+    std::cerr << fmt::format("mvskel fuse: camera {} ({}): {} detection{} quarantined, stamped more than {:g} s "
+                             "(late_window_s) ahead of the stream; the first at {}: stamp {:g} s, the stream at {:g} s\n",
+                             camera, rig.cameras[static_cast<std::size_t>(camera)].name, q.count, q.count == 1 ? "" : "s",
+                             settings.late_window_s, core::to_string(q.first), q.first_stamp_s, q.stream_stamp_s);
   const tracker::fusion::FusionStats& s = fusion.stats();
   std::cerr << "mvskel fuse: " << s.detections_applied << " detections applied, " << s.detections_dropped_late
-            << " dropped as late; " << s.tracks_created << " tracks created, " << s.tracks_removed << " removed, "
+            << " dropped as late, " << screen.quarantined_total() << " quarantined; " << s.tracks_created << " tracks created, " << s.tracks_removed << " removed, "
             << s.tracks_refused_full << " refused (track set full); " << s.skeletons_associated << "/"
             << s.skeletons_received << " skeletons associated; " << lines << " lines written to " << o.output << "\n";
   return 0;
@@ -95,8 +109,8 @@ const cli::Registration reg{{"fuse", "Fuse detections (JSON lines) from N camera
     app.add_option("--scene", o->scene, "Scene file: the tracker's rig and its `tracker:` settings (instead of --rig)");
     app.add_option("--settings", o->settings, "YAML file with a 'tracker:' section (a scene file will do)")->check(CLI::ExistingFile);
     app.add_option("-o,--output", o->output, "Tracks file to write (JSON lines)")->required();
-    app.add_option("--rate-hz", o->rate_hz, "Write tracks on a fixed time grid instead of after every detection")
-        ->check(cli::non_negative_number());
+    app.add_option("--rate-hz", o->rate_hz, "Write tracks on a fixed time grid instead of after every detection (at most 1000 Hz)")
+        ->check(cli::non_negative_at_most(1000.0, "ten times a Kinect v2's frame rate"));
     app.add_flag("--validated-only", o->validated_only, "Leave out tracks not yet validated");
     return [o] { return run(*o); };
   }}};

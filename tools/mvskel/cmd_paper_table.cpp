@@ -107,7 +107,8 @@ const cli::Registration reg{{"paper-table", "Reproduce the paper's Table I (1-, 
     app.add_option("--scenes", args->scenes_dir, "Folder with paper_1cam.yaml, paper_2cam.yaml, paper_4cam.yaml")
         ->check(CLI::ExistingDirectory);
     app.add_option("-o,--out", args->out_dir, "Also write paper_table.md and one bench report per network here");
-    app.add_option("--duration", args->duration_s, "Override the scenes' duration (s)")->check(cli::positive_number());
+    app.add_option("--duration", args->duration_s, "Override the scenes' duration (s, at most 3600)")
+        ->check(cli::scene_duration());
     app.add_option("--backend", args->backend, "Override the detector backend: simulated, cnn (the scene's CNN model), movenet, "
                    "posenet or openpose (needs the scene's detector.cnn.openpose files)")
         ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet", "openpose"}));

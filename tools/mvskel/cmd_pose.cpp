@@ -12,6 +12,7 @@
 #include "mvskel/sim/humans/human.hpp"
 #include "mvskel/sim/humans/preview.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
+#include "number_checks.hpp"
 #include "subcommand.hpp"
 
 namespace mvskel::cli {
@@ -23,6 +24,8 @@ Eigen::Vector3d parse_xyz(const std::string& text, const std::string& option) {
   std::istringstream in(text);
   if (!(in >> v.x() >> c1 >> v.y() >> c2 >> v.z()) || c1 != ',' || c2 != ',' || !in.eof())
     throw core::InputError(option + " must be x,y,z in metres (got '" + text + "')");
+  // A preview camera in or near the room (a scene's room is at most tens of metres).
+  if (!(v.norm() <= 1000.0)) throw core::InputError(option + " must be within 1000 m of the origin (got '" + text + "')");
   return v;
 }
 
@@ -39,7 +42,9 @@ const cli::Registration reg{{"pose", "Print the ground-truth joints of every per
   [](CLI::App& app) -> std::function<int()> {
     auto o = std::make_shared<Options>();
     app.add_option("scene", o->scene, "scene file (YAML)")->required();
-    app.add_option("--at", o->at_s, "scene time in seconds")->required();
+    app.add_option("--at", o->at_s, "scene time in seconds (0 to 3600)")
+        ->required()
+        ->check(cli::non_negative_at_most(sim::scene::kMaxSceneDuration_s, "a scene's duration_s limit"));
     app.add_flag("--coco", o->coco, "also print the COCO-17 keypoints");
     app.add_option("--image", o->image, "write a preview PNG of the posed people with their joints");
     app.add_option("--camera-at", o->camera_at, "preview camera position x,y,z (m)");

@@ -1,8 +1,7 @@
-// `mvskel render scene.yaml -o DIR [--frames N] [--cameras a,b]`: renders a scene into a folder of
+// `mvskel render scene.yaml -o DIR [--frames N] [--cameras a,b] [--overwrite]`: renders a scene into a folder of
 // colour, depth (EXR metres and 16-bit PNG millimetres), registered depth, label images,
 // per-camera calibration (iai_kinect2 layout), the rig file and ground truth (JSON lines), with a
 // manifest.
-#include <csignal>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -12,19 +11,14 @@
 #include "mvskel/sim/io/recorder.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "mvskel/sim/simulator.hpp"
+#include "interrupt.hpp"
 #include "number_checks.hpp"
 #include "progress.hpp"
+#include "render_folder.hpp"
 #include "subcommand.hpp"
 
 namespace mvskel::cli {
 namespace {
-
-// SIGINT / SIGTERM (Ctrl-C, `timeout`, a batch scheduler) end the run between captures, not in
-// the middle of one: the capture being written is finished, so no temp file is left behind and
-// frames.jsonl lists only complete frames; the manifest is not written, so the folder reads as
-// incomplete.
-volatile std::sig_atomic_t g_stop_signal = 0;
-extern "C" void request_stop(int sig) { g_stop_signal = sig; }
 
 // Kinect v2 QHD colour stream (half of 1920x1080).
 constexpr int kQhdWidth_px = 960, kQhdHeight_px = 540;
@@ -36,17 +30,24 @@ struct RenderArgs {
   std::vector<std::string> cameras;
   double duration_s = 0;
   bool jpeg = false;
+  bool overwrite = false;
 };
 
 int run_render(const RenderArgs& a) {
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  // SIGINT / SIGTERM end the run between captures, not in the middle of one (interrupt.hpp): the
+  // capture being written is finished, frames.jsonl lists only complete frames, and the manifest
+  // is not written, so the folder reads as an interrupted run that `mvskel detect` can still use.
+  const StopAtSafePoint stop;
+  // Everything that can refuse the scene runs before the folder is touched: the loader, and the
+  // simulator's own set-up (the same one `mvskel check` runs).
   const sim::scene::Scene scene = sim::scene::load_scene(a.scene);
   sim::SimulatorOptions opts;
   opts.cameras = a.cameras;
   opts.max_frames_per_camera = a.frames;
   if (a.duration_s > 0) opts.duration_s = a.duration_s;
   sim::Simulator simulator(scene, opts);
+  // From here on, an error removes what this run wrote (render_folder.hpp).
+  RenderFolder folder(a.out_dir, a.overwrite);
 
   std::vector<std::string> names;
   for (const auto& c : scene.cameras) names.push_back(c.name);
@@ -81,14 +82,15 @@ int run_render(const RenderArgs& a) {
   sim::io::Recorder recorder(a.out_dir, names, info, ropts);
   cli::ProgressBar bar("render", simulator.capture_count());
   sim::SimulatedCapture capture;
-  while (g_stop_signal == 0 && simulator.next(capture)) {
+  while (stop.requested() == 0 && simulator.next(capture)) {
     recorder.write(capture);
     bar.update(simulator.delivered());
   }
-  if (g_stop_signal != 0) {
+  folder.keep();
+  if (stop.requested() != 0) {
     std::cerr << "\ninterrupted after " << recorder.written() << " of " << simulator.capture_count()
               << " captures; " << a.out_dir << " holds only complete frames and no manifest\n";
-    return 128 + g_stop_signal;
+    return 128 + stop.requested();
   }
   bar.finish();
   recorder.finish();
@@ -104,8 +106,12 @@ const cli::Registration reg{{"render", "Render a scene into a folder of Kinect f
     app.add_option("-o,--out", args->out_dir, "Output folder")->required();
     app.add_option("--frames", args->frames, "Captures per camera (default: the whole duration)")->check(cli::positive_number());
     app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names")->delimiter(',');
-    app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(cli::positive_number());
+    app.add_option("--duration", args->duration_s, "Override the scene's duration (s, at most 3600)")
+        ->check(cli::scene_duration());
     app.add_flag("--jpeg", args->jpeg, "Colour as JPEG (quality 95) instead of PNG");
+    app.add_flag("--overwrite", args->overwrite,
+                 "Render into a folder that holds an earlier render, removing that render's files first "
+                 "(other files are kept)");
     return [args] { return run_render(*args); };
   }}};
 

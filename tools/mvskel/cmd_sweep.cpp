@@ -253,7 +253,8 @@ const cli::Registration reg{{"sweep", "Run a grid of bench runs over scene / sen
     auto args = std::make_shared<SweepArgs>();
     app.add_option("sweep", args->sweep, "Sweep file (YAML, docs/sweep.md)")->required()->check(CLI::ExistingFile);
     app.add_option("-o,--out", args->out_dir, "Output folder (default: <sweep file stem>_sweep)");
-    app.add_option("-j,--jobs", args->jobs, "Runs in parallel (default: the number of cores)")->check(cli::positive_number());
+    app.add_option("-j,--jobs", args->jobs, "Runs in parallel (default: the number of cores, at most 256)")
+        ->check(cli::positive_at_most(256, "one child process each"));
     app.add_flag("--check", args->check_only, "Check the sweep file and every grid point, list the runs, run nothing");
     return [args] { return run_sweep(*args); };
   }}};

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "mvskel/core/error.hpp"
+#include "interrupt.hpp"
 #include "subcommand.hpp"
 
 namespace mvskel::cli {
@@ -31,12 +32,16 @@ int main(int argc, char** argv) {
     actions.emplace_back(sub, c.setup(*sub));
   }
 
+  install_interrupt_handlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // A bad command line is bad input: exit 2 like every other (CLI11's own codes, 105 for a
-    // failed check, are its internals); --help and --version exit 0.
-    return app.exit(e) == 0 ? 0 : 2;
+    // --help and --version print what was asked and exit 0.
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    // A bad command line is bad input: one line and exit 2 like every other (CLI11's own codes,
+    // 105 for a failed check, are its internals, and its footer a second line).
+    std::cerr << "mvskel: " << e.what() << "\n";
+    return 2;
   }
   try {
     for (auto& [sub, action] : actions)
