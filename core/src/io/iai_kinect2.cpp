@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <system_error>
 
@@ -40,6 +41,9 @@ class CalibFile {
       fs_.open(path_.string(), cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
     } catch (const cv::Exception& e) {
       throw InputError({path_.string()}, "not a readable OpenCV FileStorage file: " + e.msg);
+    } catch (const std::length_error&) {
+      // OpenCV's YAML parser computes a negative string length on some malformed files.
+      throw InputError({path_.string()}, "not a readable OpenCV FileStorage file (its YAML parser failed)");
     }
     if (!fs_.isOpened()) throw InputError({path_.string()}, "cannot open the calibration file");
   }

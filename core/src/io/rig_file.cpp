@@ -1,6 +1,7 @@
 #include "mvskel/core/io/rig_file.hpp"
 
 #include <cctype>
+#include <stdexcept>
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/eigen.hpp>
@@ -74,6 +75,9 @@ CameraRig read_rig_file(const std::filesystem::path& file) {
       throw InputError(mark(file), "cannot open rig file");
   } catch (const cv::Exception& e) {
     throw InputError(mark(file), "not a valid OpenCV YAML file (" + e.msg + ")");
+  } catch (const std::length_error&) {
+    // OpenCV's YAML parser computes a negative string length on some malformed files.
+    throw InputError(mark(file), "not a valid OpenCV YAML file (its YAML parser failed)");
   }
   const std::optional<cv::FileNode> found = top_level_field(fs, "cameras");
   if (!found) throw InputError(mark(file), "not a mapping of fields (a rig file holds 'cameras')");
