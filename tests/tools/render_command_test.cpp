@@ -105,9 +105,9 @@ TEST(RenderCommand, InterruptedRunLeavesNoHalfWrittenFrameAndNoManifest) {
     ASSERT_EQ(line_count(dir / "frames.jsonl"), 2u);
   }
 
-  // The whole scene (120 captures); interrupted once a few of its own frames are listed (more
-  // than the 2 stale lines of the run above, which the new run truncates first).
-  const pid_t pid = start_render({kTinyScene, "-o", dir.string()}, log);
+  // The whole scene (120 captures) into the same folder, which --overwrite first empties of the
+  // run above; interrupted once a few of its own frames are listed.
+  const pid_t pid = start_render({kTinyScene, "-o", dir.string(), "--overwrite"}, log);
   ASSERT_GT(pid, 0);
   bool started = false;
   for (int i = 0; i < 2400 && !started; ++i) {  // a bound, not a timing check: up to 2 minutes
