@@ -1,9 +1,8 @@
-// `mvskel render scene.yaml -o DIR [--frames N] [--cameras a,b] [--gl auto|osmesa|egl] [--threads N]`:
-// renders a scene into a folder of
+// `mvskel render scene.yaml -o DIR [--frames N] [--cameras a,b] [--gl auto|osmesa|egl] [--threads N]
+// [--overwrite]`: renders a scene into a folder of
 // colour, depth (EXR metres and 16-bit PNG millimetres), registered depth, label images,
 // per-camera calibration (iai_kinect2 layout), the rig file and ground truth (JSON lines), with a
 // manifest.
-#include <csignal>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -14,19 +13,14 @@
 #include "mvskel/sim/render/gl_context.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "mvskel/sim/simulator.hpp"
+#include "interrupt.hpp"
 #include "number_checks.hpp"
 #include "progress.hpp"
+#include "render_folder.hpp"
 #include "subcommand.hpp"
 
 namespace mvskel::cli {
 namespace {
-
-// SIGINT / SIGTERM (Ctrl-C, `timeout`, a batch scheduler) end the run between captures, not in
-// the middle of one: the capture being written is finished, so no temp file is left behind and
-// frames.jsonl lists only complete frames; the manifest is not written, so the folder reads as
-// incomplete.
-volatile std::sig_atomic_t g_stop_signal = 0;
-extern "C" void request_stop(int sig) { g_stop_signal = sig; }
 
 // Kinect v2 QHD colour stream (half of 1920x1080).
 constexpr int kQhdWidth_px = 960, kQhdHeight_px = 540;
@@ -40,11 +34,16 @@ struct RenderArgs {
   bool jpeg = false;
   std::string gl = "auto";
   int threads = 0;
+  bool overwrite = false;
 };
 
 int run_render(const RenderArgs& a) {
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  // SIGINT / SIGTERM end the run between captures, not in the middle of one (interrupt.hpp): the
+  // capture being written is finished, frames.jsonl lists only complete frames, and the manifest
+  // is not written, so the folder reads as an interrupted run that `mvskel detect` can still use.
+  const StopAtSafePoint stop;
+  // Everything that can refuse the scene runs before the folder is touched: the loader, and the
+  // simulator's own set-up (the same one `mvskel check` runs).
   const sim::scene::Scene scene = sim::scene::load_scene(a.scene);
   sim::SimulatorOptions opts;
   opts.cameras = a.cameras;
@@ -53,6 +52,8 @@ int run_render(const RenderArgs& a) {
   opts.gl = sim::render::parse_gl_api(a.gl, "--gl");
   opts.threads = a.threads;
   sim::Simulator simulator(scene, opts);
+  // From here on, an error removes what this run wrote (render_folder.hpp).
+  RenderFolder folder(a.out_dir, a.overwrite);
 
   std::vector<std::string> names;
   for (const auto& c : scene.cameras) names.push_back(c.name);
@@ -88,15 +89,16 @@ int run_render(const RenderArgs& a) {
   sim::io::Recorder recorder(a.out_dir, names, info, ropts);
   cli::ProgressBar bar("render", simulator.capture_count(), "captures");
   sim::SimulatedCapture capture;
-  while (g_stop_signal == 0 && simulator.next(capture)) {
+  while (stop.requested() == 0 && simulator.next(capture)) {
     recorder.write(std::move(capture));
     bar.update(simulator.delivered());
   }
   recorder.flush();  // the captures queued for the writers are finished, also when interrupted
-  if (g_stop_signal != 0) {
+  folder.keep();
+  if (stop.requested() != 0) {
     std::cerr << "\ninterrupted after " << recorder.written() << " of " << simulator.capture_count()
               << " captures; " << a.out_dir << " holds only complete frames and no manifest\n";
-    return 128 + g_stop_signal;
+    return 128 + stop.requested();
   }
   bar.finish();
   recorder.finish();
@@ -112,12 +114,16 @@ const cli::Registration reg{{"render", "Render a scene into a folder of Kinect f
     app.add_option("-o,--out", args->out_dir, "Output folder")->required();
     app.add_option("--frames", args->frames, "Captures per camera (default: the whole duration)")->check(cli::positive_number());
     app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names")->delimiter(',');
-    app.add_option("--duration", args->duration_s, "Override the scene's duration (s)")->check(cli::positive_number());
+    app.add_option("--duration", args->duration_s, "Override the scene's duration (s, at most 3600)")
+        ->check(cli::scene_duration());
     app.add_flag("--jpeg", args->jpeg, "Colour as JPEG (quality 95) instead of PNG");
     app.add_option("--gl", args->gl, "OpenGL context: auto (a GPU through EGL if there is one, else OSMesa), osmesa, egl")->check(CLI::IsMember({"auto", "osmesa", "egl"}));
     app.add_option("--threads", args->threads,
                    "Simulator workers and file writers each (0: one per core; the output is the same for any)")
         ->check(CLI::NonNegativeNumber);
+    app.add_flag("--overwrite", args->overwrite,
+                 "Render into a folder that holds an earlier render, removing that render's files first "
+                 "(other files are kept)");
     return [args] { return run_render(*args); };
   }}};
 
