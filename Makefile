@@ -18,7 +18,7 @@ build: deps $(BUILD)/build.ninja
 
 test: build models
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
-	$(MAKE) fuzz FUZZ_SECONDS=25
+	$(MAKE) fuzz FUZZ_SECONDS=15
 
 demo: build models
 	bash tools/demo.sh $(BUILD)

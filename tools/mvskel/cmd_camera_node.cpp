@@ -38,8 +38,9 @@ const cli::Registration reg{{"camera-node", "One camera's detector on the camera
     app.add_flag("--lockstep", a->o.lockstep, "Process every capture in order (no dropping of old ones)");
     app.add_option("--expect-readers", a->o.expect_readers, "Ready once the skeletons have this many subscribers")
         ->check(CLI::Range(0, 64));
-    app.add_option("--source", a->o.source, "Play this camera's captures of a rendered folder (mvskel render) as if "
-                   "live, instead of subscribing to images")->check(CLI::ExistingDirectory);
+    app.add_option("--source", a->o.source, "Play this camera's captures as if live, instead of subscribing to "
+                   "images: a rendered folder (mvskel render) or an MCAP recording (run.mcap: mvskel record, "
+                   "launch --record)")->check(CLI::ExistingPath);
     app.add_option("--speed", a->o.speed, "Scene seconds per wall second: the pace of --source (0: as fast as it "
                    "can), and of a paced simulator, to time the faults below")->check(cli::non_negative_number());
     app.add_option("--name", a->o.name, "Node name on rt/mvskel/status (default camera-NAME)");

@@ -2,16 +2,21 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "mvskel/core/error.hpp"
 #include "mvskel/network/convert.hpp"
+#include "mvskel/network/mcap.hpp"
 #include "mvskel/network/messages.hpp"
+#include "mvskel/network/raw_topic.hpp"
+#include "mvskel/network/recording.hpp"
 #include "mvskel/network/topics.hpp"
 #include "mvskel/pipeline/detectors.hpp"
 #include "mvskel/pipeline/nodes/node.hpp"
@@ -182,6 +187,89 @@ CameraNodeSummary play_source(const CameraNodeOptions& o, CameraWorker& worker, 
   return summary_of(c, worker);
 }
 
+// Plays this camera's captures of an MCAP recording (mvskel record, launch --record): its images,
+// capture infos and (for the simulated backend) frame truths, paired by stamp as the live path
+// pairs them, each capture processed once complete, at its recorded log time scaled by speed.
+// A capture whose images the recording lacks (images travel best effort) is skipped, counted.
+CameraNodeSummary play_recording(const CameraNodeOptions& o, CameraWorker& worker, StatusPublisher& status,
+                                 NodeCounters& c) {
+  namespace rec = network::recording;
+  const network::mcap::Reader reader(o.source);
+  const auto channel = [&](const std::string& dds_topic) { return reader.channel_of(rec::ros_topic_name(dds_topic)); };
+  const auto colour_ch = channel(topics::colour_image(o.camera)), depth_ch = channel(topics::depth_image(o.camera));
+  const auto info_ch = channel(topics::capture(o.camera)), truth_ch = channel(topics::frame_truth(o.camera));
+  if (!colour_ch || !depth_ch)
+    throw core::InputError(o.source + ": no images of camera " + o.camera + " in this recording (" +
+                           rec::ros_topic_name(topics::colour_image(o.camera)) + ")");
+  if (worker.needs_truth() && !truth_ch)
+    throw core::InputError(o.source + ": the simulated backend needs camera " + o.camera +
+                           "'s frame truth, which this recording does not hold");
+  std::set<std::uint16_t> wanted = {*colour_ch, *depth_ch};
+  if (info_ch) wanted.insert(*info_ch);
+  if (worker.needs_truth()) wanted.insert(*truth_ch);
+  while (worker.writer().matched_readers() < o.expect_readers && !stop_requested()) {
+    status.tick(NodeState::Starting, c);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  status.publish(NodeState::Running, c);
+
+  std::map<std::int64_t, Pending> pending;  // by colour stamp
+  const auto start = Clock::now();
+  std::optional<network::mcap::Timestamp> first_log;
+  network::mcap::MessageCursor cursor = reader.messages(wanted);
+  while (!stop_requested() && cursor.next()) {
+    const network::mcap::MessageView& m = cursor.message();
+    if (!first_log) first_log = m.log_time;
+    std::int64_t key = 0;
+    try {
+      if (m.channel_id == *colour_ch || m.channel_id == *depth_ch) {
+        const network::Decoded<msg::Image> image(m.data);
+        key = key_of(image->header.stamp);
+        (m.channel_id == *colour_ch ? pending[key].colour : pending[key].depth) = network::image_of(*image, o.source);
+      } else if (info_ch && m.channel_id == *info_ch) {
+        const network::Decoded<msg::CaptureInfo> info(m.data);
+        key = key_of(info->header.stamp);
+        pending[key].info = network::capture_of(*info);
+      } else {
+        const network::Decoded<msg::FrameTruth> truth(m.data);
+        key = key_of(truth->header.stamp);
+        pending[key].truth = network::frame_truth_of(*truth, o.source);
+      }
+    } catch (const core::InputError&) {
+      ++c.rejected;  // a sample that is not its topic's type: skipped, counted
+      continue;
+    }
+    Pending& p = pending[key];
+    if (p.colour.empty() || p.depth.empty() || (info_ch && !p.info) || (worker.needs_truth() && !p.truth)) continue;
+    if (o.speed > 0.0)
+      std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                                1e-9 * static_cast<double>(m.log_time - *first_log) / o.speed)));
+    core::RgbdFrame frame;
+    frame.camera_index = worker.camera_index();
+    frame.camera_name = o.camera;
+    frame.colour_bgr = std::move(p.colour);
+    frame.registered_depth_m = std::move(p.depth);
+    frame.frame_index = p.info ? p.info->frame_index : static_cast<std::uint64_t>(c.received);
+    frame.stamp_s = p.info ? p.info->stamp_s : static_cast<double>(key) * 1e-9;
+    frame.colour_stamp_s = p.info ? p.info->colour_stamp_s : frame.stamp_s;
+    const std::optional<core::FrameTruth> truth = std::move(p.truth);
+    // Older captures still waiting for an image never get it: counted as dropped.
+    for (auto it = pending.begin(); it != pending.end() && it->first <= key;) {
+      if (it->first != key) ++c.dropped;
+      it = pending.erase(it);
+    }
+    ++c.received;
+    worker.process(frame, truth ? &*truth : nullptr, network::wall_clock_s(), c);
+    status.tick(NodeState::Running, c, worker.detail());
+  }
+  c.dropped += pending.size();
+  worker.drain_link(c);
+  dds_wait_for_acks(worker.writer().handle(), DDS_SECS(5));
+  status.publish(NodeState::Done, c, worker.detail());
+  status.flush(std::chrono::milliseconds(2000));
+  return summary_of(c, worker);
+}
+
 }  // namespace
 
 CameraNodeSummary run_camera_node(const sim::scene::Scene& scene, const CameraNodeOptions& o) {
@@ -190,7 +278,9 @@ CameraNodeSummary run_camera_node(const sim::scene::Scene& scene, const CameraNo
   const std::string name = o.name.empty() ? "camera-" + o.camera : o.name;
   StatusPublisher status(participant, name, "camera", o.camera, rig_names(scene.tracker_rig()));
   NodeCounters c;
-  if (!o.source.empty()) return play_source(o, worker, status, c);
+  if (!o.source.empty())
+    return std::filesystem::path(o.source).extension() == ".mcap" ? play_recording(o, worker, status, c)
+                                                                   : play_source(o, worker, status, c);
 
   network::Reader<msg::Image> colour(participant, topics::colour_image(o.camera), topics::image_qos());
   network::Reader<msg::Image> depth(participant, topics::depth_image(o.camera), topics::image_qos());

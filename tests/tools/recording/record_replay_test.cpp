@@ -9,10 +9,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "mvskel/network/convert.hpp"
 #include "mvskel/network/mcap.hpp"
 #include "mvskel/network/messages.hpp"
 #include "mvskel/network/raw_topic.hpp"
@@ -81,6 +83,7 @@ class RecordReplay {
   void the_recording_holds_every_topic_of_the_run();
   bool foxgloves_reader_reads_it_back_whole();  // false: no Node.js here
   void replayed_skeletons_give_the_recorded_tracks();
+  void replayed_images_give_the_recorded_skeletons();
 
  private:
   fs::path dir_;
@@ -182,6 +185,53 @@ void RecordReplay::replayed_skeletons_give_the_recorded_tracks() {
   for (std::size_t k = 0; k < recorded.size(); ++k) EXPECT_EQ(replayed[k], recorded[k]) << "track output " << k;
 }
 
+// Camera C0's detections of each recorded capture, by frame index.
+std::map<std::uint64_t, core::Detection> detections_of(const Reader& r, const std::string& camera) {
+  std::map<std::uint64_t, core::Detection> out;
+  const auto channel = r.channel_of("/mvskel/" + camera + "/skeletons");
+  if (!channel) return out;
+  network::mcap::MessageCursor c = r.messages({*channel});
+  while (c.next()) {
+    const network::Decoded<network::msg::SkeletonArray> m(c.message().data);
+    core::Detection d = network::detection_of(*m, "rt/mvskel/" + camera + "/skeletons");
+    out[d.frame_index] = std::move(d);
+  }
+  return out;
+}
+
+// `camera-node --source run.mcap` plays the recorded images of C0 through the same detector: each
+// capture gives the skeletons the live run gave it (the simulated detector draws by camera and
+// frame), and the captures whose images the recording lacks (best effort) are skipped.
+void RecordReplay::replayed_images_give_the_recorded_skeletons() {
+  const fs::path dir = fresh_dir("camera_source");
+  test::OwnedProcess recorder, camera;
+  recorder.pid = pipeline::spawn_logged({test::kMvskelBinary, "record", "-o", (dir / "skeletons.mcap").string(), "--topics",
+                                         "/mvskel/C0/skeletons", "--domain", domain_, "--loopback", "--duration", "120"},
+                                        dir / "record.log");
+  ASSERT_TRUE(log_says(dir / "record.log", "record: recording into")) << test::read_text(dir / "record.log");
+  camera.pid = pipeline::spawn_logged({test::kMvskelBinary, "camera-node", kTinyScene, "--camera", "C0", "--source",
+                                       (dir_ / "run.mcap").string(), "--speed", "0", "--domain", domain_, "--loopback"},
+                                      dir / "camera.log");
+  EXPECT_EQ(exit_code(camera.wait(60s)), 0) << test::read_text(dir / "camera.log");
+  std::this_thread::sleep_for(1s);  // the last skeletons reach the recorder
+  EXPECT_EQ(exit_code(recorder.stop(SIGINT, 30s)), 0) << test::read_text(dir / "record.log");
+  const auto live = detections_of(Reader(dir_ / "run.mcap"), "C0");
+  const auto played = detections_of(Reader(dir / "skeletons.mcap"), "C0");
+  ASSERT_FALSE(played.empty()) << test::read_text(dir / "camera.log");
+  EXPECT_LE(played.size(), live.size());
+  for (const auto& [frame, d] : played) {
+    ASSERT_TRUE(live.count(frame)) << "frame " << frame;
+    const core::Detection& l = live.at(frame);
+    EXPECT_EQ(d.stamp_s, l.stamp_s) << "frame " << frame;
+    ASSERT_EQ(d.skeletons.size(), l.skeletons.size()) << "frame " << frame;
+    for (std::size_t s = 0; s < d.skeletons.size(); ++s)
+      for (std::size_t j = 0; j < core::kNumJoints; ++j) {
+        EXPECT_EQ(d.skeletons[s].joints[j].valid, l.skeletons[s].joints[j].valid) << "frame " << frame;
+        EXPECT_EQ(d.skeletons[s].joints[j].p_camera_m, l.skeletons[s].joints[j].p_camera_m) << "frame " << frame;
+      }
+  }
+}
+
 TEST(RecordReplay, ALaunchIsRecordedReadBackWholeAndReplayedToTheSameTracks) {
   RecordReplay r;
   r.record_launch();
@@ -189,6 +239,7 @@ TEST(RecordReplay, ALaunchIsRecordedReadBackWholeAndReplayedToTheSameTracks) {
   r.the_recording_holds_every_topic_of_the_run();
   const bool node = r.foxgloves_reader_reads_it_back_whole();
   r.replayed_skeletons_give_the_recorded_tracks();
+  r.replayed_images_give_the_recorded_skeletons();
   if (!node) GTEST_SKIP() << "Node.js is not installed: the recording was not read by the independent reader";
 }
 

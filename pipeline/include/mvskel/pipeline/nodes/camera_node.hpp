@@ -45,8 +45,11 @@ struct CameraNodeOptions {
   // newer one is complete is dropped; the default is one Kinect frame period.
   double max_queue_s = 1.0 / 30.0;
   int expect_readers = 1;        // Ready once the skeletons' writer has this many readers
-  std::string source;            // a rendered folder (mvskel render) to play instead of subscribing
-  // Scene seconds per wall second: the pace of --source (0: as fast as it can), and of a paced
+  // Play instead of subscribing: a rendered folder (mvskel render), or an MCAP recording (a path
+  // ending in .mcap: mvskel record, launch --record) of this camera's images.
+  std::string source;
+  // Scene seconds per wall second: the pace of --source (0: as fast as it can; a recording is
+  // played at its log times over speed), and of a paced
   // simulator, to time the faults.
   double speed = 1.0;
   std::string name;              // default "camera-<camera>"
