@@ -32,27 +32,20 @@ cameras:
     clock: {offset_s: 0.026}
 
 people:
-  # CMU 01_01 jumps forward about 3.7 m in its first 8 s: it starts near one wall and crosses the room.
+  # CMU 01_01 walks about 4.2 m along its forward axis (world +x at heading 0) in 10 s: it starts
+  # near the -x wall and stops short of the +x one, 1.4 m from the +y wall so the corner cameras
+  # above that wall keep its head in view.
   - name: P0
     body: {kind: human, height_m: 1.78}
     motion: {clip: "assimp:BVH/01_01.bvh", rig_map: rigs/cmu_bvh.yaml}
-    placement: {xy_m: [-1.0, 1.85], heading_deg: 0}
+    placement: {xy_m: [-1.9, 1.1], heading_deg: 0}
     appearance: {shirt: [40, 90, 170], trousers: [50, 50, 60]}
-  # CMU 01_03 moves within about 1.6 m x 1.6 m.
+  # CMU 01_03 moves within about 1.7 m x 1.6 m, toward -x and -y of its start over the first 3 s:
+  # started at (1.0, 0.6) it stays within x -0.7..1.0, y -1.0..0.6, where three or four cameras
+  # see it (started at (1.6, -1.0) it walked under C0 and C1, out of their view and past the
+  # 4.5 m depth range of C2 and C3, and had no track from 1.5 to 5.1 s).
   - name: P1
     body: {kind: human, height_m: 1.65}
     motion: {clip: "assimp:BVH/01_03.bvh", rig_map: rigs/cmu_bvh.yaml}
-    placement: {xy_m: [1.6, -1.0], heading_deg: 0}
+    placement: {xy_m: [1.0, 0.6], heading_deg: 0}
     appearance: {shirt: [190, 50, 40], trousers: [30, 40, 80]}
-
-# Beyond the paper: each lifted joint, a point on the body's surface, is moved along its viewing
-# ray by a per-joint inward offset (docs/detector.md). The offsets are held out from this scene:
-# `mvskel calibrate-offsets` on scenes/five_people.yaml with every body `kind: human` (3 s, 1020
-# skeletons), left and right averaged. On this scene's 10 s with MoveNet they take the UKF's
-# MPJPE from 129.0 to 99.6 mm and PCK@100 from 27.8 to 37.3 % (remove this section to compare).
-detector:
-  lifting:
-    inward_offsets: true
-    inward_offset_m: {head: 0.068, neck: 0.095, chest: 0.110,
-                      r_shoulder: 0.073, r_elbow: 0.048, r_wrist: 0.038, r_hip: 0.136, r_knee: 0.067, r_ankle: 0.037,
-                      l_shoulder: 0.073, l_elbow: 0.048, l_wrist: 0.038, l_hip: 0.136, l_knee: 0.067, l_ankle: 0.037}

@@ -31,12 +31,16 @@ people:
   # Crosses the room along its left side (01_01 travels ~3.7 m in 8 s).
   - name: P0
     body: {height_m: 1.80}
+    # 01_01 walks about 4.3 m along +x (its forward at heading 0), turns at about 10 s and walks
+    # back: from x = -2.0 it stays inside the room (from -1.6 it walked through the +x wall).
     motion: {clip: "assimp:BVH/01_01.bvh", rig_map: rigs/cmu_bvh.yaml}
-    placement: {xy_m: [-1.6, 1.85]}
+    placement: {xy_m: [-2.0, 1.85]}
   - name: P1
     body: {height_m: 1.62}
     motion: {clip: "assimp:BVH/01_03.bvh", rig_map: rigs/cmu_bvh.yaml, time_offset_s: 0}
-    placement: {xy_m: [1.6, -1.0]}
+    # 01_03 moves up to 1.9 m toward -x and 1.8 m toward -y of its start: from (1.7, 0.0) it stays
+    # in the cameras' view (from (1.6, -1.0) it walked through the -y wall under C0 and C1).
+    placement: {xy_m: [1.7, 0.0]}
   # Boxing_Toes is in centimetres and moves within ~0.7 m x 1 m.
   - name: P2
     body: {height_m: 1.72}

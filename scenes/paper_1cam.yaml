@@ -21,4 +21,4 @@ people:
   - name: P0
     body: {kind: mannequin, height_m: 1.75}
     motion: {clip: "assimp:BVH/01_03.bvh", rig_map: rigs/cmu_bvh.yaml}
-    placement: {xy_m: [0.8, -0.8], heading_deg: 0}
+    placement: {xy_m: [0.9, 0.9], heading_deg: 0}

@@ -29,9 +29,13 @@ BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& option
   // evaluator projects onto C0 with the true one, as the paper's annotators clicked true pixels.
   const core::CameraRig tracker_rig = scene.tracker_rig();
   const std::string file = scene.path.string();
-  tracker::fusion::FusionSettings fusion_settings = pipeline::fusion_settings(scene);
   tracker::detector::DetectorSettings detector_settings = pipeline::detector_settings(scene);
   if (!options.backend.empty()) detector_settings.backend = options.backend;
+  tracker::fusion::FusionSettings fusion_settings = pipeline::fusion_settings(scene, detector_settings.backend);
+  if (options.paper) {
+    fusion_settings = tracker::fusion::paper_fusion_settings();
+    detector_settings.lifting.inward_offsets = false;
+  }
 
   BenchResult r;
   r.scene_name = scene.path.stem().string();

@@ -71,6 +71,11 @@ std::string bench_summary(const BenchResult& r) {
   out << "tracking: MOTA " << fixed(m.mota, 3) << ", MOTP " << fixed(m.motp, 3) << " m, IDF1 " << fixed(m.idf1, 3)
       << ", id switches " << m.switches << ", fragmentations " << m.fragmentations << ", tracks created "
       << r.fusion_stats.tracks_created << "\n";
+  const tracker::fusion::FusionStats& f = r.fusion_stats;
+  const std::uint64_t depths = f.depths_applied + f.depths_rejected;
+  out << "joint measurements: depths applied " << f.depths_applied << ", rejected " << f.depths_rejected << " ("
+      << fixed(depths > 0 ? 100.0 * static_cast<double>(f.depths_rejected) / static_cast<double>(depths) : 0.0, 1)
+      << " %), bearings alone " << f.bearings_alone << ", gated out " << f.joints_gated_out << "\n";
   out << "latency capture->fused: " << fixed(r.latency_ms.mean()) << " ms mean (buffering "
       << fixed(1000 * r.buffering_latency_s.mean()) << " ms); compute per capture: simulate "
       << fixed(r.times.simulate_ms.mean()) << " ms, detect " << fixed(r.times.detect_ms.mean(), 2) << " ms, fuse "

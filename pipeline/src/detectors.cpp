@@ -22,7 +22,8 @@ std::unique_ptr<detector::Detector> make_detector(const detector::DetectorSettin
     if (settings.backend == "posenet") named = detector::cnn::CnnModel::PoseNet;
     if (settings.backend == "openpose") named = detector::cnn::CnnModel::OpenPose;
     const detector::cnn::CnnSettings cnn = detector::cnn::parse_cnn_settings(settings.cnn, scene_file, named);
-    return std::make_unique<detector::Detector>(detector::cnn::make_cnn_backend(cnn), colour, settings.lifting);
+    return std::make_unique<detector::Detector>(detector::cnn::make_cnn_backend(cnn), colour,
+                                                settings.lifting_for(settings.backend));
   }
   throw core::InputError("unknown detector backend '" + settings.backend + "' (simulated, cnn, movenet, posenet, openpose)");
 }

@@ -9,8 +9,9 @@ tracker::detector::DetectorSettings detector_settings(const sim::scene::Scene& s
   return tracker::detector::parse_detector_settings(scene.detector, scene.path.string());
 }
 
-tracker::fusion::FusionSettings fusion_settings(const sim::scene::Scene& scene) {
-  return tracker::fusion::parse_fusion_settings(scene.tracker, scene.path.string());
+tracker::fusion::FusionSettings fusion_settings(const sim::scene::Scene& scene, std::string_view backend) {
+  const std::string scene_backend = backend.empty() ? detector_settings(scene).backend : std::string(backend);
+  return tracker::fusion::parse_fusion_settings(scene.tracker, scene.path.string(), scene_backend);
 }
 
 tracker::fusion::FusionSettings load_fusion_settings(const std::filesystem::path& file) {

@@ -120,5 +120,31 @@ TEST_F(CheckCli, TrackerDetectorSectionsAndRigMapsAreChecked) {
   std::filesystem::remove_all(dir);
 }
 
+// The room check: scenes/default.yaml keeps its people inside the walls; with P0 placed where a
+// heading-0 walk of CMU 01_01 takes it through the +x wall, check still passes (exit 0) but warns,
+// naming the person and the instant.
+TEST_F(CheckCli, WarnsWhenAPersonsPathLeavesTheRoom) {
+  const std::filesystem::path scenes = std::filesystem::path(MVSKEL_SOURCE_DIR) / "scenes";
+  CheckRun r = run_check(scenes / "default.yaml");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("leaves the room"), std::string::npos) << r.out;
+
+  std::string text = slurp(scenes / "default.yaml");
+  text = std::regex_replace(text, std::regex("rig_map: rigs/"), "rig_map: " + (scenes / "rigs").string() + "/");
+  const std::string placed = "placement: {xy_m: [-1.9, 1.1], heading_deg: 0}";
+  const auto at = text.find(placed);
+  ASSERT_NE(at, std::string::npos) << "scenes/default.yaml's P0 placement changed: update this test";
+  text.replace(at, placed.size(), "placement: {xy_m: [-1.0, 1.85], heading_deg: 0}");
+  const std::filesystem::path dir = scratch_dir();
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "through_wall.yaml") << text;
+  r = run_check(dir / "through_wall.yaml");
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("warning: P0 leaves the room at t = "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("warning: P1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\nOK\n"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace mvskel::cli

@@ -22,6 +22,7 @@ struct BenchArgs {
   double duration_s = 0;
   std::string backend;
   std::vector<std::string> cameras;
+  bool paper = false;
 };
 
 int run(const BenchArgs& a) {
@@ -30,6 +31,7 @@ int run(const BenchArgs& a) {
   if (a.duration_s > 0) opts.duration_s = a.duration_s;
   opts.backend = a.backend;
   opts.cameras = a.cameras;
+  opts.paper = a.paper;
 
   std::unique_ptr<cli::ProgressBar> progress;
   const pipeline::BenchResult r = pipeline::run_bench(scene, opts, [&](std::size_t done, std::size_t total) {
@@ -54,6 +56,9 @@ const cli::Registration reg{{"bench", "Simulate, detect, fuse and score a scene 
     app.add_option("--backend", args->backend, "Override the detector backend: simulated, cnn (the scene's CNN model), movenet, "
                    "posenet or openpose (needs the scene's detector.cnn.openpose files)")
         ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet", "openpose"}));
+    app.add_flag("--paper", args->paper,
+                 "The paper's system: tracker preset paper (isotropic 3D positions, no outlier gate, every joint "
+                 "output) and no inward offsets, instead of the scene's settings");
     app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names")->delimiter(',');
     return [args] { return run(*args); };
   }}};

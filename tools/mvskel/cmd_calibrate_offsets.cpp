@@ -6,14 +6,14 @@
 // sample. Prints the table and writes a `detector: lifting:` YAML snippet for a scene file.
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/pipeline/calibration_run.hpp"
 #include "mvskel/pipeline/scene_settings.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
-#include "mvskel/sim/sensor/sensor_presets.hpp"
-#include "mvskel/sim/simulator.hpp"
 #include "mvskel/tracker/detector/detector.hpp"
 #include "mvskel/tracker/detector/detector_settings.hpp"
 #include "mvskel/tracker/detector/joint_offsets.hpp"
@@ -53,13 +53,7 @@ std::string snippet(const tracker::detector::JointOffsetEstimate& e, const Calib
 
 int run_calibrate(const CalibrateArgs& a) {
   sim::scene::Scene scene = sim::scene::load_scene(a.scene);
-  if (!a.sensor.empty()) {
-    const auto preset = sim::sensor::sensor_preset(a.sensor);
-    if (!preset)
-      throw core::InputError("--sensor: unknown sensor preset '" + a.sensor + "' (valid: " +
-                       std::string(sim::sensor::sensor_preset_names()) + ")");
-    for (auto& cam : scene.cameras) cam.sensor = *preset;
-  }
+  if (!a.sensor.empty()) pipeline::replace_sensors(scene, a.sensor);
   // The scene's lifting settings (window, epsilon...) so the offsets fit the lifter that will use
   // them, but the perfect 2D backend and no offsets: the samples measure the body, not the 2D
   // detector's errors nor the current offsets.
@@ -68,35 +62,25 @@ int run_calibrate(const CalibrateArgs& a) {
   settings.simulated = *tracker::detector::simulated_backend_preset("perfect");
   settings.lifting.inward_offsets = false;
 
-  sim::SimulatorOptions options;
-  options.duration_s = a.duration_s;
-  sim::Simulator simulator(scene, options);
-  // The true rig: the truth is in the true colour camera frame, and a calibration error would
-  // bias the offsets by the tracker's intrinsics error.
-  tracker::detector::TruthSlot truth;
-  std::vector<tracker::detector::Detector> detectors;
-  for (const core::RigCamera& cam : simulator.true_rig().cameras)
-    detectors.push_back(
-        tracker::detector::make_simulated_detector(settings, cam.calib.colour, scene.seed, truth.source()));
-
   tracker::detector::JointOffsetAccumulator accumulator(a.max_abs_offset_m);
-  cli::ProgressBar bar("calibrate-offsets", simulator.capture_count());
-  sim::SimulatedCapture capture;
-  std::size_t captures = 0, skeletons = 0, matched = 0;
-  while (simulator.next(capture)) {
-    truth.post(&capture.truth);
-    const core::Detection d = detectors[static_cast<std::size_t>(capture.frame.camera_index)].detect(capture.frame);
-    skeletons += d.skeletons.size();
-    matched += static_cast<std::size_t>(accumulator.add(d, capture.truth));
-    ++captures;
-    bar.update(simulator.delivered());
-  }
-  bar.finish();
+  std::optional<cli::ProgressBar> bar;
+  std::size_t matched = 0;
+  const pipeline::CalibrationRunSummary run = pipeline::run_calibration_stream(
+      scene, settings, a.duration_s,
+      [&](const core::Detection& d, const core::FrameTruth& truth, const core::RigCamera&) {
+        matched += static_cast<std::size_t>(accumulator.add(d, truth));
+      },
+      [&](std::size_t done, std::size_t total) {
+        if (!bar) bar.emplace("calibrate-offsets", total);
+        bar->update(done);
+      });
+  if (bar) bar->finish();
+  const std::size_t captures = run.captures, skeletons = run.skeletons;
 
   const tracker::detector::JointOffsetEstimate e = accumulator.estimate();
   std::cout << "inward offsets from " << captures << " captures (" << matched << "/" << skeletons
             << " skeletons matched to ground truth), " << scene.cameras.size() << " cameras, "
-            << simulator.duration_s() << " s of " << a.scene << "\n";
+            << run.duration_s << " s of " << a.scene << "\n";
   std::cout << "joint          offset_mm   std_mm   samples  rejected\n";
   for (int j = 0; j < core::kNumJoints; ++j) {
     char line[128];

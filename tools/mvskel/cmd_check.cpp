@@ -9,6 +9,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -60,7 +61,33 @@ std::string body_name(BodyKind k) {
   return "?";
 }
 
-void print_summary(const Scene& s, std::ostream& out) {
+// Where a person's path (the hip centre, sampled at 10 Hz over the scene) is outside the floor:
+// the first such instant, its position, and for how long. A clip's root motion is not aware of
+// the room, so a placement that walks it through a wall is only seen here (or in the images).
+struct RoomExit {
+  double first_t_s = 0.0;
+  Eigen::Vector2d xy_m = Eigen::Vector2d::Zero();
+  double outside_s = 0.0;
+};
+
+std::optional<RoomExit> room_exit(const Scene& s, const sim::humans::Human& human) {
+  constexpr double kStep_s = 0.1;
+  const Eigen::Vector2d half = 0.5 * s.room.size_m;
+  std::optional<RoomExit> exit;
+  const int steps = static_cast<int>(std::floor(s.duration_s / kStep_s + 1e-9));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * kStep_s;
+    const core::PersonPose pose = sim::humans::pose_at(human, t);
+    const Eigen::Vector2d xy = 0.5 * (pose.p_world_m[core::index(core::Joint::RHip)] +
+                                      pose.p_world_m[core::index(core::Joint::LHip)]).head<2>();
+    if (std::abs(xy.x()) <= half.x() && std::abs(xy.y()) <= half.y()) continue;
+    if (!exit) exit = RoomExit{t, xy, 0.0};
+    exit->outside_s += kStep_s;
+  }
+  return exit;
+}
+
+void print_summary(const Scene& s, const std::vector<std::string>& warnings, std::ostream& out) {
   out << fmt::format("scene {}: {:g} s, seed {}\n", s.path.string(), s.duration_s, s.seed);
   out << fmt::format("room {:g} x {:g} m, {}, {} furniture box{}\n", s.room.size_m.x(), s.room.size_m.y(),
                      s.room.walls ? fmt::format("walls {:g} m high", s.room.wall_height_m) : std::string("no walls"),
@@ -103,6 +130,7 @@ void print_summary(const Scene& s, std::ostream& out) {
     out << fmt::format("  {:<22} {:>7.1f}% {:>7.1f}% {:>7.1f}%\n",
                        fmt::format("{:.2f} m{}", r.height_m, r.height_m > 0 ? " (chest)" : " (floor)"),
                        100 * r.share(1), 100 * r.share(2), 100 * r.share(3));
+  for (const auto& w : warnings) out << w << "\n";
   out << "OK\n";
 }
 
@@ -116,8 +144,18 @@ const cli::Registration reg{{"check", "Validate a scene file and print a summary
       // simulator builds them (a bad rig map or body asset is otherwise found at render time).
       pipeline::fusion_settings(scene);
       pipeline::detector_settings(scene);
-      for (const auto& person : scene.people) sim::humans::make_human(person);
-      print_summary(scene, std::cout);
+      std::vector<std::string> warnings;
+      for (const auto& person : scene.people) {
+        const sim::humans::Human human = sim::humans::make_human(person);
+        if (!scene.room.walls) continue;
+        if (const auto e = room_exit(scene, human))
+          warnings.push_back(fmt::format(
+              "warning: {} leaves the room at t = {:.1f} s (hips at x {:.2f}, y {:.2f} m; the floor is +-{:g} x +-{:g} m) "
+              "and is outside for {:.1f} s of {:g} s: move its placement or shorten the scene",
+              person.name, e->first_t_s, e->xy_m.x(), e->xy_m.y(), 0.5 * scene.room.size_m.x(),
+              0.5 * scene.room.size_m.y(), e->outside_s, scene.duration_s));
+      }
+      print_summary(scene, warnings, std::cout);
       return 0;
     };
   }}};

@@ -38,7 +38,25 @@ TEST(DetectorSettings, AbsentSectionGivesTheDefaults) {
   EXPECT_DOUBLE_EQ(s.lifting.max_depth_deviation_m, 0.8);
   EXPECT_EQ(s.lifting.min_valid_joints, 8);
   EXPECT_TRUE(s.lifting.chest_rule);
-  EXPECT_FALSE(s.lifting.inward_offsets);
+  // Beyond the paper: the inward offsets are on, at the values fitted for the simulated backend.
+  EXPECT_TRUE(s.lifting.inward_offsets);
+  EXPECT_FALSE(s.inward_offsets_given);
+  EXPECT_EQ(s.lifting.inward_offset_m, DetectorSettings::fitted_lifting("simulated").inward_offset_m);
+  EXPECT_GT(s.lifting.inward_offset_m[core::index(core::Joint::Chest)], 0.03);
+}
+
+TEST(DetectorSettings, OffsetsAreTheBackendsFittedOnesUnlessTheSceneGivesThem) {
+  const auto fitted = parse("duration_s: 3\n");
+  // The CNN backends share MoveNet's fit, which is not the simulated backend's.
+  const auto movenet = DetectorSettings::fitted_lifting("movenet").inward_offset_m;
+  EXPECT_EQ(fitted.lifting_for("cnn").inward_offset_m, movenet);
+  EXPECT_EQ(fitted.lifting_for("openpose").inward_offset_m, movenet);
+  EXPECT_NE(movenet, DetectorSettings::fitted_lifting("simulated").inward_offset_m);
+  const auto given = parse("detector:\n  lifting:\n    inward_offset_m: {head: 0.09}\n");
+  EXPECT_TRUE(given.inward_offsets_given);
+  const auto lifting = given.lifting_for("movenet");
+  EXPECT_DOUBLE_EQ(lifting.inward_offset_m[core::index(core::Joint::Head)], 0.09);
+  EXPECT_DOUBLE_EQ(lifting.inward_offset_m[core::index(core::Joint::Chest)], 0.0) << "joints the table omits: none";
 }
 
 TEST(DetectorSettings, PresetThenOverridesWhateverTheKeyOrder) {

@@ -49,6 +49,7 @@ TEST(JointOffsets, EstimatedOffsetsBringLiftedJointsCloserToTheTrueJoints) {
   scene.render(frame, truth);
   DetectorSettings s;
   s.simulated = *simulated_backend_preset("perfect");
+  s.lifting.inward_offsets = false;  // the surface: the fitted default offsets are on
   TruthSlot surface_truth;
   Detector surface = make_simulated_detector(s, scene.camera, 1, surface_truth.source());
   JointOffsetAccumulator acc;

@@ -56,6 +56,15 @@ TrackState& started(TrackPool& pool, TrackUpdater& updater, const FusionSettings
   return *tr;
 }
 
+// The paper's measurement model (3D positions, isotropic noise): what the tests below were
+// written for; the bearing model, the default, has its own tests (bearing_test.cpp).
+FusionSettings position_model() {
+  FusionSettings s;
+  s.joint_filter.noise.kind = MeasurementKind::Position;
+  s.joint_filter.noise.joint = MeasurementNoise::isotropic_paper_noise();
+  return s;
+}
+
 TEST(DetectionBuffer, ReleasesInStampThenCameraThenFrameOrder) {
   DetectionBuffer b(0.2);
   for (const auto& d : {detection(1.0, 1, 7), detection(0.9, 2, 3), detection(1.0, 0, 9), detection(1.0, 0, 8)})
@@ -168,7 +177,7 @@ TEST(Associator, CrossingPeopleGetTheOptimalAssignment) {
 }
 
 TEST(TrackUpdater, GatesAWildJointUntilItPersistsThenRestartsItsFilter) {
-  FusionSettings s;
+  FusionSettings s = position_model();
   s.joint_filter.outlier_reset_after = 3;
   const FusionGates g = FusionGates::of(s);
   TrackPool pool(s);
@@ -195,7 +204,7 @@ TEST(TrackUpdater, GatesAWildJointUntilItPersistsThenRestartsItsFilter) {
 }
 
 TEST(TrackOutput, LeavesOutJointsNotRunningOrTooUncertain) {
-  FusionSettings s;
+  FusionSettings s = position_model();
   const FusionGates g = FusionGates::of(s);
   TrackPool pool(s);
   TrackUpdater updater(s, g);

@@ -31,6 +31,15 @@ std::vector<std::string> run_recording(Fusion& fusion, const std::vector<core::D
   return lines;
 }
 
+// The paper's measurement model (3D positions, isotropic noise): what the tests below were
+// written for; the bearing model, the default, has its own tests (bearing_test.cpp).
+FusionSettings position_model() {
+  FusionSettings s;
+  s.joint_filter.noise.kind = MeasurementKind::Position;
+  s.joint_filter.noise.joint = MeasurementNoise::isotropic_paper_noise();
+  return s;
+}
+
 TEST(Fusion, TwoPeopleCrossingSeenByTwoCamerasKeepTheirIds) {
   const core::CameraRig rig = test::synthetic::ring_rig(2);
   Walker a, b;
@@ -42,7 +51,7 @@ TEST(Fusion, TwoPeopleCrossingSeenByTwoCamerasKeepTheirIds) {
   o.duration_s = 4.5;
   o.seed = 3;
   const auto detections = test::synthetic::generate(rig, {a, b}, o);
-  Fusion fusion(rig, FusionSettings{});
+  Fusion fusion(rig, position_model());
   std::map<int, std::set<std::uint64_t>> ids_of_person;  // skeleton index = person index here
   fusion.set_hooks({nullptr, [&](const FusionUpdate& u) {
                       for (const Association& as : u.associations) ids_of_person[as.skeleton_index].insert(as.track_id);
@@ -195,7 +204,7 @@ TEST(Fusion, NoJointIsOutputBeforeItsFilterWasInitialised) {
   test::synthetic::Options o;
   o.duration_s = 2.0;
   const auto detections = test::synthetic::generate(rig, {p}, o);
-  Fusion fusion(rig, FusionSettings{});
+  Fusion fusion(rig, position_model());
   int checked = 0;
   fusion.set_hooks({nullptr, [&](const FusionUpdate& u) {
                       const double t = u.detection->stamp_s;
@@ -227,7 +236,9 @@ TEST(Fusion, NoJointIsOutputBeforeItsFilterWasInitialised) {
                     }});
   for (const core::Detection& d : detections) fusion.push(d);
   fusion.flush();
-  EXPECT_GT(checked, 300);
+  // Half a second ahead, no joint may be known to max_output_sigma_m: then there is no track to
+  // check (fusion.hpp tracks_at), so about two of the three queries per detection count.
+  EXPECT_GT(checked, 200);
 }
 
 TEST(Fusion, ConfidenceFallsWhileAJointIsUnseen) {
@@ -235,7 +246,11 @@ TEST(Fusion, ConfidenceFallsWhileAJointIsUnseen) {
   Walker p;
   test::synthetic::Options o;
   o.duration_s = 1.0;
-  Fusion fusion(rig, FusionSettings{});
+  // The output bound off: this is about the confidence of a joint still output 0.4 s unseen
+  // (with the bound, none is, and the track is left out).
+  FusionSettings s = position_model();
+  s.joint_filter.max_output_sigma_m = 1e9;
+  Fusion fusion(rig, s);
   for (const core::Detection& d : test::synthetic::generate(rig, {p}, o)) fusion.push(d);
   fusion.flush();
   const auto now = fusion.tracks_at(1.0), later = fusion.tracks_at(1.4);
@@ -257,7 +272,7 @@ TEST(Fusion, UnseenJointsStopBeingOutputOnceTheirPositionIsTooUncertain) {
   o.duration_s = 1.0;
   const auto detections = test::synthetic::generate(rig, {p}, o);
   for (const double bound_m : {0.15, std::numeric_limits<double>::infinity()}) {
-    FusionSettings s;
+    FusionSettings s = position_model();
     s.joint_filter.max_output_sigma_m = bound_m;
     Fusion fusion(rig, s);
     for (const core::Detection& d : detections) fusion.push(d);
@@ -265,7 +280,8 @@ TEST(Fusion, UnseenJointsStopBeingOutputOnceTheirPositionIsTooUncertain) {
     double last_output_s = -1.0;
     for (double q = 1.0; q < 2.2; q += 0.01) {
       const auto tracks = fusion.tracks_at(q);
-      ASSERT_EQ(tracks.size(), 1u);
+      // A track with no joint to output is left out (fusion.hpp tracks_at).
+      if (tracks.empty()) continue;
       const core::JointEstimate& j = tracks[0].joints[core::index(core::Joint::Chest)];
       if (!j.present) continue;
       EXPECT_LE(std::sqrt(j.cov_p_m2.trace() / 3.0), bound_m + 1e-12) << "at " << q;
@@ -328,7 +344,7 @@ TEST(Fusion, MovingAverageBaselineIsTheMeanOfTheLastKObservationsOnTheSameAssoci
   const auto detections = test::synthetic::generate(rig, {p}, o);
   // The per-joint outlier gate off, so the track applies every observation (with it on, the
   // baseline gets exactly the observations the gate lets through: outlier_gate_test.cpp).
-  FusionSettings s;
+  FusionSettings s = position_model();
   s.joint_filter.outlier_gate_probability = 0.0;
   Fusion fusion(rig, s);
   std::vector<Eigen::Vector3d> head;  // every world observation of the head the track received

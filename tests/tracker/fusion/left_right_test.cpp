@@ -38,8 +38,11 @@ void mirror_detection(core::Detection& d, int c) {
     std::swap(s.joints[core::index(kLimbChains[c].right[k])], s.joints[core::index(kLimbChains[c].left[k])]);
 }
 
+// The check on the paper's measurement model (3D positions, isotropic noise), where it was tested.
 FusionSettings checked() {
   FusionSettings s;
+  s.joint_filter.noise.kind = MeasurementKind::Position;
+  s.joint_filter.noise.joint = MeasurementNoise::isotropic_paper_noise();
   EXPECT_EQ(s.joint_filter.left_right_gate_probability, 0.0) << "off by default (docs/fusion.md section 4, left/right check)";
   s.joint_filter.left_right_gate_probability = 0.999;
   return s;

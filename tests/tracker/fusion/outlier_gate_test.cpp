@@ -56,11 +56,17 @@ Eigen::Vector3d wrist_after(Fusion& fusion, const std::vector<core::Detection>& 
   return tracks[0].joints[kWrist].p_world_m;
 }
 
-FusionSettings gated() { return FusionSettings{}; }  // the gate is on by default
+// The paper's 3D position measurement, with the gate on (its default). The bearing model's own
+// checks are bearing_test.cpp's.
+FusionSettings gated() {
+  FusionSettings s;
+  s.joint_filter.noise.kind = MeasurementKind::Position;
+  return s;
+}
 
 TEST(OutlierGate, OffAppliesEveryJointAsThePaperDoes) {
   const core::CameraRig rig = test::synthetic::ring_rig(2);
-  FusionSettings s;
+  FusionSettings s = gated();
   EXPECT_EQ(s.joint_filter.outlier_gate_probability, 0.999);  // on by default (docs/fusion.md)
   s.joint_filter.outlier_gate_probability = 0.0;
   Fusion fusion(rig, s);
@@ -98,7 +104,7 @@ TEST(OutlierGate, TheMovingAverageBaselineDoesNotGetTheRefusedObservationEither)
   const Eigen::Vector3d b = wrist_after(without, standing_with_wild_wrist(rig, 2.0, 0), 2.0, 0);
   ASSERT_EQ(with_outlier.settings().maf_windows.at(0), 30);
   EXPECT_LT((a - b).norm(), 0.005);
-  FusionSettings off;
+  FusionSettings off = gated();
   off.joint_filter.outlier_gate_probability = 0.0;
   Fusion ungated(rig, off);
   const Eigen::Vector3d c = wrist_after(ungated, standing_with_wild_wrist(rig, 2.0, 1), 2.0, 0);

@@ -43,7 +43,10 @@ tracker:
     max_output_sigma_m: 0.3
     left_right_gate_probability: 0.99
     left_right_track_flip_after: 3
-    noise: {sigma_lateral_m: 0.01, sigma_depth_m: 0.02, lateral_per_m: 0.003, depth_per_m2: 0.004}
+    measurement: position
+    noise: {sigma_lateral_m: 0.01, sigma_depth_m: 0.02, lateral_per_m: 0.003, depth_per_m2: 0.004,
+            joints: {r_wrist: {sigma_depth_m: 0.05}}, depth_gate_probability: 0.9, bearing_min_confidence: 0.6,
+            initial_depth_sigma_m: 0.3}
     ukf: {alpha: 0.5, beta: 1, kappa: 2}
   life_cycle: {min_confidence: 0.5, min_valid_joints: 6, validate_after: 5, timeout_validated_s: 4,
                timeout_unvalidated_s: 1, duplicate_radius_m: 0.2, max_tracks: 12}
@@ -63,7 +66,16 @@ tracker:
   EXPECT_EQ(s.joint_filter.max_output_sigma_m, 0.3);
   EXPECT_EQ(s.joint_filter.left_right_gate_probability, 0.99);
   EXPECT_EQ(s.joint_filter.left_right_track_flip_after, 3);
-  EXPECT_EQ(s.joint_filter.noise.depth_per_m2, 0.004);
+  EXPECT_EQ(s.joint_filter.noise.kind, MeasurementKind::Position);
+  for (const JointNoise& n : s.joint_filter.noise.joint) {
+    EXPECT_EQ(n.sigma_lateral_m, 0.01);
+    EXPECT_EQ(n.depth_per_m2, 0.004);
+  }
+  EXPECT_EQ(s.joint_filter.noise.joint[core::index(core::Joint::RWrist)].sigma_depth_m, 0.05);
+  EXPECT_EQ(s.joint_filter.noise.joint[core::index(core::Joint::LWrist)].sigma_depth_m, 0.02);
+  EXPECT_EQ(s.joint_filter.noise.depth_gate_probability, 0.9);
+  EXPECT_EQ(s.joint_filter.noise.bearing_min_confidence, 0.6);
+  EXPECT_EQ(s.joint_filter.noise.initial_depth_sigma_m, 0.3);
   EXPECT_EQ(s.joint_filter.ukf.kappa, 2.0);
   EXPECT_EQ(s.life_cycle.min_valid_joints, 6);
   EXPECT_EQ(s.life_cycle.max_tracks, 12);
@@ -71,13 +83,38 @@ tracker:
   EXPECT_EQ(s.confidence.sigma_ref_m, 0.1);
 }
 
+TEST(FusionSettings, DefaultsAreTheCompiledInFitAndThePaperPresetIsTheOriginal) {
+  const FusionSettings d = parse("tracker: {}\n");
+  EXPECT_EQ(d.joint_filter.noise.kind, MeasurementKind::Bearing);
+  const auto fitted = MeasurementNoise::fitted_joint_noise("simulated");
+  for (int j = 0; j < core::kNumJoints; ++j) {
+    EXPECT_EQ(d.joint_filter.noise.joint[j].sigma_lateral_m, fitted[j].sigma_lateral_m);
+    EXPECT_EQ(d.joint_filter.noise.joint[j].depth_per_m2, fitted[j].depth_per_m2);
+    EXPECT_GT(fitted[j].sigma_lateral_m, 0.0);
+    EXPECT_GT(fitted[j].sigma_depth_m, 0.0);
+  }
+  // The preset applies first, whatever the key order; later keys override it.
+  const FusionSettings p = parse("tracker:\n  late_window_s: 0.2\n  preset: paper\n");
+  EXPECT_EQ(p.joint_filter.noise.kind, MeasurementKind::Position);
+  EXPECT_EQ(p.joint_filter.outlier_gate_probability, 0.0);
+  EXPECT_EQ(p.late_window_s, 0.2);
+  for (const JointNoise& n : p.joint_filter.noise.joint) {
+    EXPECT_EQ(n.sigma_lateral_m, 0.0346);
+    EXPECT_EQ(n.sigma_depth_m, 0.0346);
+    EXPECT_EQ(n.lateral_per_m, 0.0);
+  }
+  EXPECT_EQ(error_of("tracker:\n  preset: papers\n"),
+            "scene.yaml:2:11: tracker.preset: unknown preset 'papers' (did you mean 'paper'? valid: paper)");
+}
+
 TEST(FusionSettings, UnknownKeyIsAnErrorAtItsLineAndColumn) {
   EXPECT_EQ(error_of("tracker:\n  late_window_s: 0.1\n  gate: 3\n"),
-            "scene.yaml:3:3: unknown key 'gate' in tracker (valid keys: late_window_s, association, joint_filter, "
-            "life_cycle, confidence, maf_windows)");
+            "scene.yaml:3:3: unknown key 'gate' in tracker (valid keys: preset, late_window_s, association, "
+            "joint_filter, life_cycle, confidence, maf_windows)");
   EXPECT_EQ(error_of("tracker:\n  joint_filter:\n    noise:\n      sigma_m: 0.1\n"),
             "scene.yaml:4:7: unknown key 'sigma_m' in tracker.joint_filter.noise (valid keys: sigma_lateral_m, "
-            "sigma_depth_m, lateral_per_m, depth_per_m2)");
+            "lateral_per_m, sigma_depth_m, depth_per_m2, joints, depth_gate_probability, bearing_min_confidence, "
+            "initial_depth_sigma_m)");
   // A near miss gets a suggestion.
   EXPECT_EQ(error_of("tracker:\n  life_cycle:\n    max_track: 3\n"),
             "scene.yaml:3:5: unknown key 'max_track' in tracker.life_cycle (did you mean 'max_tracks'? valid keys: "

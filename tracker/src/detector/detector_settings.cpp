@@ -5,10 +5,15 @@
 #include "mvskel/tracker/detector/detector_settings.hpp"
 
 #include <limits>
+#include <map>
+#include <mutex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "detector/simulated_fields.hpp"
+#include "fitted_calibration.hpp"
+#include "joint_table.hpp"
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/joints.hpp"
 #include "mvskel/core/yaml/reader.hpp"
@@ -20,14 +25,7 @@ using core::yaml::MapReader;
 using core::yaml::Range;
 using core::yaml::Value;
 
-// {joint_name: value, ...}: on_joint(joint, value) for each entry, in file order.
-template <class F>
-void for_each_joint(const Value& table, F&& on_joint) {
-  std::vector<std::string> names;
-  for (int j = 0; j < core::kNumJoints; ++j) names.emplace_back(core::joint_name(static_cast<core::Joint>(j)));
-  MapReader r = table.as_map(names);
-  for (const std::string& key : r.present_keys()) on_joint(*core::joint_from_name(key), *r.find(key));
-}
+using tracker::for_each_joint;
 
 std::vector<std::string> simulated_keys() {
   std::vector<std::string> keys = {"preset", "joint_sigma_factor", "min_joints_in_view", "emit_chest"};
@@ -99,14 +97,52 @@ void parse_lifting(const Value& section, LifterSettings& out) {
   }
   out.chest_rule = r.boolean_or("chest_rule", out.chest_rule);
   out.inward_offsets = r.boolean_or("inward_offsets", out.inward_offsets);
-  if (auto t = r.find("inward_offset_m"))
+  if (auto t = r.find("inward_offset_m")) {
+    out.inward_offset_m.fill(0.0);  // joints the table leaves out have no offset
     for_each_joint(*t, [&](core::Joint j, const Value& v) {
       out.inward_offset_m[core::index(j)] = v.as_number();
       checked(v);
     });
+  }
 }
 
 }  // namespace
+
+LifterSettings DetectorSettings::fitted_lifting(std::string_view backend) {
+  static std::mutex mutex;
+  static std::map<std::string, core::JointArray<double>, std::less<>> cache;
+  const std::string_view name = calibration_for_backend(backend);
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(name);
+  if (it == cache.end()) {
+    const std::string file = "tracker/calibration/" + std::string(name) + ".yaml";
+    core::JointArray<double> offsets{};
+    try {
+      const YAML::Node root = YAML::Load(std::string(fitted_calibration_text(name)));
+      MapReader top = Value(root, file, "").as_map({"detector", "tracker"});
+      (void)top.find("tracker");
+      MapReader det = top.get("detector").as_map({"lifting"});
+      MapReader lifting = det.get("lifting").as_map({"inward_offsets", "inward_offset_m"});
+      (void)lifting.find("inward_offsets");
+      for_each_joint(lifting.get("inward_offset_m"), [&](core::Joint j, const Value& v) {
+        offsets[core::index(j)] = v.as_number(Range::closed(-1.0, 1.0));
+      });
+    } catch (const std::exception& e) {
+      throw std::logic_error("the compiled-in " + file + " is malformed: " + e.what());
+    }
+    it = cache.emplace(std::string(name), offsets).first;
+  }
+  LifterSettings s;
+  s.inward_offsets = true;
+  s.inward_offset_m = it->second;
+  return s;
+}
+
+LifterSettings DetectorSettings::lifting_for(std::string_view b) const {
+  LifterSettings s = lifting;
+  if (!inward_offsets_given) s.inward_offset_m = fitted_lifting(b).inward_offset_m;
+  return s;
+}
 
 DetectorSettings parse_detector_settings(const YAML::Node& node, const std::string& file) {
   DetectorSettings out;
@@ -122,7 +158,10 @@ DetectorSettings parse_detector_settings(const YAML::Node& node, const std::stri
     c->expect_map();
     out.cnn = c->node();  // the CNN backend's parser reads it (its marks point into the scene)
   }
-  if (auto l = r.find("lifting")) parse_lifting(*l, out.lifting);
+  if (auto l = r.find("lifting")) {
+    out.inward_offsets_given = l->is_map() && l->node()["inward_offset_m"].IsDefined();
+    parse_lifting(*l, out.lifting);
+  }
   return out;
 }
 

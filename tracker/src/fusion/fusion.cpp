@@ -94,9 +94,9 @@ struct Fusion::Impl {
 
     const int ns = static_cast<int>(d.skeletons.size());
     if (world.size() < static_cast<std::size_t>(ns)) world.resize(static_cast<std::size_t>(ns));
-    const core::Isometry3& T = rig.cameras[static_cast<std::size_t>(d.camera_index)].T_world_colour;
+    const core::RigCamera& cam = rig.cameras[static_cast<std::size_t>(d.camera_index)];
     for (int j = 0; j < ns; ++j) {
-      to_world(d.skeletons[j], T, s.joint_filter.noise, s.association.centroid_sigma_m, world[j]);
+      to_world(d.skeletons[j], cam, s.joint_filter.noise, s.association.centroid_sigma_m, world[j]);
       if (!world[j].has_centroid) ++stats.skeletons_unusable;
     }
     stats.skeletons_received += static_cast<std::uint64_t>(ns);
@@ -177,7 +177,11 @@ void Fusion::tracks_at(double t, std::vector<core::TrackEstimate>& out) const {
     const TrackState& tr = impl_->tracks.at(slot);
     if (!impl_->tracks.alive_at(tr, t)) continue;
     if (out.size() <= n) out.resize(n + 1);
-    estimate_track(tr, t, impl_->s, impl_->gates, out[n++]);
+    estimate_track(tr, t, impl_->s, impl_->gates, out[n]);
+    // A track with nothing to say at t (every joint unseen too long or too uncertain) is not an
+    // estimate of anyone: left out until a joint is seen again.
+    const auto& joints = out[n].joints;
+    if (std::any_of(joints.begin(), joints.end(), [](const core::JointEstimate& j) { return j.present; })) ++n;
   }
   out.resize(n);
 }

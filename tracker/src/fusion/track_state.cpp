@@ -7,8 +7,12 @@ namespace mvskel::tracker::fusion {
 FusionGates FusionGates::of(const FusionSettings& s) {
   FusionGates g;
   g.association = chi_square_quantile(s.association.gate_probability, 2);
-  if (s.joint_filter.outlier_gate_probability > 0.0)
+  if (s.joint_filter.outlier_gate_probability > 0.0) {
     g.joint = chi_square_quantile(s.joint_filter.outlier_gate_probability, 3);
+    g.joint_bearing = chi_square_quantile(s.joint_filter.outlier_gate_probability, 2);
+  }
+  if (s.joint_filter.noise.depth_gate_probability > 0.0)
+    g.depth = chi_square_quantile(s.joint_filter.noise.depth_gate_probability, 1);
   if (s.joint_filter.left_right_gate_probability > 0.0)
     for (std::size_t n = 1; n < g.left_right.size(); ++n)
       g.left_right[n] = chi_square_quantile(s.joint_filter.left_right_gate_probability, 3 * static_cast<int>(n));

@@ -40,8 +40,10 @@ inline bool joint_running(const TrackState& track, int joint, double t, const Jo
 // The chi-square gates and bounds of the fusion, derived once from its settings.
 struct FusionGates {
   double association = 0.0;  // centroid d^2: chi_square_quantile(gate_probability, 2)
-  // Per-joint outlier gate on d^2 (3 dof); infinity when the gate is off.
+  // Per-joint outlier gate on d^2 (3 dof for a position, 2 for a bearing); infinity when off.
   double joint = std::numeric_limits<double>::infinity();
+  double joint_bearing = std::numeric_limits<double>::infinity();
+  double depth = std::numeric_limits<double>::infinity();  // the bearing model's depth check (1 dof)
   // Left/right check: the gate on a chain's summed d^2 over n compared joints (3n dof), by n.
   std::array<double, 2 * std::tuple_size_v<decltype(LimbChain::right)> + 1> left_right{};
   double max_output_var_m2 = 0.0;  // joint_filter.max_output_sigma_m squared

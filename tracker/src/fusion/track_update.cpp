@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "fusion/measurement.hpp"
+
 namespace mvskel::tracker::fusion {
 
 TrackUpdater::TrackUpdater(const FusionSettings& settings, const FusionGates& gates) : s_(settings), gates_(gates) {}
@@ -17,34 +19,96 @@ void TrackUpdater::update_joints(TrackState& tr, WorldSkeleton& w, double t, Fus
   const JointFilterSettings& jf = s_.joint_filter;
   if (jf.left_right_gate_probability > 0.0) check_left_right(tr, w, t, stats);
   for (int i = 0; i < core::kNumJoints; ++i) {
-    const WorldJoint& z = w.joints[i];
-    if (!z.valid) continue;
-    JointUkf& f = tr.ukf[i];
-    bool restart = !joint_running(tr, i, t, jf);
-    if (!restart) {
-      f.predict(t, jf.accel_psd_m2ps3);
-      const double d2 = f.update(z.p_world_m, z.R_world_m2, gates_.joint);
-      if (!(d2 <= gates_.joint)) {
-        // Refused: neither filter nor baseline sees it, and the joint does not count as seen.
-        ++stats.joints_gated_out;
-        if (++tr.gated_run[i] < jf.outlier_reset_after) continue;
-        // The detector keeps seeing the joint where the filter does not expect it: the filter,
-        // not the detector, has lost the joint.
-        ++stats.joints_reset_by_gate;
-        restart = true;
-      }
-    }
-    if (restart) {
-      f.initialise(t, z.p_world_m, z.R_world_m2, jf.initial_velocity_variance_m2ps2);
-      for (auto& set : tr.maf) set[i].clear();
-    }
-    tr.gated_run[i] = 0;
-    for (auto& set : tr.maf) set[i].push(z.p_world_m);
-    tr.joint_seen_s[i] = std::max(tr.joint_seen_s[i], t);
+    if (jf.noise.kind == MeasurementKind::Bearing) update_bearing_joint(tr, w, i, t, stats);
+    else update_position_joint(tr, w, i, t, stats);
   }
   ++tr.detections;
   tr.last_seen_s = std::max(tr.last_seen_s, t);
   tr.validated = tr.validated || tr.detections >= s_.life_cycle.validate_after;
+}
+
+void TrackUpdater::restart(TrackState& tr, int i, double t, const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
+  tr.ukf[i].initialise(t, p, R, s_.joint_filter.initial_velocity_variance_m2ps2);
+  for (auto& set : tr.maf) set[i].clear();
+}
+
+void TrackUpdater::observed(TrackState& tr, int i, double t, const Eigen::Vector3d* p_world_m) {
+  tr.gated_run[i] = 0;
+  if (p_world_m != nullptr)
+    for (auto& set : tr.maf) set[i].push(*p_world_m);
+  tr.joint_seen_s[i] = std::max(tr.joint_seen_s[i], t);
+}
+
+void TrackUpdater::update_position_joint(TrackState& tr, WorldSkeleton& w, int i, double t, FusionStats& stats) {
+  const JointFilterSettings& jf = s_.joint_filter;
+  const WorldJoint& z = w.joints[i];
+  if (!z.valid) return;
+  JointUkf& f = tr.ukf[i];
+  if (joint_running(tr, i, t, jf)) {
+    f.predict(t, jf.accel_psd_m2ps3);
+    const double d2 = f.update(z.p_world_m, z.R_world_m2, gates_.joint);
+    if (!(d2 <= gates_.joint)) {
+      // Refused: neither filter nor baseline sees it, and the joint does not count as seen.
+      ++stats.joints_gated_out;
+      if (++tr.gated_run[i] < jf.outlier_reset_after) return;
+      // The detector keeps seeing the joint where the filter does not expect it: the filter,
+      // not the detector, has lost the joint.
+      ++stats.joints_reset_by_gate;
+      restart(tr, i, t, z.p_world_m, z.R_world_m2);
+      ++stats.joints_started;
+    }
+  } else {
+    restart(tr, i, t, z.p_world_m, z.R_world_m2);
+    ++stats.joints_started;
+  }
+  observed(tr, i, t, &z.p_world_m);
+}
+
+void TrackUpdater::update_bearing_joint(TrackState& tr, WorldSkeleton& w, int i, double t, FusionStats& stats) {
+  const JointFilterSettings& jf = s_.joint_filter;
+  const MeasurementNoise& noise = jf.noise;
+  const WorldJoint& z = w.joints[i];
+  if (!z.has_bearing) return;
+  // A filter starts from a lifted point only (a bearing alone has no depth), with its along-ray
+  // spread widened to initial_depth_sigma_m: a first depth may be the wall behind a thin limb.
+  const auto start = [&] {
+    JointNoise n = noise.joint[i];
+    const Eigen::Vector3d p_camera = w.T_camera_world * z.p_world_m;
+    n.sigma_depth_m = std::max(n.depth_m(p_camera.z()), noise.initial_depth_sigma_m);
+    n.depth_per_m2 = 0.0;
+    restart(tr, i, t, z.p_world_m, joint_noise_world(n, *w.T_world_camera, p_camera));
+    observed(tr, i, t, &z.p_world_m);
+    ++stats.joints_started;
+  };
+  JointUkf& f = tr.ukf[i];
+  if (!joint_running(tr, i, t, jf)) {
+    if (z.valid) start();
+    return;
+  }
+  f.predict(t, jf.accel_psd_m2ps3);
+  // The bearing's noise: the joint's lateral sigma at its predicted depth, as an angle.
+  const double z_pred_m = std::max((w.T_camera_world * Eigen::Vector3d(f.x().head<3>())).z(), 0.1);
+  const double sigma_norm = noise.joint[i].lateral_m(z_pred_m) / z_pred_m;
+  const double d2 = f.update_bearing(w.T_camera_world, z.bearing, sigma_norm, gates_.joint_bearing);
+  if (!(d2 <= gates_.joint_bearing)) {
+    ++stats.joints_gated_out;
+    if (++tr.gated_run[i] < jf.outlier_reset_after || !z.valid) return;
+    ++stats.joints_reset_by_gate;
+    start();
+    return;
+  }
+  if (!z.valid) {
+    ++stats.bearings_alone;
+    observed(tr, i, t, nullptr);
+    return;
+  }
+  // The depth, checked against the track: after the bearing the filter knows where along the ray
+  // the joint should be; a depth that disagrees (the floor or wall behind a wrist, a person in
+  // front) is refused and the bearing stands alone.
+  const double d2_range = f.update_range(w.T_camera_world, z.range_m, z.sigma_range_m, gates_.depth);
+  const bool depth_ok = d2_range <= gates_.depth;
+  ++(depth_ok ? stats.depths_applied : stats.depths_rejected);
+  observed(tr, i, t, depth_ok ? &z.p_world_m : nullptr);
 }
 
 void TrackUpdater::check_left_right(TrackState& tr, WorldSkeleton& w, double t, FusionStats& stats) {

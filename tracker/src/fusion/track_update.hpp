@@ -29,6 +29,14 @@ class TrackUpdater {
   // relabels the track's own chain instead.
   void check_left_right(TrackState& track, WorldSkeleton& skeleton, double t, FusionStats& stats);
 
+  // One joint under each measurement model (fusion_settings.hpp MeasurementKind).
+  void update_position_joint(TrackState& track, WorldSkeleton& skeleton, int joint, double t, FusionStats& stats);
+  void update_bearing_joint(TrackState& track, WorldSkeleton& skeleton, int joint, double t, FusionStats& stats);
+  // Starts a joint's filter at p with covariance R (its baselines restart too).
+  void restart(TrackState& track, int joint, double t, const Eigen::Vector3d& p_world_m, const Eigen::Matrix3d& R_m2);
+  // The joint was seen at t: its gate run ends, and the baselines get the lifted point if given.
+  void observed(TrackState& track, int joint, double t, const Eigen::Vector3d* p_world_m);
+
   const FusionSettings& s_;
   const FusionGates& gates_;
   core::JointArray<JointPrediction> predictions_{};  // scratch of the check

@@ -100,29 +100,91 @@ void JointUkf::predict(double stamp_s, double q) {
   stamp_s_ = std::max(stamp_s_, stamp_s);
 }
 
-double JointUkf::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R, double max_mahalanobis_sq) {
-  // Unscented measurement update with h(x) = p.
+template <int M, class H>
+JointUkf::Innovation<M> JointUkf::innovation(const H& h, const Eigen::Matrix<double, M, 1>& z,
+                                             const Eigen::Matrix<double, M, M>& R) const {
+  using ZPoints = Eigen::Matrix<double, M, 2 * kN + 1>;
   const Sigma X = sigma_points(x_, P_, lambda_);
-  const Eigen::Matrix<double, 3, 2 * kN + 1> Z = X.topRows<3>();
-  const Eigen::Vector3d zm = Z * wm_;
-  const Eigen::Matrix<double, 3, 2 * kN + 1> DZ = Z.colwise() - zm;
-  const Eigen::Matrix<double, 3, 2 * kN + 1> DZW = DZ * wc_.asDiagonal();
-  const Sigma DX = X.colwise() - x_;
-  const Eigen::Matrix3d S = DZW.lazyProduct(DZ.transpose()) + R;
-  const Eigen::Matrix<double, kN, 3> Pxz = DX.lazyProduct(DZW.transpose());
-  const Eigen::LLT<Eigen::Matrix3d> S_llt(S);
+  ZPoints Z;
+  for (int i = 0; i < 2 * kN + 1; ++i) Z.col(i) = h(Eigen::Matrix<double, kN, 1>(X.col(i)));
+  const Eigen::Matrix<double, M, 1> zm = Z * wm_;
+  const ZPoints DZ = Z.colwise() - zm;
+  const ZPoints DZW = DZ * wc_.asDiagonal();
+  const Eigen::Matrix<double, M, M> S = DZW.lazyProduct(DZ.transpose()) + R;
+  const Eigen::LLT<Eigen::Matrix<double, M, M>> S_llt(S);
   if (S_llt.info() != Eigen::Success) throw std::logic_error("JointUkf: innovation covariance is not positive definite");
-  // S is 3x3 and positive definite (checked above): its closed-form inverse is exact enough and
-  // cheaper than triangular solves. K = Pxz S^-1; K S K^T = K Pxz^T.
-  const Eigen::Matrix3d S_inv = S.inverse();
-  const Eigen::Vector3d nu = z - zm;
-  const double d2 = nu.dot(S_inv * nu);
-  if (!(d2 <= max_mahalanobis_sq)) return d2;  // gated out: the state stays as predicted
-  const Eigen::Matrix<double, kN, 3> K = Pxz.lazyProduct(S_inv);
-  x_ += K * nu;
-  P_ -= K.lazyProduct(Pxz.transpose());
+  Innovation<M> in;
+  // S is at most 3x3 and positive definite (checked above): its closed-form inverse is exact enough
+  // and cheaper than triangular solves.
+  in.S_inv = S.inverse();
+  in.nu = z - zm;
+  in.mahalanobis_sq = in.nu.dot(in.S_inv * in.nu);
+  const Sigma DX = X.colwise() - x_;
+  in.Pxz = DX.lazyProduct(DZW.transpose());
+  return in;
+}
+
+template <int M>
+double JointUkf::apply(const Innovation<M>& in, double max_mahalanobis_sq) {
+  if (!(in.mahalanobis_sq <= max_mahalanobis_sq)) return in.mahalanobis_sq;  // gated out: the state stays
+  // K = Pxz S^-1; K S K^T = K Pxz^T.
+  const Eigen::Matrix<double, kN, M> K = in.Pxz.lazyProduct(in.S_inv);
+  x_ += K * in.nu;
+  P_ -= K.lazyProduct(in.Pxz.transpose());
   symmetrise(P_);
-  return d2;
+  return in.mahalanobis_sq;
+}
+
+double JointUkf::update(const Eigen::Vector3d& z, const Eigen::Matrix3d& R, double max_mahalanobis_sq) {
+  const auto h = [](const Eigen::Matrix<double, kN, 1>& x) -> Eigen::Vector3d { return x.head<3>(); };
+  return apply(innovation<3>(h, z, R), max_mahalanobis_sq);
+}
+
+namespace {
+
+// The joint in the camera frame, in front of it: a sigma point behind the camera (a prediction
+// far off) is clamped to 1 mm depth so the projection stays finite.
+Eigen::Vector3d in_camera(const Eigen::Isometry3d& T_cw, const Eigen::Matrix<double, kN, 1>& x) {
+  Eigen::Vector3d q = T_cw * Eigen::Vector3d(x.head<3>());
+  q.z() = std::max(q.z(), 1e-3);
+  return q;
+}
+
+}  // namespace
+
+double JointUkf::update_bearing(const Eigen::Isometry3d& T_cw, const Eigen::Vector2d& xy, double sigma,
+                                double max_mahalanobis_sq) {
+  const auto h = [&T_cw](const Eigen::Matrix<double, kN, 1>& x) -> Eigen::Vector2d {
+    const Eigen::Vector3d q = in_camera(T_cw, x);
+    return q.head<2>() / q.z();
+  };
+  const Eigen::Matrix2d R = sigma * sigma * Eigen::Matrix2d::Identity();
+  return apply(innovation<2>(h, xy, R), max_mahalanobis_sq);
+}
+
+namespace {
+
+// The range |p_camera| of the joint from a camera's centre, as a 1-vector.
+struct RangeFrom {
+  const Eigen::Isometry3d& T_cw;
+  Eigen::Matrix<double, 1, 1> operator()(const Eigen::Matrix<double, kN, 1>& x) const {
+    return Eigen::Matrix<double, 1, 1>((T_cw * Eigen::Vector3d(x.head<3>())).norm());
+  }
+};
+
+}  // namespace
+
+double JointUkf::update_range(const Eigen::Isometry3d& T_cw, double range_m, double sigma_m,
+                              double max_mahalanobis_sq) {
+  return apply(innovation<1>(RangeFrom{T_cw}, Eigen::Matrix<double, 1, 1>(range_m),
+                             Eigen::Matrix<double, 1, 1>(sigma_m * sigma_m)),
+               max_mahalanobis_sq);
+}
+
+double JointUkf::range_mahalanobis_sq(const Eigen::Isometry3d& T_cw, double range_m, double sigma_m) const {
+  return innovation<1>(RangeFrom{T_cw}, Eigen::Matrix<double, 1, 1>(range_m),
+                       Eigen::Matrix<double, 1, 1>(sigma_m * sigma_m))
+      .mahalanobis_sq;
 }
 
 }  // namespace mvskel::tracker::fusion

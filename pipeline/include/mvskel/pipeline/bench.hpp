@@ -27,6 +27,9 @@ struct BenchOptions {
   std::string backend;                // override the scene's detector backend ("simulated", "movenet", "posenet")
   double mot_gate_m = 0.5;            // centroid gate for GT-to-track matching (docs/metrics.md)
   bool keep_samples = true;           // per-joint samples for the plots
+  // The paper's system instead of the scene's settings: tracker::fusion::paper_fusion_settings()
+  // and the lifter without inward offsets (the scene's other detector settings kept).
+  bool paper = false;
 };
 
 // Wall-clock compute time per stage (the only wall-clock figures: they never feed results).

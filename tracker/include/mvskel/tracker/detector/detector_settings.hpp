@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <yaml-cpp/yaml.h>
 
@@ -31,7 +32,17 @@ struct DetectorSettings {
   std::optional<std::uint64_t> seed;  // the simulated backend's seed; unset = the scene's seed
   SimulatedBackendParams simulated = *simulated_backend_preset("openpose_like");
   YAML::Node cnn;                     // the `cnn:` subsection, unparsed (null when absent)
-  LifterSettings lifting;
+  // The scene's lifting settings. Unless the scene gives `inward_offset_m`, the offsets are the
+  // ones fitted for the backend (offsets_for_backend below; docs/detector.md "Inward offsets").
+  LifterSettings lifting = fitted_lifting("simulated");
+  bool inward_offsets_given = false;
+
+  // LifterSettings{} with inward offsets on, at the values `mvskel calibrate-noise` fitted for
+  // `backend` on the training scene (compiled in from tracker/calibration/<backend>.yaml).
+  static LifterSettings fitted_lifting(std::string_view backend);
+  // These settings' lifting for `backend`: the scene's own offsets if it gave them, else the
+  // fitted ones of that backend (the CNN backends share MoveNet's).
+  LifterSettings lifting_for(std::string_view backend) const;
 };
 
 // `node` is the `detector:` section (a null node gives the defaults); `file` names the source in

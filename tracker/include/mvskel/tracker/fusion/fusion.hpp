@@ -33,8 +33,14 @@ struct FusionStats {
   std::uint64_t tracks_refused_full = 0;   // max_tracks reached
   std::uint64_t joints_gated_out = 0;      // observations refused by the per-joint outlier gate
   std::uint64_t joints_reset_by_gate = 0;  // filters re-initialised after outlier_reset_after refusals
+  std::uint64_t joints_started = 0;        // joint filters (re)started at an observation
   std::uint64_t chains_mirrored = 0;       // limb chains of detections relabelled left <-> right
   std::uint64_t track_chains_flipped = 0;  // limb chains of tracks relabelled after repeated mirrors
+  // The bearing model (docs/fusion.md section 4): lifted depths applied after their joint's bearing,
+  // and those refused because they disagree with the track; bearings applied without a depth.
+  std::uint64_t depths_applied = 0;
+  std::uint64_t depths_rejected = 0;
+  std::uint64_t bearings_alone = 0;
   std::size_t max_tracks_alive = 0;
 };
 
@@ -78,7 +84,8 @@ class Fusion {
   void flush();
 
   // Tracks alive at stamp_s, predicted to it; does not change the state. Tracks that would have
-  // timed out by stamp_s are left out. `out` is reused (no allocation once it has grown).
+  // timed out by stamp_s, and tracks with no joint to output at stamp_s (none seen recently enough
+  // and known to max_output_sigma_m), are left out. `out` is reused (no allocation once it has grown).
   void tracks_at(double stamp_s, std::vector<core::TrackEstimate>& out) const;
   std::vector<core::TrackEstimate> tracks_at(double stamp_s) const;
 

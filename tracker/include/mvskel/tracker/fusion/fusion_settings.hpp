@@ -2,27 +2,63 @@
 // Parameters of the fusion node (docs/fusion.md explains each and where its default comes from),
 // and the strict parser for a scene's `tracker:` section.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
 
+#include "mvskel/core/joints.hpp"
 #include "mvskel/tracker/fusion/ukf.hpp"
 
 namespace mvskel::tracker::fusion {
 
-// Measurement noise of a lifted joint, in the camera frame: sigma_lateral across the viewing ray
-// and sigma_depth along it, each growing with the depth z: sigma_lateral(z) = sigma_lateral_m +
+// Noise of one joint's lifted observation in the camera frame: sigma_lateral across the viewing
+// ray and sigma_depth along it, each growing with the depth z: sigma_lateral(z) = sigma_lateral_m +
 // lateral_per_m * z, sigma_depth(z) = sigma_depth_m + depth_per_m2 * z^2 (Kinect ToF depth noise
-// grows ~z^2, shared/notes/kinect-v2.md; a pixel error grows ~z across the ray). The covariance
-// diag(lat^2, lat^2, depth^2) is aligned with the ray and rotated into the world frame.
-struct MeasurementNoise {
-  // The original used an isotropic 30 (2 * 0.06)^2 / 12 = 0.036 m^2 (sigma 19 cm). (2*0.06)^2/12
-  // is the variance of a uniform error of +-6 cm, sigma 3.46 cm; the factor 30 (the frame rate)
-  // has no place in a variance, so the default is the uniform term alone.
+// grows ~z^2, shared/notes/kinect-v2.md; a fixed pixel error grows ~z across the ray). The
+// isotropic 0.0346 m is the paper's: the original used 30 (2 * 0.06)^2 / 12 = 0.036 m^2, the
+// variance of a uniform +-6 cm error times the frame rate, which has no place in a variance.
+struct JointNoise {
   double sigma_lateral_m = 0.0346;
-  double sigma_depth_m = 0.0346;
   double lateral_per_m = 0.0;
+  double sigma_depth_m = 0.0346;
   double depth_per_m2 = 0.0;
+
+  double lateral_m(double z_m) const { return sigma_lateral_m + lateral_per_m * z_m; }
+  double depth_m(double z_m) const { return sigma_depth_m + depth_per_m2 * z_m * z_m; }
+};
+
+// What a lifted joint is to the joint filters.
+enum class MeasurementKind {
+  // The paper: the lifted 3D point, with the covariance of its joint's JointNoise aligned with the
+  // viewing ray (isotropic when lateral and depth sigmas agree).
+  Position,
+  // Beyond the paper: the 2D keypoint as a projective measurement (its normalised image
+  // coordinates, noise sigma_lateral(z) / z), then the depth along the ray as a second, scalar
+  // measurement applied only when it agrees with the track (docs/fusion.md section 4).
+  Bearing,
+};
+
+// The measurement model of the joint filters. The defaults of `joint` come from
+// `mvskel calibrate-noise` on the training scene (docs/fusion.md section 2 gives the command);
+// `isotropic_paper_noise()` gives the paper's.
+struct MeasurementNoise {
+  MeasurementKind kind = MeasurementKind::Bearing;
+  core::JointArray<JointNoise> joint = fitted_joint_noise();
+  // Bearing model: a lifted depth is applied when its squared innovation over its variance (1 dof)
+  // is within chi_square_quantile(depth_gate_probability, 1); refusals are counted
+  // (FusionStats::depths_rejected). Joints the lifter could not place (no depth, or a depth far from
+  // the skeleton's) but whose 2D confidence is at least bearing_min_confidence give a bearing alone.
+  double depth_gate_probability = 0.99;
+  double bearing_min_confidence = 0.5;
+  // The along-ray standard deviation a joint's filter starts with: a lifted depth can be the floor
+  // or the wall behind a thin limb, which the gate cannot yet tell at a first observation.
+  double initial_depth_sigma_m = 0.25;
+
+  // The per-joint noise `mvskel calibrate-noise` fitted for a detector backend (the CNN backends
+  // share MoveNet's), compiled in from tracker/calibration/<backend>.yaml.
+  static core::JointArray<JointNoise> fitted_joint_noise(std::string_view backend = "simulated");
+  static core::JointArray<JointNoise> isotropic_paper_noise();
 };
 
 struct AssociationSettings {
@@ -101,8 +137,19 @@ struct FusionSettings {
   std::vector<int> maf_windows{30, 40};  // MAF_k baselines carried on the same associations
 };
 
+// The paper's fusion (section III-C and the original implementation): every valid joint is a 3D
+// position with the isotropic noise of MeasurementNoise::isotropic_paper_noise(), no per-joint
+// outlier gate, and every joint of a live track output until reset_after_s. What stays beyond the
+// original is what fixes its defects (docs/fusion.md section 8: the chi-square gate value, capture
+// stamps, the continuous process noise, no output of uninitialised joints). `tracker: preset: paper`.
+FusionSettings paper_fusion_settings();
+
 // Parses a `tracker:` section (the node itself, not its parent). Every key is optional; an unknown
 // key, a wrong type or a value out of range is an InputError at file:line:col of the node.
-FusionSettings parse_fusion_settings(const YAML::Node& node, const std::string& file);
+// `preset: paper` starts from paper_fusion_settings() (whatever the key order), the other keys
+// override it. `backend` names the detector backend whose fitted noise is the default
+// (MeasurementNoise::fitted_joint_noise).
+FusionSettings parse_fusion_settings(const YAML::Node& node, const std::string& file,
+                                     std::string_view backend = "simulated");
 
 }  // namespace mvskel::tracker::fusion

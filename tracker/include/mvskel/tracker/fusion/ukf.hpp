@@ -8,6 +8,7 @@
 #include <limits>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace mvskel::tracker::fusion {
 
@@ -48,6 +49,21 @@ class JointUkf {
   double update(const Eigen::Vector3d& z_world_m, const Eigen::Matrix3d& R_m2,
                 double max_mahalanobis_sq = std::numeric_limits<double>::infinity());
 
+  // Unscented update with a bearing: the joint seen from a camera with pose T_camera_world at the
+  // normalised image coordinates xy_norm = (x / z, y / z) of the camera frame (an undistorted
+  // keypoint), with isotropic noise sigma_norm (radians, near the optical axis). Returns d^2 (2 dof);
+  // applied only when d^2 <= max_mahalanobis_sq. Sigma points behind the camera are clamped to
+  // z = 1 mm, so a wild prediction gives a large d^2, never a division by zero.
+  double update_bearing(const Eigen::Isometry3d& T_camera_world, const Eigen::Vector2d& xy_norm, double sigma_norm,
+                        double max_mahalanobis_sq = std::numeric_limits<double>::infinity());
+  // Unscented update with the joint's range |p_camera| from that camera's centre, noise sigma_m.
+  // Returns d^2 (1 dof); applied only when d^2 <= max_mahalanobis_sq.
+  double update_range(const Eigen::Isometry3d& T_camera_world, double range_m, double sigma_m,
+                      double max_mahalanobis_sq = std::numeric_limits<double>::infinity());
+  // The squared Mahalanobis distance a range would have (1 dof), without applying it: the depth
+  // check before a range is applied.
+  double range_mahalanobis_sq(const Eigen::Isometry3d& T_camera_world, double range_m, double sigma_m) const;
+
   // The state predicted to stamp_s, without changing the filter (for queries at any time).
   void predicted(double stamp_s, double accel_psd_m2ps3, State& x, Covariance& P) const;
 
@@ -56,6 +72,21 @@ class JointUkf {
   double stamp_s() const { return stamp_s_; }
 
  private:
+  // The unscented transform of a measurement function h (M outputs) with noise R at z: the
+  // innovation, its inverse covariance, the state-measurement cross covariance and d^2.
+  template <int M>
+  struct Innovation {
+    Eigen::Matrix<double, M, 1> nu;
+    Eigen::Matrix<double, M, M> S_inv;
+    Eigen::Matrix<double, 6, M> Pxz;
+    double mahalanobis_sq = 0.0;
+  };
+  template <int M, class H>
+  Innovation<M> innovation(const H& h, const Eigen::Matrix<double, M, 1>& z, const Eigen::Matrix<double, M, M>& R) const;
+  // Applies it when its d^2 <= max_mahalanobis_sq; returns d^2.
+  template <int M>
+  double apply(const Innovation<M>& in, double max_mahalanobis_sq);
+
   UkfParams params_;
   double lambda_ = 0.0;
   Eigen::Matrix<double, 13, 1> wm_, wc_;  // sigma-point weights for the mean and the covariance
