@@ -32,6 +32,26 @@ void JointOffsetAccumulator::add(core::Joint joint, const Eigen::Vector3d& p_lif
   m2_[j] += delta * (d - mean_[j]);
 }
 
+const core::PersonView* matched_person(const core::DetectedSkeleton& sk, const core::FrameTruth& truth,
+                                       double max_match_px) {
+  const core::PersonView* best = nullptr;
+  double best_px = max_match_px;
+  for (const core::PersonView& person : truth.people) {
+    double sum = 0;
+    int n = 0;
+    for (int j = 0; j < core::kNumJoints; ++j) {
+      if (!sk.joints[j].valid) continue;
+      sum += (sk.joints[j].uv_px - person.uv_colour_px[j]).norm();
+      ++n;
+    }
+    if (n > 0 && sum / n < best_px) {
+      best_px = sum / n;
+      best = &person;
+    }
+  }
+  return best;
+}
+
 int JointOffsetAccumulator::add(const core::Detection& detection, const core::FrameTruth& truth, double max_match_px) {
   if (detection.camera_index != truth.camera_index || detection.frame_index != truth.frame_index)
     throw core::InputError("joint offsets: detection of camera " + std::to_string(detection.camera_index) + " frame " +
@@ -39,21 +59,7 @@ int JointOffsetAccumulator::add(const core::Detection& detection, const core::Fr
                      std::to_string(truth.camera_index) + " frame " + std::to_string(truth.frame_index));
   int matched = 0;
   for (const core::DetectedSkeleton& sk : detection.skeletons) {
-    const core::PersonView* best = nullptr;
-    double best_px = max_match_px;
-    for (const core::PersonView& person : truth.people) {
-      double sum = 0;
-      int n = 0;
-      for (int j = 0; j < core::kNumJoints; ++j) {
-        if (!sk.joints[j].valid) continue;
-        sum += (sk.joints[j].uv_px - person.uv_colour_px[j]).norm();
-        ++n;
-      }
-      if (n > 0 && sum / n < best_px) {
-        best_px = sum / n;
-        best = &person;
-      }
-    }
+    const core::PersonView* best = matched_person(sk, truth, max_match_px);
     if (!best) continue;
     ++matched;
     for (int j = 0; j < core::kNumJoints; ++j)

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "mvskel/core/error.hpp"
+#include "mvskel/tracker/detector/joint_offsets.hpp"
 
 namespace mvskel::tracker::detector {
 namespace {
@@ -136,21 +137,7 @@ int MeasurementCalibrator::add(const core::Detection& detection, const core::Fra
                            std::to_string(truth.camera_index) + " frame " + std::to_string(truth.frame_index));
   int matched = 0;
   for (const core::DetectedSkeleton& sk : detection.skeletons) {
-    const core::PersonView* best = nullptr;
-    double best_px = options_.max_match_px;
-    for (const core::PersonView& person : truth.people) {
-      double sum = 0;
-      int n = 0;
-      for (int j = 0; j < core::kNumJoints; ++j) {
-        if (!sk.joints[j].valid) continue;
-        sum += (sk.joints[j].uv_px - person.uv_colour_px[j]).norm();
-        ++n;
-      }
-      if (n > 0 && sum / n < best_px) {
-        best_px = sum / n;
-        best = &person;
-      }
-    }
+    const core::PersonView* best = matched_person(sk, truth, options_.max_match_px);
     if (best == nullptr) continue;
     ++matched;
     for (int j = 0; j < core::kNumJoints; ++j) {

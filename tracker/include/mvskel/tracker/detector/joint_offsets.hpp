@@ -23,6 +23,13 @@ struct JointOffsetEstimate {
 };
 
 // Welford accumulation, so millions of frames fit in constant memory.
+// The ground-truth person a detected skeleton shows: the one whose colour-image joints are nearest
+// on average (2D, over the skeleton's valid joints), if that mean distance is below max_match_px;
+// nullptr otherwise (a false positive, or a skeleton without valid joints). `truth` must be of the
+// skeleton's camera and frame (the caller checks).
+const core::PersonView* matched_person(const core::DetectedSkeleton& skeleton, const core::FrameTruth& truth,
+                                       double max_match_px);
+
 class JointOffsetAccumulator {
  public:
   // Samples with |d| > max_abs_offset_m are counted as rejected (a joint lifted onto another
