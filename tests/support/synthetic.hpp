@@ -136,4 +136,32 @@ inline std::vector<core::Detection> generate(const core::CameraRig& rig, const s
   return out;
 }
 
+// A person standing still at (0.3, -0.2) for duration_s, seen by `rig`, detections with per-axis
+// noise noise_sigma_m; from from_s on, `joint` of camera 0's detections is moved 1 m away from the
+// camera along its viewing ray (as when the depth around the 2D joint is the wall behind), for
+// `frames` frames of that camera. The outlier-gate and bearing-model tests share it.
+inline Walker standing_person() {
+  Walker p;
+  p.start_xy_m = {0.3, -0.2};
+  return p;
+}
+
+inline std::vector<core::Detection> standing_with_far_joint(const core::CameraRig& rig, core::Joint joint,
+                                                            double from_s, int frames, double noise_sigma_m,
+                                                            double duration_s = 3.0) {
+  Options o;
+  o.duration_s = duration_s;
+  o.noise_sigma_m = noise_sigma_m;
+  auto detections = generate(rig, {standing_person()}, o);
+  int moved = 0;
+  for (core::Detection& d : detections) {
+    if (d.camera_index != 0 || d.stamp_s < from_s - 1e-9 || moved >= frames) continue;
+    core::DetectedJoint& j = d.skeletons.at(0).joints[core::index(joint)];
+    if (!j.valid) continue;
+    j.p_camera_m += j.p_camera_m.normalized() * 1.0;
+    ++moved;
+  }
+  return detections;
+}
+
 }  // namespace mvskel::test::synthetic

@@ -16,28 +16,12 @@ using test::synthetic::Walker;
 
 constexpr int kWrist = static_cast<int>(core::Joint::RWrist);
 
-Walker standing() {
-  Walker p;
-  p.start_xy_m = {0.3, -0.2};
-  return p;
-}
+Walker standing() { return test::synthetic::standing_person(); }
 
-// A person standing still for 3 s; from `from_s` on, camera 0's right-wrist depth is 1 m too far
-// along the viewing ray (the window hit the wall behind), for `frames` of its frames.
+// The standing person for 3 s; from `from_s` on, camera 0's right-wrist depth is 1 m too far along
+// the viewing ray (the window hit the wall behind), for `frames` of its frames.
 std::vector<core::Detection> with_far_wrist(const core::CameraRig& rig, double from_s, int frames) {
-  test::synthetic::Options o;
-  o.duration_s = 3.0;
-  o.noise_sigma_m = 0.005;
-  auto detections = test::synthetic::generate(rig, {standing()}, o);
-  int moved = 0;
-  for (core::Detection& d : detections) {
-    if (d.camera_index != 0 || d.stamp_s < from_s - 1e-9 || moved >= frames) continue;
-    core::DetectedJoint& j = d.skeletons.at(0).joints[kWrist];
-    if (!j.valid) continue;
-    j.p_camera_m += j.p_camera_m.normalized() * 1.0;
-    ++moved;
-  }
-  return detections;
+  return test::synthetic::standing_with_far_joint(rig, core::Joint::RWrist, from_s, frames, 0.005);
 }
 
 Eigen::Vector3d wrist_at(Fusion& fusion, const std::vector<core::Detection>& detections, double t) {

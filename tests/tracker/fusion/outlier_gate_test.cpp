@@ -16,29 +16,12 @@ using test::synthetic::Walker;
 
 constexpr int kWrist = static_cast<int>(core::Joint::RWrist);
 
-// A person standing still, seen by two cameras for 3 s; from `from_s` on, the right wrist of the
-// detections of camera 0 is moved 1 m away from the camera along its viewing ray (as when the
-// depth around the 2D joint is the wall behind), for `frames` frames of that camera.
-Walker standing() {
-  Walker p;
-  p.start_xy_m = {0.3, -0.2};
-  return p;
-}
+// The person of test::synthetic::standing_with_far_joint, its right wrist 1 m too far in `frames`
+// frames of camera 0 from `from_s` on.
+Walker standing() { return test::synthetic::standing_person(); }
 
 std::vector<core::Detection> standing_with_wild_wrist(const core::CameraRig& rig, double from_s, int frames) {
-  test::synthetic::Options o;
-  o.duration_s = 3.0;
-  o.noise_sigma_m = 0.01;
-  auto detections = test::synthetic::generate(rig, {standing()}, o);
-  int moved = 0;
-  for (core::Detection& d : detections) {
-    if (d.camera_index != 0 || d.stamp_s < from_s - 1e-9 || moved >= frames) continue;
-    core::DetectedJoint& j = d.skeletons.at(0).joints[kWrist];
-    if (!j.valid) continue;
-    j.p_camera_m += j.p_camera_m.normalized() * 1.0;
-    ++moved;
-  }
-  return detections;
+  return test::synthetic::standing_with_far_joint(rig, core::Joint::RWrist, from_s, frames, 0.01);
 }
 
 // The wrist of the only track just after the detections up to stamp t were applied (later ones
