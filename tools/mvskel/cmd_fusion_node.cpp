@@ -16,7 +16,7 @@ namespace mvskel::cli {
 namespace {
 
 struct Args {
-  std::string scene, rig, settings;
+  std::string scene, rig, settings, backend;
   pipeline::nodes::FusionNodeOptions o;
 };
 
@@ -29,7 +29,7 @@ int run(const Args& a) {
   const core::CameraRig rig = a.rig.empty() ? scene->tracker_rig() : core::io::read_rig_file(a.rig);
   tracker::fusion::FusionSettings settings;
   if (!a.settings.empty()) settings = pipeline::load_fusion_settings(a.settings);
-  else if (scene) settings = pipeline::fusion_settings(*scene);
+  else if (scene) settings = pipeline::fusion_settings(*scene, a.backend);
   const pipeline::nodes::FusionNodeSummary s = pipeline::nodes::run_fusion_node(rig, settings, a.o);
   std::cout << "fusion-node: " << s.stats.detections_applied << " detections applied ("
             << s.stats.detections_dropped_late << " late, " << s.rejected << " rejected), " << s.stats.tracks_created
@@ -45,6 +45,9 @@ const cli::Registration reg{{"fusion-node", "The fusion node of the camera netwo
     app.add_option("--rig", a->rig, "Rig file instead of a scene (docs/formats.md)")->check(CLI::ExistingFile);
     app.add_option("--settings", a->settings, "YAML file with a 'tracker:' section (a scene file will do)")
         ->check(CLI::ExistingFile);
+    app.add_option("--backend", a->backend,
+                   "The detector backend the cameras run, whose fitted measurement noise is the default "
+                   "(default: the scene's)");
     add_network_options(app, a->o.domain);
     app.add_flag("--lockstep", a->o.lockstep, "Acknowledge every detection (the lockstep sim node waits for it)");
     app.add_option("--rate-hz", a->o.rate_hz, "Also publish the tracks predicted to the current scene time at this "

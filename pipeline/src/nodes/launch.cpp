@@ -100,7 +100,7 @@ BenchResult run_launch(const sim::scene::Scene& scene, const fs::path& scene_fil
     return {"--duration", std::to_string(*o.bench.duration_s)};
   };
 
-  std::vector<std::string> fusion_args = {"--expect-readers", "1"};
+  std::vector<std::string> fusion_args = {"--expect-readers", "1", "--backend", backend};
   if (o.fusion_rate_hz > 0) fusion_args.insert(fusion_args.end(), {"--rate-hz", std::to_string(o.fusion_rate_hz)});
   start("fusion", "fusion-node", fusion_args);
   std::string wait_for;

@@ -53,7 +53,7 @@ struct Monitor::Impl {
 
   Impl(const sim::scene::Scene& s, const BenchOptions& o, const std::string& backend,
        const network::DomainSettings& domain)
-      : scene(s), options(o), rig(s.tracker_rig()), fusion(fusion_settings(s)), participant(domain),
+      : scene(s), options(o), rig(s.tracker_rig()), fusion(fusion_settings(s, backend)), participant(domain),
         truth_reader(participant, topics::kGroundTruth, topics::stream_qos()),
         tracks_reader(participant, topics::kTracks, topics::stream_qos()), waitset(participant), board(participant),
         status(participant, "monitor", "monitor", "", rig_names(rig)),
