@@ -25,6 +25,7 @@ struct BenchArgs {
   std::vector<std::string> cameras;
   std::string gl = "auto";
   int sim_threads = 0;
+  bool paper = false;
 };
 
 int run(const BenchArgs& a) {
@@ -35,6 +36,7 @@ int run(const BenchArgs& a) {
   opts.cameras = a.cameras;
   opts.gl = sim::render::parse_gl_api(a.gl, "--gl");
   opts.sim_threads = a.sim_threads;
+  opts.paper = a.paper;
 
   std::unique_ptr<cli::ProgressBar> progress;
   const pipeline::BenchResult r = pipeline::run_bench(scene, opts, [&](std::size_t done, std::size_t total) {
@@ -60,6 +62,9 @@ const cli::Registration reg{{"bench", "Simulate, detect, fuse and score a scene 
     app.add_option("--backend", args->backend, "Override the detector backend: simulated, cnn (the scene's CNN model), movenet, "
                    "posenet or openpose (needs the scene's detector.cnn.openpose files)")
         ->check(CLI::IsMember({"simulated", "cnn", "movenet", "posenet", "openpose"}));
+    app.add_flag("--paper", args->paper,
+                 "The paper's system: tracker preset paper (isotropic 3D positions, no outlier gate, every joint "
+                 "output) and no inward offsets, instead of the scene's settings");
     app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names")->delimiter(',');
     app.add_option("--gl", args->gl, "OpenGL context of the simulator: auto (a GPU through EGL if there is one, else OSMesa), osmesa, egl")
         ->check(CLI::IsMember({"auto", "osmesa", "egl"}));

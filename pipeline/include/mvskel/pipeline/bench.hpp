@@ -30,6 +30,9 @@ struct BenchOptions {
   bool keep_samples = true;           // per-joint samples for the plots
   int sim_threads = 0;                // sim::SimulatorOptions::threads (0: one worker per core)
   sim::render::GlApi gl = sim::render::GlApi::Auto;// the simulator's GL contexts
+  // The paper's system instead of the scene's settings: tracker::fusion::paper_fusion_settings()
+  // and the lifter without inward offsets (the scene's other detector settings kept).
+  bool paper = false;
 };
 
 // Wall-clock compute time per stage (the only wall-clock figures: they never feed results).
