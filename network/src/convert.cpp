@@ -8,6 +8,7 @@
 
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/joints.hpp"
+#include "mvskel/core/skeleton_bones.hpp"
 #include "mvskel/network/topics.hpp"
 
 namespace mvskel::network {
@@ -49,16 +50,6 @@ msg::ColorRGBA colour_of_id(std::uint64_t id) {
   const auto& c = k[id % 10];
   return {c[0], c[1], c[2], 1.0f};
 }
-
-// The bones of the 15-joint model, for the line markers.
-constexpr std::pair<core::Joint, core::Joint> kBones[] = {
-    {core::Joint::Head, core::Joint::Neck},          {core::Joint::Neck, core::Joint::Chest},
-    {core::Joint::Neck, core::Joint::RShoulder},     {core::Joint::RShoulder, core::Joint::RElbow},
-    {core::Joint::RElbow, core::Joint::RWrist},      {core::Joint::Neck, core::Joint::LShoulder},
-    {core::Joint::LShoulder, core::Joint::LElbow},   {core::Joint::LElbow, core::Joint::LWrist},
-    {core::Joint::Chest, core::Joint::RHip},         {core::Joint::RHip, core::Joint::RKnee},
-    {core::Joint::RKnee, core::Joint::RAnkle},       {core::Joint::Chest, core::Joint::LHip},
-    {core::Joint::LHip, core::Joint::LKnee},         {core::Joint::LKnee, core::Joint::LAnkle}};
 
 const char* encoding_of(int cv_type) {
   switch (cv_type) {
@@ -277,7 +268,7 @@ const msg::MarkerArray& MarkerArrayOut::build(const std::vector<core::TrackEstim
     for (const core::JointEstimate& j : tr.joints)
       if (j.present) jp.push_back(point(j.p_world_m));
     std::vector<msg::Point>& bp = points_[2 + 3 * t];
-    for (const auto& [a, b] : kBones) {
+    for (const auto& [a, b] : core::kSkeletonBones) {
       const core::JointEstimate& ja = tr.joints[core::index(a)];
       const core::JointEstimate& jb = tr.joints[core::index(b)];
       if (!ja.present || !jb.present) continue;

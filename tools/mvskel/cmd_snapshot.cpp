@@ -7,24 +7,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/core/skeleton_bones.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "mvskel/sim/simulator.hpp"
 #include "subcommand.hpp"
 
 namespace mvskel::cli {
 namespace {
-
-using core::Joint;
-
-// Bones of the 15-joint model for drawing.
-constexpr std::pair<core::Joint, core::Joint> kBones[] = {
-    {core::Joint::Head, core::Joint::Neck},        {core::Joint::Neck, core::Joint::Chest},
-    {core::Joint::Neck, core::Joint::RShoulder},   {core::Joint::RShoulder, core::Joint::RElbow},
-    {core::Joint::RElbow, core::Joint::RWrist},    {core::Joint::Neck, core::Joint::LShoulder},
-    {core::Joint::LShoulder, core::Joint::LElbow}, {core::Joint::LElbow, core::Joint::LWrist},
-    {core::Joint::Chest, core::Joint::RHip},       {core::Joint::RHip, core::Joint::RKnee},
-    {core::Joint::RKnee, core::Joint::RAnkle},     {core::Joint::Chest, core::Joint::LHip},
-    {core::Joint::LHip, core::Joint::LKnee},       {core::Joint::LKnee, core::Joint::LAnkle}};
 
 void draw_truth(cv::Mat& img, const core::FrameTruth& truth) {
   for (const auto& p : truth.people) {
@@ -33,7 +22,7 @@ void draw_truth(cv::Mat& img, const core::FrameTruth& truth) {
       return cv::Point(static_cast<int>(std::lround(uv.x())), static_cast<int>(std::lround(uv.y())));
     };
     const auto shown = [&](core::Joint j) { return p.visibility[core::index(j)] != core::Visibility::OutOfView; };
-    for (const auto& [a, b] : kBones)
+    for (const auto& [a, b] : core::kSkeletonBones)
       if (shown(a) && shown(b)) cv::line(img, pt(a), pt(b), cv::Scalar(0, 255, 255), 2, cv::LINE_AA);
     for (int j = 0; j < core::kNumJoints; ++j) {
       const core::Joint joint = static_cast<core::Joint>(j);
