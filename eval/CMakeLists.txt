@@ -11,3 +11,12 @@ target_link_libraries(mvskel_eval
   PUBLIC mvskel_core
   PRIVATE mvskel_warnings opencv_imgproc opencv_imgcodecs)
 mvskel_use_pch(mvskel_eval)
+
+# report.html's own page (HTML, CSS, JS), compiled in as one string (report_html.cpp); editing
+# the page re-runs CMake.
+set(MVSKEL_REPORT_PAGE_FILE ${PROJECT_SOURCE_DIR}/tools/report-web/report.html)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MVSKEL_REPORT_PAGE_FILE})
+file(READ ${MVSKEL_REPORT_PAGE_FILE} MVSKEL_REPORT_PAGE)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/report/report_page.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/report/report_page.hpp @ONLY)
+target_include_directories(mvskel_eval PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -97,6 +97,8 @@ BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& option
   r.fusion_stats = fusion.stats();
   r.cameras_used = options.cameras.empty() ? static_cast<int>(scene.cameras.size()) : static_cast<int>(options.cameras.size());
 
+  r.playback.room_size_m = scene.room.size_m;
+  r.playback.wall_height_m = scene.room.wall_height_m;
   r.info = {{"scene", scene.path.string()}, {"seed", scene.seed}, {"duration_s", simulator.duration_s()},
             {"cameras", r.cameras_used}, {"people", scene.people.size()}, {"backend", r.backend},
             {"captures", r.captures}, {"renderer", simulator.renderer_description()},

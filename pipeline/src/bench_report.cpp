@@ -1,12 +1,14 @@
 #include "mvskel/pipeline/bench_report.hpp"
 
 #include <cstdio>
+#include <iostream>
 #include <sstream>
 
 #include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/eval/report/figures.hpp"
 #include "mvskel/eval/report/number_format.hpp"
 #include "mvskel/eval/report/report_csv.hpp"
+#include "mvskel/eval/report/report_html.hpp"
 #include "mvskel/eval/report/report_json.hpp"
 #include "mvskel/eval/report/run_report.hpp"
 
@@ -50,6 +52,9 @@ std::filesystem::path write_bench_report(const std::filesystem::path& dir, const
   for (const auto& [method, acc] : r.pose.methods()) samples[method] = acc.samples();
   core::io::write_file_atomic(dir / "samples.csv", eval::report::samples_csv(samples));
   eval::report::write_run_report(dir, report);
+  const std::optional<std::string> no_html = eval::report::write_report_html(
+      dir, report, eval::report::chart_series(r.pose, tracking, r.stamp_of_frame), r.playback);
+  if (no_html) std::cerr << *no_html << "\n";
   return dir / "report.md";
 }
 

@@ -62,17 +62,44 @@ RunScorer::RunScorer(BenchResult& result, const core::CameraRig& true_rig, core:
   eval_opts.keep_samples = options.keep_samples;
   r_.pose = eval::metrics::PoseEvaluation(true_rig, 0, eval_opts);
   r_.tracking = std::make_unique<eval::metrics::MotAccumulator>();
+  r_.playback.cameras = true_rig.cameras;
 }
 
 void RunScorer::add_detection(const core::Detection& d, std::span<const core::PersonPose> truth) {
-  r_.pose.add(eval::metrics::kMethodRaw, d.stamp_s, truth, raw_people(d, tracker_rig_));
+  std::vector<eval::metrics::EstimatedPerson> raw = raw_people(d, tracker_rig_);
+  r_.pose.add(eval::metrics::kMethodRaw, d.stamp_s, truth, raw);
+  latest_raw_[d.camera_index] = std::move(raw);
 }
 
 void RunScorer::add_tracks(double t, const std::vector<core::TrackEstimate>& tracks,
                            std::span<const core::PersonPose> truth) {
   const std::vector<eval::metrics::EstimatedPerson> ukf = track_people(tracks, 0);
   r_.pose.add(eval::metrics::kMethodUkf, t, truth, ukf);
-  for (int k : maf_windows_) r_.pose.add("MAF_" + std::to_string(k), t, truth, track_people(tracks, k));
+  const bool playback = t >= next_playback_s_;
+  eval::report::PlaybackFrame frame;
+  if (playback) {
+    next_playback_s_ = t + eval::report::kPlaybackPeriod_s;
+    frame.stamp_s = t;
+    for (const core::PersonPose& p : truth) {
+      eval::metrics::EstimatedPerson e;
+      e.id = p.person_id;
+      e.p_world_m = p.p_world_m;
+      e.valid.fill(true);
+      frame.truth.push_back(e);
+    }
+    frame.methods[eval::metrics::kMethodUkf] = ukf;
+    for (const auto& [camera, people] : latest_raw_) {
+      const auto c = static_cast<std::size_t>(camera);
+      const std::string name = c < tracker_rig_.cameras.size() ? tracker_rig_.cameras[c].name : std::to_string(camera);
+      frame.methods[std::string(eval::metrics::kMethodRaw) + " " + name] = people;
+    }
+  }
+  for (int k : maf_windows_) {
+    std::vector<eval::metrics::EstimatedPerson> maf = track_people(tracks, k);
+    r_.pose.add("MAF_" + std::to_string(k), t, truth, maf);
+    if (playback) frame.methods["MAF_" + std::to_string(k)] = std::move(maf);
+  }
+  if (playback) r_.playback.frames.push_back(std::move(frame));
   r_.tracking->update_people(static_cast<std::int64_t>(r_.stamp_of_frame.size()), truth, ukf, mot_gate_m_);
   r_.stamp_of_frame.push_back(t);
 }

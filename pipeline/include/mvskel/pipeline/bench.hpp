@@ -16,6 +16,7 @@
 
 #include "mvskel/eval/metrics/mot.hpp"
 #include "mvskel/eval/metrics/pose_accumulator.hpp"
+#include "mvskel/eval/report/playback.hpp"
 #include "mvskel/sim/scene/scene.hpp"
 #include "mvskel/tracker/fusion/fusion.hpp"
 
@@ -50,6 +51,7 @@ struct BenchResult {
   eval::metrics::RunningStats buffering_latency_s;  // capture stamp -> applied (scene time: the late window)
   eval::metrics::RunningStats latency_ms;           // capture -> fused output: buffering + detect + fuse compute
   nlohmann::json info;
+  eval::report::Playback playback;                  // report.html's 3D playback (RunScorer samples it)
 };
 
 using ProgressCallback = std::function<void(std::size_t done, std::size_t total)>;

@@ -7,8 +7,9 @@
 
 namespace mvskel::pipeline {
 
-// JSON (every figure), CSV tables, Markdown report with PNG plots, into `dir` (atomically, file by
-// file). Returns the report's path.
+// JSON (every figure), CSV tables, Markdown report with PNG plots and report.html (the 3D playback
+// and interactive charts; skipped with one line on stderr when its libraries are not installed),
+// into `dir` (atomically, file by file). Returns the Markdown report's path.
 std::filesystem::path write_bench_report(const std::filesystem::path& dir, const BenchResult& result);
 
 // A terminal summary: per method MPJPE, reprojection error on C0, PCK, coverage; MOTA, IDF1, id

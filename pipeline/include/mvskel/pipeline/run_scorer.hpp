@@ -4,6 +4,7 @@
 // detection's raw single-view skeletons against the people at its stamp (method "raw"), and the
 // validated tracks output after each applied detection (UKF, and each MAF_k baseline they carry)
 // against the people at the tracks' stamp, with CLEAR MOT on the UKF's.
+#include <map>
 #include <span>
 #include <vector>
 
@@ -17,7 +18,8 @@ namespace mvskel::pipeline {
 
 class RunScorer {
  public:
-  // Fills result.pose, result.tracking and result.stamp_of_frame. `true_rig` places the
+  // Fills result.pose, result.tracking, result.stamp_of_frame and result.playback.frames (one
+  // frame per eval::report::kPlaybackPeriod_s of output time). `true_rig` places the
   // reprojection error's reference camera C0 (the paper's annotators clicked true pixels);
   // `tracker_rig` is the calibration the detections were lifted with (raw skeletons go to the
   // world through it). `maf_windows` are the baselines to score (FusionSettings::maf_windows).
@@ -35,6 +37,8 @@ class RunScorer {
   core::CameraRig tracker_rig_;
   std::vector<int> maf_windows_;
   double mot_gate_m_;
+  std::map<int, std::vector<eval::metrics::EstimatedPerson>> latest_raw_;  // by camera index
+  double next_playback_s_ = -1e300;
 };
 
 }  // namespace mvskel::pipeline
