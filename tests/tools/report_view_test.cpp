@@ -11,6 +11,8 @@
 #include <fstream>
 #include <thread>
 
+#include <unistd.h>
+
 #include "mvskel/eval/report/report_html.hpp"
 #include "support/cli_run.hpp"
 
@@ -24,16 +26,18 @@ using test::shell_arg;
 const std::string kTinyScene = MVSKEL_SOURCE_DIR "/scenes/ci_tiny.yaml";
 const fs::path kChromium = "/usr/bin/chromium";
 
-// One bench run shared by the tests of this file (the simulated backend: seconds, not minutes).
+// One bench run shared by the tests of this file (the simulated backend: seconds, not minutes),
+// in a folder of this process's own: ctest runs each test as a process, several at once.
 class ReportView : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = test::fresh_output_dir("report_view", "bench");
+    dir_ = test::fresh_output_dir("report_view", "bench_" + std::to_string(::getpid()));
     const test::CommandResult r = run("bench " + shell_arg(kTinyScene) + " --backend simulated --duration 1.5 -o " +
                                       shell_arg(dir_));
     bench_ok_ = r.exit_code == 0;
     bench_output_ = r.output;
   }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
   void SetUp() override {
     ASSERT_TRUE(bench_ok_) << bench_output_;
     if (!fs::exists(eval::report::report_web_modules_dir() / "three"))
