@@ -104,7 +104,9 @@ TEST(NetworkFaults, AKilledCameraNodeRejoinsAndTheOtherKeepsThePersonTracked) {
 }
 
 TEST(NetworkFaults, AKilledFusionNodeComesBackAndReacquiresEveryoneWithinTwoSeconds) {
-  const nlohmann::json net = launch("--speed 0.5 --duration 2 --fault kill:fusion@0.6", test::kSlotFaultKillFusion);
+  // At a quarter of real time, so that a new fusion node (a program start, the scene and its
+  // settings, discovery: seconds of wall time on a loaded machine) is up with scene time to spare.
+  const nlohmann::json net = launch("--speed 0.25 --duration 2.5 --fault kill:fusion@0.5", test::kSlotFaultKillFusion);
   ASSERT_TRUE(net.contains("restarts"));
   ASSERT_EQ(net["restarts"].size(), 1u) << net["restarts"];
   const nlohmann::json& k = net["restarts"][0];

@@ -149,7 +149,7 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
     if (warned.insert(key).second) std::cerr << "fusion-node: " << line << "\n";
   };
   NodeState state = NodeState::Starting;
-  std::optional<Clock::time_point> sim_done_at;
+  std::optional<Clock::time_point> cameras_done_at;
   auto last_input = Clock::now();
   auto next_timed = Clock::now();
   double scene_now_s = 0.0;
@@ -226,14 +226,16 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
     // The run is over once the simulator and every camera node are done, or when the simulator is
     // done and nothing has come for idle_s (a camera node that died).
     if (board.done("sim")) {
-      if (!sim_done_at) sim_done_at = Clock::now();
       bool cameras_done = true;
       for (const core::RigCamera& cam : rig.cameras)
         cameras_done = cameras_done && (board.done("camera:" + cam.name) || !board.ready("camera:" + cam.name));
       const bool idle = Clock::now() - last_input > std::chrono::duration<double>(o.idle_s);
-      // Statuses are polled before the skeletons are taken, and a camera node says Done only once
-      // its skeletons are acknowledged: everything it sent has been taken by now.
-      if ((cameras_done && Clock::now() - *sim_done_at > std::chrono::milliseconds(200)) || idle) break;
+      // A camera node says Done only once its skeletons are acknowledged, but the Done travels on
+      // another writer than the skeletons, so it may overtake the last of them (a replayed
+      // recording publishes both as fast as they were recorded): the node keeps taking skeletons
+      // for 200 ms after the last camera said Done.
+      if (cameras_done && !cameras_done_at) cameras_done_at = Clock::now();
+      if ((cameras_done && Clock::now() - *cameras_done_at > std::chrono::milliseconds(200)) || idle) break;
     }
   }
   handling_from = Clock::now();
