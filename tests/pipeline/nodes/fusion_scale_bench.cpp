@@ -1,6 +1,6 @@
 // The fusion node at scale: 8, 16 and 32 cameras at 30 Hz with 5 and 20 people, driven in real
-// time by `mvskel launch --detections-only` (the sim node publishes every camera's skeletons from
-// the truth; no rendering, no camera nodes). Prints, per run, what the fusion node sustained:
+// time by `mvskel sim-node --detections-only` (every camera's skeletons from the truth; no
+// rendering, no camera nodes) and read from the fusion node's own status. Prints, per run, what the fusion node sustained:
 // skeleton messages per second, its CPU (share of one core), its own time per detection from
 // taking the message to publishing the tracks (p50, p99, max), and its memory sampled every few
 // seconds from /proc (flat, or not). Figures, not a test: docs/network.md quotes them.
@@ -26,7 +26,9 @@
 #include <nlohmann/json.hpp>
 
 #include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/network/dds.hpp"
 #include "mvskel/pipeline/child_process.hpp"
+#include "mvskel/pipeline/nodes/status_board.hpp"
 #include "support/cli_run.hpp"
 
 namespace fs = std::filesystem;
@@ -59,7 +61,7 @@ std::string scene_yaml(int cameras, int people, double duration_s) {
     const double x = -2.4 + 4.8 * (p % side + 0.5) / side, yy = -2.4 + 4.8 * (p / side + 0.5) / side;
     y << "  - name: P" << p << "\n    motion: {clip: \"assimp:BVH/" << clips[p % 2]
       << ".bvh\", rig_map: " MVSKEL_SOURCE_DIR "/scenes/rigs/cmu_bvh.yaml, time_offset_s: " << 0.7 * p << "}\n    placement: {xy_m: [" << x << ", "
-      << yy << "], heading_deg: " << 37 * p << ", keep_root_translation: false}\n";
+      << yy << "], heading_deg: " << (37 * p) % 360 << ", keep_root_translation: false}\n";
   }
   return y.str();
 }
@@ -109,36 +111,51 @@ int main(int argc, char** argv) {
       fs::remove_all(out);
       std::ostringstream speed_arg;
       speed_arg << speed;
-      const pid_t pid = mvskel::pipeline::spawn_logged(
-          {mvskel::test::kMvskelBinary, "launch", scene.string(), "--detections-only", "--speed", speed_arg.str(),
-           "--domain", std::to_string(domain), "-o", out.string()},
-          base / (name + ".log"));
+      fs::create_directories(out);
+      // The two nodes alone (launch's monitor, which scores every track, is not what is measured
+      // and cannot score 32 cameras x 5 people in real time on this machine); the fusion node's
+      // figures come from its final status, read here over DDS.
+      const std::string d = std::to_string(domain);
+      mvskel::network::Participant participant({domain, true});
+      mvskel::pipeline::nodes::StatusBoard board(participant);
+      const pid_t fusion = mvskel::pipeline::spawn_logged(
+          {mvskel::test::kMvskelBinary, "fusion-node", scene.string(), "--domain", d, "--loopback", "--expect-readers", "0"},
+          out / "fusion.log");
+      const pid_t sim = mvskel::pipeline::spawn_logged(
+          {mvskel::test::kMvskelBinary, "sim-node", scene.string(), "--detections-only", "--speed", speed_arg.str(),
+           "--domain", d, "--loopback", "--wait-for", "fusion"},
+          out / "sim.log");
       std::vector<double> rss;
-      int status = 0;
       auto next = std::chrono::steady_clock::now();
-      while (waitpid(pid, &status, WNOHANG) == 0) {
+      int sim_status = 0, fusion_status = 0;
+      bool sim_done = false, fusion_done = false;
+      while (!(sim_done && fusion_done)) {
+        board.poll(std::chrono::milliseconds(100));
+        if (!sim_done && waitpid(sim, &sim_status, WNOHANG) == sim) sim_done = true;
+        if (!fusion_done && waitpid(fusion, &fusion_status, WNOHANG) == fusion) fusion_done = true;
         if (std::chrono::steady_clock::now() >= next) {
           if (const double mb = fusion_rss_mb(domain); mb > 0) rss.push_back(mb);
           next += std::chrono::seconds(std::max(1, static_cast<int>(duration_s / speed / 20)));
         }
-        std::this_thread::sleep_for(100ms);
       }
-      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        std::printf("%-8d %-7d launch failed (see %s)\n", cameras, people, (base / (name + ".log")).c_str());
+      for (int i = 0; i < 20; ++i) board.poll(std::chrono::milliseconds(50));  // the last statuses
+      const auto f_it = board.latest().find("fusion"), s_it = board.latest().find("sim");
+      if (!WIFEXITED(sim_status) || WEXITSTATUS(sim_status) != 0 || !WIFEXITED(fusion_status) ||
+          WEXITSTATUS(fusion_status) != 0 || f_it == board.latest().end() || s_it == board.latest().end()) {
+        std::printf("%-8d %-7d run failed (see %s)\n", cameras, people, out.c_str());
         continue;
       }
-      const nlohmann::json r = mvskel::test::read_json(out / "report.json");
-      const nlohmann::json& net = r["info"]["network"];
-      const nlohmann::json& f = net["nodes"]["fusion"];
-      const double wall_s = net["nodes"]["sim"].value("wall_s", 0.0);
+      const nlohmann::json fd = nlohmann::json::parse(f_it->second.detail, nullptr, false);
+      const nlohmann::json sd = nlohmann::json::parse(s_it->second.detail, nullptr, false);
+      const double wall_s = sd.value("wall_s", 0.0);
+      const nlohmann::json h = fd.value("handling_ms", nlohmann::json::object());
       std::ostringstream mem;
       // From a quarter into the run (the node's start-up is over) to its end.
       if (!rss.empty()) mem << rss[rss.size() / 4] << "->" << rss.back();
       std::printf("%-8d %-7d %10.0f %9.2f %9.3f %9.3f %9.3f %9.3f %12s %9d\n", cameras, people,
-                  f.value("skeleton_messages_per_s", 0.0), wall_s > 0 ? f.value("cpu_s", 0.0) / wall_s : 0.0,
-                  f["handling_ms"].value("p50", 0.0), f["handling_ms"].value("p99", 0.0), f["handling_ms"].value("max", 0.0),
-                  net["nodes"]["sim"].value("max_lag_s", 0.0), mem.str().c_str(),
-                  r["info"]["fusion"].value("tracks_created", 0));
+                  fd.value("skeleton_messages_per_s", 0.0), wall_s > 0 ? f_it->second.cpu_s / wall_s : 0.0,
+                  h.value("p50", 0.0), h.value("p99", 0.0), h.value("max", 0.0), sd.value("max_lag_s", 0.0),
+                  mem.str().c_str(), fd["fusion"].value("tracks_created", 0));
       std::fflush(stdout);
       std::ofstream samples(out / "fusion_rss_mb.txt");
       for (double m : rss) samples << m << "\n";
