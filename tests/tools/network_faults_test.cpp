@@ -3,7 +3,8 @@
 // the fusion node killed and restarted; lost, delayed and reordered skeleton messages; a slow
 // detector. Each test asserts what must survive: the other camera's detections all fused, the
 // person tracked on, the fault counted in the report. Clock faults run in lockstep (exact figures);
-// the others need wall time and run paced at half speed on ci_tiny (two cameras, one person).
+// the others need wall time and run paced (half or quarter speed) on ci_tiny (two cameras, one
+// person).
 #include <gtest/gtest.h>
 
 #include <filesystem>
