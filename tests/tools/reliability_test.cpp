@@ -194,8 +194,8 @@ TEST_F(Reliability, EveryBadCommandLineValueIsOneLineAndExitCodeTwo) {
   EXPECT_FALSE(fs::exists("x")) << "no render started";
 }
 
-// One detection stamped 5 s ahead: before, the fusion node dropped 29 of the 60 as late; now it
-// is quarantined and reported, and the others give exactly the tracks of the file without it.
+// One detection stamped 5 s ahead would make the fusion drop the others as late (29 of these 60):
+// it is quarantined and reported, and the others give exactly the tracks of the file without it.
 TEST_F(Reliability, OneStampFarAheadIsQuarantinedWithoutCostingTheOthers) {
   std::vector<std::string> lines = detection_lines();
   ASSERT_EQ(lines.size(), 60u);

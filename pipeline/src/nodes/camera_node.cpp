@@ -42,6 +42,26 @@ struct Pending {
   std::optional<core::FrameTruth> truth;
 };
 
+// The frame of a complete capture (its images moved out of `p`), stamped by its capture info, or
+// without one by its colour stamp `key` (ns) and numbered `frame_index`.
+core::RgbdFrame frame_of(Pending& p, std::int64_t key, std::uint64_t frame_index, int camera_index,
+                         const std::string& camera) {
+  core::RgbdFrame frame;
+  frame.camera_index = camera_index;
+  frame.camera_name = camera;
+  frame.colour_bgr = std::move(p.colour);
+  frame.registered_depth_m = std::move(p.depth);
+  if (p.info) {
+    frame.frame_index = p.info->frame_index;
+    frame.stamp_s = p.info->stamp_s;
+    frame.colour_stamp_s = p.info->colour_stamp_s;
+  } else {
+    frame.frame_index = frame_index;
+    frame.stamp_s = frame.colour_stamp_s = static_cast<double>(key) * 1e-9;
+  }
+  return frame;
+}
+
 // The detector, its outputs and counters: what both input modes drive.
 class CameraWorker {
  public:
@@ -244,14 +264,7 @@ CameraNodeSummary play_recording(const CameraNodeOptions& o, CameraWorker& worke
     if (o.speed > 0.0)
       std::this_thread::sleep_until(start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
                                                 1e-9 * static_cast<double>(m.log_time - *first_log) / o.speed)));
-    core::RgbdFrame frame;
-    frame.camera_index = worker.camera_index();
-    frame.camera_name = o.camera;
-    frame.colour_bgr = std::move(p.colour);
-    frame.registered_depth_m = std::move(p.depth);
-    frame.frame_index = p.info ? p.info->frame_index : static_cast<std::uint64_t>(c.received);
-    frame.stamp_s = p.info ? p.info->stamp_s : static_cast<double>(key) * 1e-9;
-    frame.colour_stamp_s = p.info ? p.info->colour_stamp_s : frame.stamp_s;
+    core::RgbdFrame frame = frame_of(p, key, c.received, worker.camera_index(), o.camera);
     const std::optional<core::FrameTruth> truth = std::move(p.truth);
     // Older captures still waiting for an image never get it: counted as dropped.
     for (auto it = pending.begin(); it != pending.end() && it->first <= key;) {
@@ -370,19 +383,7 @@ CameraNodeSummary run_camera_node(const sim::scene::Scene& scene, const CameraNo
       Pending p = std::move(pending.at(k));
       pending.erase(k);
       ++c.received;
-      core::RgbdFrame frame;
-      frame.camera_index = worker.camera_index();
-      frame.camera_name = o.camera;
-      frame.colour_bgr = std::move(p.colour);
-      frame.registered_depth_m = std::move(p.depth);
-      if (p.info) {
-        frame.frame_index = p.info->frame_index;
-        frame.stamp_s = p.info->stamp_s;
-        frame.colour_stamp_s = p.info->colour_stamp_s;
-      } else {
-        frame.frame_index = counted_frames;
-        frame.stamp_s = frame.colour_stamp_s = static_cast<double>(k) * 1e-9;
-      }
+      core::RgbdFrame frame = frame_of(p, k, counted_frames, worker.camera_index(), o.camera);
       ++counted_frames;
       state = NodeState::Running;
       try {

@@ -34,12 +34,7 @@ using network::mcap::Reader;
 const std::string kTinyScene = MVSKEL_SOURCE_DIR "/scenes/ci_tiny.yaml";
 const std::vector<std::string> kCameras = {"C0", "C2"};  // scenes/ci_tiny.yaml's
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(MVSKEL_BINARY_DIR) / "test-output" / "recording" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_output_dir("recording", name); }
 
 // Waits until `log` holds `text` (a process saying it is ready), at most `limit`.
 bool log_says(const fs::path& log, const std::string& text, std::chrono::seconds limit = 30s) {
