@@ -10,6 +10,8 @@
 #include <string_view>
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include "mvskel/core/io/read_file.hpp"
 
@@ -165,13 +167,59 @@ SourceMark mark_of(const YAML::Node& node, const std::string& file, const Source
   return {file, m.line + 1, m.column + 1};
 }
 
+namespace {
+
+// Counts what a document's events say and where its first node starts.
+class DocumentProbe : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { start = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { node(mark); }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { node(mark); }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override { node(mark); }
+  void OnMapEnd() override {}
+
+  YAML::Mark start;
+  std::optional<YAML::Mark> first_node;
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (!first_node) first_node = mark;
+  }
+};
+
+// Where a second document of `text` starts, or nothing. yaml-cpp 0.7's LoadAll loops forever on a
+// token its document parser does not consume (a lone ',' at the top level: jbeder/yaml-cpp#1040,
+// fixed upstream in 0.8 by PR #1319), so the documents are walked here and the walk ends at the
+// second one, or at one that did not move the parser.
+std::optional<YAML::Mark> second_document_mark(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentProbe first;
+  if (!parser.HandleNextDocument(first)) return std::nullopt;
+  DocumentProbe second;
+  if (!parser.HandleNextDocument(second)) return std::nullopt;
+  const YAML::Mark at = second.first_node.value_or(second.start);
+  const YAML::Mark prev = first.first_node.value_or(first.start);
+  // A "document" at the very place the first one was found is the parser stuck on a token.
+  if (at.pos == prev.pos) throw YAML::ParserException(at, "unexpected token here (not the start of a value)");
+  return at;
+}
+
+}  // namespace
+
 YAML::Node parse_document(const std::string& text, const std::string& file) {
   if (auto deep = too_deep(text, file))
     throw InputError(*deep, "nested more than " + std::to_string(kMaxNestingDepth) +
                                 " levels deep (mvskel's files need fewer than 10; the parser would recurse once a level)");
-  std::vector<YAML::Node> docs;
+  YAML::Node first;
+  std::optional<YAML::Mark> second_at;
   try {
-    docs = YAML::LoadAll(text);
+    first = YAML::Load(text);
+    second_at = second_document_mark(text);
   } catch (const YAML::DeepRecursion& e) {
     // What the scan above does not count (e.g. nesting through aliases) still stops here.
     throw InputError({file, e.mark.line + 1, e.mark.column + 1},
@@ -181,10 +229,10 @@ YAML::Node parse_document(const std::string& text, const std::string& file) {
   } catch (const YAML::Exception& e) {
     throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "YAML error: " + e.msg);
   }
-  if (docs.empty() || docs.front().IsNull()) throw InputError({file, 1, 1}, "the file is empty");
-  if (docs.size() > 1)
-    throw InputError(mark_of(docs[1], file, {file, 1, 1}), "only one YAML document is allowed ('---' starts a second)");
-  return docs.front();
+  if (!first.IsDefined() || first.IsNull()) throw InputError({file, 1, 1}, "the file is empty");
+  if (second_at)
+    throw InputError({file, second_at->line + 1, second_at->column + 1}, "only one YAML document is allowed ('---' starts a second)");
+  return first;
 }
 
 YAML::Node load_document(const std::filesystem::path& file) {

@@ -172,6 +172,18 @@ TEST(YamlReader, SyntaxErrorsEmptyAndMultipleDocuments) {
             std::string::npos);
 }
 
+// Found by fuzz/scene_fuzz.cpp: yaml-cpp 0.7's LoadAll never returns on a token its document
+// parser does not consume; the reader names the token instead (ctest's timeout is the guard).
+TEST(YamlReader, AStrayTokenAtTheTopIsASyntaxErrorNotAHang) {
+  for (const char* text : {",", ", a\n", ", hein}\n, m", "#nir:\n  , o"}) {
+    const std::string e = error_of([&] { parse_document(text, "t.yaml"); });
+    EXPECT_NE(e.find("t.yaml:"), std::string::npos) << text << ": " << e;
+    EXPECT_NE(e.find("YAML syntax error: unexpected token here"), std::string::npos) << text << ": " << e;
+  }
+  // A second document after a first one is still named as such, not taken for a stuck parser.
+  EXPECT_EQ(error_of([] { parse_document("a: 1\n---\n---\nb: 2\n", "t.yaml"); }).substr(0, 9), "t.yaml:3:");
+}
+
 // Deep nesting: yaml-cpp recurses once a level and, past its own limit, says only "bad file" at a
 // place after the document; the reader names the first line past its limit and says why.
 TEST(YamlReader, NestingTooDeepNamesTheLineAndSaysWhy) {
