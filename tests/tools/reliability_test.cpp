@@ -114,9 +114,9 @@ TEST_F(Reliability, CheckRefusesWhatRenderRefuses) {
   edit(nan_shift / "calib_depth.yaml", "-2.3750166734104035e+01", ".Nan");
   edit(huge_shift / "calib_depth.yaml", "-2.3750166734104035e+01", "1e300");
   const Case cases[] = {
-      {"nan_pose", "C0", "{calibration: " + nan_pose.string() + "}", "field 'translation': holds a number that is not finite"},
-      {"nan_shift", "C0", "{calibration: " + nan_shift.string() + "}", "field 'depthShift': expected a finite number, got nan"},
-      {"huge_shift", "C0", "{calibration: " + huge_shift.string() + "}", "field 'depthShift': must be in [-1000, 1000] mm"},
+      {"nan_pose", "C0", "{calibration: " + nan_pose.string() + "}", "translation.data[0]: expected a finite number, got '.Nan'"},
+      {"nan_shift", "C0", "{calibration: " + nan_shift.string() + "}", "depthShift: expected a finite number, got '.Nan'"},
+      {"huge_shift", "C0", "{calibration: " + huge_shift.string() + "}", "depthShift: must be in [-1000, 1000] mm"},
       {"long_name", std::string(300, 'C'), "", "cameras[0].name: name of 300 characters is longer than 64"},
       {"file_name", "frames.jsonl", "", "camera name 'frames.jsonl' is the name of a file of a rendered folder"},
   };

@@ -16,7 +16,7 @@
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/core/transform.hpp"
-#include "io/opencv_matrix.hpp"
+#include "io/opencv_yaml.hpp"
 
 namespace mvskel::core::io {
 namespace {
@@ -29,7 +29,8 @@ std::string number_text(double x) {
   return buf;
 }
 
-// One opened calibration file; every failure names the file and the field.
+// One read calibration file; every failure names the file, the line and the field. Fields other
+// than those mvskel reads are left alone (iai_kinect2's tools may add some), duplicates are not.
 class CalibFile {
  public:
   explicit CalibFile(std::filesystem::path path) : path_(std::move(path)) {
@@ -37,93 +38,65 @@ class CalibFile {
     if (!std::filesystem::is_regular_file(path_, ec))
       throw InputError({path_.string()}, "missing calibration file (an iai_kinect2 directory holds calib_color.yaml, "
                                          "calib_ir.yaml, calib_pose.yaml and calib_depth.yaml)");
-    try {
-      fs_.open(path_.string(), cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
-    } catch (const cv::Exception& e) {
-      throw InputError({path_.string()}, "not a readable OpenCV FileStorage file: " + e.msg);
-    } catch (const std::length_error&) {
-      // OpenCV's YAML parser computes a negative string length on some malformed files.
-      throw InputError({path_.string()}, "not a readable OpenCV FileStorage file (its YAML parser failed)");
-    }
-    if (!fs_.isOpened()) throw InputError({path_.string()}, "cannot open the calibration file");
+    root_ = load_opencv_yaml(path_);
+    std::vector<std::string> keys;
+    for (const auto& kv : root_.node())
+      if (kv.first.IsScalar()) keys.push_back(kv.first.Scalar());
+    fields_.emplace(root_, std::move(keys));
   }
 
-  [[noreturn]] void fail(const std::string& field, const std::string& message) const {
-    throw InputError({path_.string()}, "field '" + field + "': " + message);
+  // The top-level `name`; a missing one is an InputError at the file's mapping.
+  yaml::Value field(const std::string& name) const {
+    if (!fields_->has(name)) root_.fail("field '" + name + "' is missing");
+    return fields_->get(name);
   }
 
-  // The top-level `field`; a file whose document is not a mapping is an InputError.
-  cv::FileNode field_node(const std::string& field) const {
-    const std::optional<cv::FileNode> node = top_level_field(fs_, field);
-    if (!node) throw InputError({path_.string()}, "not a mapping of fields (" + field + ", ...)");
-    return *node;
-  }
+  [[noreturn]] void fail(const std::string& name, const std::string& message) const { field(name).fail(message); }
 
-  cv::Mat matrix(const std::string& field) const {
-    const cv::FileNode node = field_node(field);
-    if (node.empty() || node.isNone()) fail(field, "missing");
-    if (auto problem = matrix_header_problem(node)) fail(field, *problem);
-    cv::Mat m;
-    try {
-      node >> m;
-    } catch (const cv::Exception& e) {
-      fail(field, "not an OpenCV matrix (" + e.msg + ")");
-    }
-    if (m.empty()) fail(field, "not an OpenCV matrix (!!opencv-matrix with rows, cols, dt, data)");
-    cv::Mat d;
-    m.convertTo(d, CV_64F);
-    if (!cv::checkRange(d)) fail(field, "holds a number that is not finite (.nan or .inf)");
-    return d;
-  }
+  Eigen::MatrixXd matrix(const std::string& name) const { return opencv_matrix(field(name)); }
 
-  cv::Mat matrix(const std::string& field, int rows, int cols) const {
-    cv::Mat m = matrix(field);
-    if (m.rows != rows || m.cols != cols)
-      fail(field, "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix, got " +
-                      std::to_string(m.rows) + "x" + std::to_string(m.cols));
+  Eigen::MatrixXd matrix(const std::string& name, int rows, int cols) const {
+    const Eigen::MatrixXd m = matrix(name);
+    if (m.rows() != rows || m.cols() != cols)
+      fail(name, "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix, got " +
+                     std::to_string(m.rows()) + "x" + std::to_string(m.cols()));
     return m;
   }
 
-  double number(const std::string& field) const {
-    const cv::FileNode node = field_node(field);
-    if (node.empty() || node.isNone()) fail(field, "missing");
-    if (!node.isReal() && !node.isInt()) fail(field, "expected a number");
-    const double x = static_cast<double>(node);
-    if (!std::isfinite(x)) fail(field, "expected a finite number, got " + number_text(x));
-    return x;
-  }
+  double number(const std::string& name) const { return field(name).as_number(); }
 
  private:
   std::filesystem::path path_;
-  cv::FileStorage fs_;
+  yaml::Value root_;
+  mutable std::optional<yaml::MapReader> fields_;  // get() records what was read
 };
 
 PinholeCamera read_camera(const std::filesystem::path& path, int width_px, int height_px) {
   const CalibFile f(path);
-  const cv::Mat K = f.matrix("cameraMatrix", 3, 3);
+  const Eigen::MatrixXd K = f.matrix("cameraMatrix", 3, 3);
   PinholeCamera cam;
   cam.width_px = width_px;
   cam.height_px = height_px;
-  cam.fx_px = K.at<double>(0, 0);
-  cam.fy_px = K.at<double>(1, 1);
-  cam.cx_px = K.at<double>(0, 2);
-  cam.cy_px = K.at<double>(1, 2);
+  cam.fx_px = K(0, 0);
+  cam.fy_px = K(1, 1);
+  cam.cx_px = K(0, 2);
+  cam.cy_px = K(1, 2);
   if (!(cam.fx_px > 0) || !(cam.fy_px > 0)) f.fail("cameraMatrix", "focal lengths must be > 0");
   // As a scene's own intrinsics (docs/scene-format.md): the principal point lies in the image.
   if (!(cam.cx_px >= 0 && cam.cx_px < width_px) || !(cam.cy_px >= 0 && cam.cy_px < height_px))
     f.fail("cameraMatrix", "principal point (" + number_text(cam.cx_px) + ", " + number_text(cam.cy_px) +
                                ") is outside the " + std::to_string(width_px) + "x" + std::to_string(height_px) +
                                " image the file is for");
-  if (K.at<double>(0, 1) != 0 || K.at<double>(1, 0) != 0 || K.at<double>(2, 0) != 0 || K.at<double>(2, 1) != 0 ||
-      K.at<double>(2, 2) != 1)
+  if (K(0, 1) != 0 || K(1, 0) != 0 || K(2, 0) != 0 || K(2, 1) != 0 ||
+      K(2, 2) != 1)
     f.fail("cameraMatrix", "expected [fx 0 cx; 0 fy cy; 0 0 1] (skew is not supported)");
 
-  const cv::Mat D = f.matrix("distortionCoefficients");
-  if (D.rows != 1 && D.cols != 1) f.fail("distortionCoefficients", "expected a 1xN or Nx1 matrix");
-  const int n = static_cast<int>(D.total());
+  const Eigen::MatrixXd D = f.matrix("distortionCoefficients");
+  if (D.rows() != 1 && D.cols() != 1) f.fail("distortionCoefficients", "expected a 1xN or Nx1 matrix");
+  const int n = static_cast<int>(D.size());
   if (n != 4 && n != 5 && n != 8 && n != 12 && n != 14)
     f.fail("distortionCoefficients", "expected 4, 5, 8, 12 or 14 coefficients, got " + std::to_string(n));
-  const auto d = [&](int i) { return i < n ? D.at<double>(i) : 0.0; };
+  const auto d = [&](int i) { return i < n ? D(i) : 0.0; };
   // The Brown model here has k1 k2 p1 p2 k3; OpenCV's rational / thin-prism / tilt terms must be 0.
   for (int i = 5; i < n; ++i)
     if (d(i) != 0)
@@ -135,12 +108,6 @@ PinholeCamera read_camera(const std::filesystem::path& path, int width_px, int h
                                            ", beyond +-" + number_text(CalibrationLimits::kMaxDistortion));
   cam.distortion = {d(0), d(1), d(2), d(3), d(4)};
   return cam;
-}
-
-Eigen::Matrix3d to_eigen3(const cv::Mat& m) {
-  Eigen::Matrix3d e;
-  cv::cv2eigen(m, e);
-  return e;
 }
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& t) {
@@ -206,12 +173,12 @@ KinectCalibration read_iai_kinect2(const std::filesystem::path& dir, const IaiKi
   c.depth = read_camera(dir / "calib_ir.yaml", options.depth_width_px, options.depth_height_px);
 
   const CalibFile pose(dir / "calib_pose.yaml");
-  const Eigen::Matrix3d R = to_eigen3(pose.matrix("rotation", 3, 3));
-  const cv::Mat t = pose.matrix("translation");
-  if (t.total() != 3) pose.fail("translation", "expected 3 numbers, got " + std::to_string(t.total()));
+  const Eigen::Matrix3d R = pose.matrix("rotation", 3, 3);
+  const Eigen::MatrixXd t = pose.matrix("translation");
+  if (t.size() != 3) pose.fail("translation", "expected 3 numbers, got " + std::to_string(t.size()));
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   T.topLeftCorner<3, 3>() = R;
-  T.topRightCorner<3, 1>() = Eigen::Vector3d(t.at<double>(0), t.at<double>(1), t.at<double>(2));
+  T.topRightCorner<3, 1>() = Eigen::Vector3d(t(0), t(1), t(2));
   try {
     // Calibrated rotations are orthonormal to ~1e-8; 1e-4 accepts files written with few digits.
     c.T_colour_depth = isometry_from_matrix(T, 1e-4);

@@ -160,14 +160,14 @@ TEST(IaiKinect2Import, MissingFieldIsNamedWithItsFile) {
   write_text(dir.path() / "calib_ir.yaml", ir);
   const std::string e = error_of(dir.path());
   EXPECT_NE(e.find("calib_ir.yaml"), std::string::npos) << e;
-  EXPECT_NE(e.find("field 'cameraMatrix': missing"), std::string::npos) << e;
+  EXPECT_NE(e.find("field 'cameraMatrix' is missing"), std::string::npos) << e;
 }
 
 TEST(IaiKinect2Import, MalformedFieldsAreErrors) {
   test::ScratchDir dir;
   copy_unit(dir.path());
   write_text(dir.path() / "calib_depth.yaml", "%YAML:1.0\n---\ndepthShift: [1, 2]\n");
-  EXPECT_NE(error_of(dir.path()).find("field 'depthShift': expected a number"), std::string::npos)
+  EXPECT_NE(error_of(dir.path()).find("depthShift: expected a number, got a sequence"), std::string::npos)
       << error_of(dir.path());
   copy_unit(dir.path() / "b");
   std::string pose = read_text(dir.path() / "b" / "calib_pose.yaml");
@@ -175,7 +175,7 @@ TEST(IaiKinect2Import, MalformedFieldsAreErrors) {
   write_text(dir.path() / "b" / "calib_pose.yaml", pose);
   const std::string e = error_of(dir.path() / "b");
   EXPECT_NE(e.find("calib_pose.yaml"), std::string::npos) << e;
-  EXPECT_NE(e.find("field 'rotation'"), std::string::npos) << e;
+  EXPECT_NE(e.find(": rotation: "), std::string::npos) << e;
   copy_unit(dir.path() / "c");
   write_text(dir.path() / "c" / "calib_color.yaml", "%YAML:1.0\n---\ncameraMatrix: [1, 2\n");
   EXPECT_NE(error_of(dir.path() / "c").find("calib_color.yaml"), std::string::npos);
@@ -189,18 +189,18 @@ TEST(IaiKinect2Import, ValuesNoSceneMaySayAreRefusedLikeTheScenesOwn) {
     const char* file;
     const char* from;
     const char* to;
-    const char* error;  // expected in the message, after the file name
+    const char* field;  // the dotted path the message names
+    const char* error;  // expected in the message after it
   };
   const Case cases[] = {
-      {"calib_depth.yaml", "-2.3750166734104035e+01", ".Nan", "field 'depthShift': expected a finite number, got nan"},
+      {"calib_depth.yaml", "-2.3750166734104035e+01", ".Nan", "depthShift", "expected a finite number, got '.Nan'"},
       {"calib_depth.yaml", "-2.3750166734104035e+01", "1e300",
-       "field 'depthShift': must be in [-1000, 1000] mm (a scene's depth_shift_m is limited to [-1, 1] m), got 1e+300"},
-      {"calib_pose.yaml", "-5.0322817050817453e-02", ".Nan",
-       "field 'translation': holds a number that is not finite (.nan or .inf)"},
-      {"calib_pose.yaml", "-5.0322817050817453e-02", "-2.5", "field 'translation': the colour and IR cameras are 2.50001 m"},
-      {"calib_pose.yaml", "9.9997005839575603e-01", ".Inf", "field 'rotation': holds a number that is not finite"},
-      {"calib_color.yaml", "1.0664507059299046e+03", ".Nan", "field 'cameraMatrix': holds a number that is not finite"},
-      {"calib_ir.yaml", "2.5718811161971558e+02", "3000.", "field 'cameraMatrix': principal point (3000, "},
+       "depthShift", "must be in [-1000, 1000] mm (a scene's depth_shift_m is limited to [-1, 1] m), got 1e+300"},
+      {"calib_pose.yaml", "-5.0322817050817453e-02", ".Nan", "translation.data[", "expected a finite number, got '.Nan'"},
+      {"calib_pose.yaml", "-5.0322817050817453e-02", "-2.5", "translation", "the colour and IR cameras are 2.50001 m"},
+      {"calib_pose.yaml", "9.9997005839575603e-01", ".Inf", "rotation.data[", "expected a finite number, got '.Inf'"},
+      {"calib_color.yaml", "1.0664507059299046e+03", ".Nan", "cameraMatrix.data[", "expected a finite number, got '.Nan'"},
+      {"calib_ir.yaml", "2.5718811161971558e+02", "3000.", "cameraMatrix", "principal point (3000, "},
   };
   for (const Case& c : cases) {
     test::ScratchDir dir;
@@ -211,13 +211,16 @@ TEST(IaiKinect2Import, ValuesNoSceneMaySayAreRefusedLikeTheScenesOwn) {
     text.replace(at, std::string(c.from).size(), c.to);
     write_text(dir.path() / c.file, text);
     const std::string e = error_of(dir.path());
-    EXPECT_NE(e.find((dir.path() / c.file).string() + ": " + c.error), std::string::npos) << c.file << " " << c.to << ": " << e;
+    EXPECT_EQ(e.rfind((dir.path() / c.file).string() + ":", 0), 0u) << c.file << " " << c.to << ": " << e;
+    EXPECT_NE(e.find(std::string(": ") + c.field), std::string::npos) << c.file << " " << c.to << ": " << e;
+    EXPECT_NE(e.find(c.error), std::string::npos) << c.file << " " << c.to << ": " << e;
   }
 }
 
 // Found by fuzz_calibration: OpenCV allocates rows x cols elements as the header says before it
-// finds the data too short, so a header of 2e9 columns took 48 GB. The header is checked first.
-TEST(IaiKinect2Import, AMatrixHeaderBeyondACalibrationsSizeIsRefusedBeforeOpenCVAllocates) {
+// finds the data too short, so a header of 2e9 columns took 48 GB. The header is checked before
+// any element is read.
+TEST(IaiKinect2Import, AMatrixHeaderBeyondACalibrationsSizeIsRefusedBeforeAnyElement) {
   for (const char* bad : {"cols: 2000000000", "cols: -1", "cols: x"}) {
     test::ScratchDir dir;
     copy_unit(dir.path());
@@ -225,34 +228,33 @@ TEST(IaiKinect2Import, AMatrixHeaderBeyondACalibrationsSizeIsRefusedBeforeOpenCV
     text.replace(text.find("cols: 3"), 7, bad);
     write_text(dir.path() / "calib_ir.yaml", text);
     const std::string e = error_of(dir.path());
-    EXPECT_NE(e.find((dir.path() / "calib_ir.yaml").string() + ": field 'cameraMatrix': "), std::string::npos) << e;
-    EXPECT_NE(e.find(std::string(bad) == "cols: x" ? "'cols' must be an integer" : "not in [1, 16]"), std::string::npos)
+    EXPECT_EQ(e.rfind((dir.path() / "calib_ir.yaml").string() + ":", 0), 0u) << e;
+    EXPECT_NE(e.find(": cameraMatrix.cols: "), std::string::npos) << e;
+    EXPECT_NE(e.find(std::string(bad) == "cols: x" ? "expected an integer, got 'x'" : "must be in [1, 16]"), std::string::npos)
         << bad << ": " << e;
   }
 }
 
-// Found by fuzz_calibration: a file whose document is not a mapping (a list, a bare number) made
-// OpenCV's FileStorage::operator[] fail an assertion, a cv::Exception instead of an InputError.
+// Found by fuzz_calibration: a file whose document is not a mapping (a list, a bare number, nothing).
 TEST(IaiKinect2Import, ADocumentThatIsNotAMappingIsAnInputError) {
   for (const char* text : {"%YAML:1.0\n---\n- 1\n- 2\n", "%YAML:1.0\n---\n42\n", "%YAML:1.0\n"}) {
     test::ScratchDir dir;
     copy_unit(dir.path());
     write_text(dir.path() / "calib_depth.yaml", text);
     const std::string e = error_of(dir.path());
-    EXPECT_NE(e.find((dir.path() / "calib_depth.yaml").string() + ": "), std::string::npos) << text << ": " << e;
+    EXPECT_EQ(e.rfind((dir.path() / "calib_depth.yaml").string() + ":", 0), 0u) << text << ": " << e;
   }
 }
 
 // Found by fuzz_calibration: on this malformed file OpenCV's YAML parser throws std::length_error
-// (a negative string length) from FileStorage::open.
+// (a negative string length); the strict reader names the line.
 TEST(IaiKinect2Import, AFileOpenCVsParserFailsOnIsAnInputError) {
   test::ScratchDir dir;
   copy_unit(dir.path());
   static const char kBytes[] = "\x25\x59\x41\x4d\x4c\x3a\x31\x2e\x30\x0a\x2d\x2d\x2d\x0a\x63\x61\x6d\x65\x72\x61\x4d\x61\x74\x72\x69\x78\x3a\x20\x21\x21\x6f\x70\x65\x6e\x63\x76\x2d\x6d\x61\x74\x72\x69\x78\x0a\x20\x20\x20\x73\x3a\x20\x33\x0a\x20\x20\x20\x3a\x64\x74\x20\x64\x0a\x20\x20\x20\x64\x61\x74\x61\x3a\x20\x5b\x20\x31\x37\x31\x36\x65\x2b\x30\x32\x2c\x20\x30\x2e\x2c\x20\x30\x2e\x2c\x20\x31\x2e\x20\x5d\x0a\x64\x69\x73\x74\x6f\x72\x74\x69\x6f\x6e\x43\x6f\x65\x66\x66\x69\x63\x69\x65\x6e\x74\x73\x3a\x20\x21\x21\x6f\x70\x65\x6e\x63\x76\x2d\x6d\x61\x74\x72\x69\x78\x0a\x20\x20\x20\x72\x6f\xd1\xdf\xa2\x0a";
   write_text(dir.path() / "calib_ir.yaml", std::string(kBytes, sizeof kBytes - 1));
   const std::string e = error_of(dir.path());
-  EXPECT_NE(e.find((dir.path() / "calib_ir.yaml").string() + ": not a readable OpenCV FileStorage file"), std::string::npos)
-      << e;
+  EXPECT_EQ(e.rfind((dir.path() / "calib_ir.yaml").string() + ":", 0), 0u) << e;
 }
 
 TEST(IaiKinect2Import, NotADirectory) {

@@ -137,26 +137,39 @@ TEST(RigFile, BadFilesAreInputErrorsNamingFileAndCamera) {
                         "         data: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]\n";
   const std::string f = (dir / "r.yaml").string();
   EXPECT_EQ(write("cameras:\n   -\n      name: a\n" + T), "no error");
-  EXPECT_EQ(write("cameras:\n   -\n      name: a\n"), f + ": cameras[0].T_world_colour is missing");
-  EXPECT_EQ(write("cameras:\n   -\n      name: a\n" + T + "   -\n      name: a\n" + T), f + ": cameras[1]: duplicate camera name 'a'");
-  EXPECT_EQ(write("cameras:\n   -\n      name: a\n      colour: 3\n" + T), f + ": cameras[0]: unknown key 'colour'");
+  EXPECT_EQ(write("cameras:\n   -\n      name: a\n"), f + ":5:7: cameras[0]: missing required key 'T_world_colour' (the colour camera's pose in the world, a 4x4 !!opencv-matrix)");
+  EXPECT_EQ(write("cameras:\n   -\n      name: a\n" + T + "   -\n      name: a\n" + T), f + ":12:13: cameras[1].name: duplicate camera name 'a'");
+  EXPECT_EQ(write("cameras:\n   -\n      name: a\n      colour: 3\n" + T), f + ":6:7: unknown key 'colour' in cameras[0] (did you mean 'colour_K'? valid keys: name, T_world_colour, colour_width_px, colour_height_px, colour_K, colour_distortion)");
   std::string scaled = T;
   scaled.replace(scaled.find("[1,"), 3, "[2,");
-  EXPECT_NE(write("cameras:\n   -\n      name: a\n" + scaled).find(f + ": cameras[0].T_world_colour: "), std::string::npos);
-  EXPECT_EQ(write("nothing: 1\n"), f + ": 'cameras' must be a non-empty list");
-  EXPECT_EQ(write("- 1\n- 2\n"), f + ": not a mapping of fields (a rig file holds 'cameras')");
+  EXPECT_NE(write("cameras:\n   -\n      name: a\n" + scaled).find(f + ":6:23: cameras[0].T_world_colour: "), std::string::npos);
+  EXPECT_EQ(write("cameras: []\n"), f + ":3:10: cameras: expected a non-empty sequence");
+  EXPECT_EQ(write("nothing: 1\n"), f + ":3:1: unknown key 'nothing' (valid keys: cameras)");
+  EXPECT_EQ(write("- 1\n- 2\n"), f + ":3:1: expected a mapping (key: value lines), got a sequence");
   // Names are folder names of a rendered run (name_problem), poses finite and on this planet.
   EXPECT_EQ(write("cameras:\n   -\n      name: " + std::string(65, 'a') + "\n" + T),
-            f + ": cameras[0].name: name of 65 characters is longer than 64");
+            f + ":5:13: cameras[0].name: name of 65 characters is longer than 64");
   EXPECT_EQ(write("cameras:\n   -\n      name: \"a/b\"\n" + T),
-            f + ": cameras[0].name: name 'a/b' may hold only letters, digits, '_', '-' and '.'");
+            f + ":5:13: cameras[0].name: name 'a/b' may hold only letters, digits, '_', '-' and '.'");
   std::string nan = T;
   nan.replace(nan.find("0, 0, 0, 1]"), 11, "0, .Nan, 0, 1]");
-  EXPECT_EQ(write("cameras:\n   -\n      name: a\n" + nan), f + ": cameras[0].T_world_colour: non-finite entries");
+  EXPECT_EQ(write("cameras:\n   -\n      name: a\n" + nan), f + ":10:56: cameras[0].T_world_colour.data[13]: expected a finite number, got '.Nan'");
   std::string far = T;
   far.replace(far.find("1, 0, 0, 0, 0, 1"), 16, "1, 0, 0, 2e4, 0, 1");
   EXPECT_EQ(write("cameras:\n   -\n      name: a\n" + far),
-            f + ": cameras[0].T_world_colour: the camera is farther than 10000 m from the world origin");
+            f + ":6:23: cameras[0].T_world_colour: the camera is farther than 10000 m from the world origin");
+}
+
+// Found by fuzz_rig_file: OpenCV's FileStorage parser never returns on these files (the first
+// one minimised to 20 bytes); the strict YAML reader names them (ctest's timeout is the guard).
+TEST(RigFile, FilesOpenCVsParserHangsOnAreInputErrors) {
+  const fs::path dir = temp_dir("rig_hang");
+  static const char kWithNuls[] = "%YAML:1.0\n---\0\0ameras:\n   -\n      name: C0\n";
+  for (const std::string& text : {std::string("%YAML:1.\n---L:.\n--\n-"), std::string(kWithNuls, sizeof kWithNuls - 1)}) {
+    std::ofstream(dir / "r.yaml", std::ios::binary) << text;
+    const std::string e = error_of([&] { read_rig_file(dir / "r.yaml"); });
+    EXPECT_EQ(e.rfind((dir / "r.yaml").string() + ":", 0), 0u) << e;
+  }
 }
 
 TEST(NameRule, CamerasAndPeopleAreNamedLikeFolders) {
