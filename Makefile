@@ -18,7 +18,7 @@ build: deps $(BUILD)/build.ninja
 
 test: build models
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
-	$(MAKE) fuzz FUZZ_SECONDS=15
+	$(MAKE) fuzz FUZZ_SECONDS=15 FUZZ_SEED=1
 
 demo: build models
 	bash tools/demo.sh $(BUILD)
@@ -36,8 +36,9 @@ asan: deps
 # libFuzzer targets of the file readers (fuzz/README.md): clang + ASan/UBSan build in build-fuzz/,
 # each target run FUZZ_SECONDS seconds; a crash fails and keeps its input in build-fuzz/fuzz/findings/.
 FUZZ_SECONDS ?= 60
+FUZZ_SEED ?= 0
 fuzz: deps
-	FUZZ_SECONDS=$(FUZZ_SECONDS) JOBS=$(JOBS) bash fuzz/run.sh
+	FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_SEED=$(FUZZ_SEED) JOBS=$(JOBS) bash fuzz/run.sh
 
 clean:
 	rm -rf $(BUILD) build-asan build-fuzz

@@ -9,6 +9,8 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${FUZZ_BUILD:-$root/build-fuzz}"
 seconds="${FUZZ_SECONDS:-60}"
+# libFuzzer's -seed: 0 lets it pick one (a new search each run), any other value repeats a run.
+seed="${FUZZ_SEED:-0}"
 targets="${FUZZ_TARGETS:-scene rig_file calibration jsonl bvh}"
 
 if [ ! -f "$build/build.ninja" ]; then
@@ -25,12 +27,12 @@ failed=""
 for t in $targets; do
   corpus="$build/fuzz/corpus/$t"
   mkdir -p "$corpus"
-  echo "fuzz_$t: ${seconds} s"
+  echo "fuzz_$t: ${seconds} s, seed $seed"
   # assimp's BVH importer leaks the nodes it built when it gives up on a malformed file (every
   # frame of the report is inside libassimp); that is not ours to fix, so leaks are not findings there.
   leaks=1
   if [ "$t" = bvh ]; then leaks=0; fi
-  if ! ASAN_OPTIONS="detect_leaks=$leaks" "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -detect_leaks=$leaks \
+  if ! ASAN_OPTIONS="detect_leaks=$leaks" "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 -detect_leaks=$leaks \
        -artifact_prefix="$findings/$t-" -print_final_stats=1 "$corpus" "$build/fuzz/seeds/$t" \
        > "$build/fuzz/$t.log" 2>&1; then
     tail -n 40 "$build/fuzz/$t.log"
