@@ -162,8 +162,11 @@ const cli::Registration reg{{"check", "Validate a scene file and print a summary
       pipeline::detector_settings(scene);
       // The simulator's set-up, the one `render` and `bench` run before their first capture: every
       // person's clip, rig map and body, the room's meshes, each camera's sensor model,
-      // registration and clock schedule. So a scene check passes, render does not refuse.
-      const sim::Simulator simulator(scene);
+      // registration and clock schedule. So a scene check passes, render does not refuse. One
+      // thread: no worker starts rendering captures ahead, which a check does not need.
+      sim::SimulatorOptions set_up_only;
+      set_up_only.threads = 1;
+      const sim::Simulator simulator(scene, set_up_only);
       std::vector<std::string> warnings;
       for (const auto& person : scene.people) {
         const sim::humans::Human human = sim::humans::make_human(person);

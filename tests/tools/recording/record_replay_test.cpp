@@ -100,7 +100,7 @@ void RecordReplay::the_recording_holds_every_topic_of_the_run() {
       ASSERT_TRUE(channel.has_value()) << topic;
       EXPECT_GT(r.statistics().channel_message_counts.at(*channel), 0u) << topic;
     }
-  for (const std::string& topic : {"/mvskel/tracks", "/mvskel/markers", "/tf_static", "/mvskel/status", "/mvskel/ground_truth"}) {
+  for (const char* topic : {"/mvskel/tracks", "/mvskel/markers", "/tf_static", "/mvskel/status", "/mvskel/ground_truth"}) {
     const auto channel = r.channel_of(topic);
     ASSERT_TRUE(channel.has_value()) << topic;
     EXPECT_GT(r.statistics().channel_message_counts.at(*channel), 0u) << topic;
