@@ -16,9 +16,13 @@ $(BUILD)/build.ninja: | deps
 build: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
-test: build models
-	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
-	$(MAKE) fuzz FUZZ_SECONDS=15 FUZZ_SEED=1
+# Ends with the time each part took (CI keeps the end of the log).
+test:
+	@t0=$$(date +%s); \
+	$(MAKE) build models && t1=$$(date +%s) && \
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) && t2=$$(date +%s) && \
+	$(MAKE) fuzz FUZZ_SECONDS=15 FUZZ_SEED=1 && t3=$$(date +%s) && \
+	echo "make test: passed; build $$((t1 - t0)) s, ctest $$((t2 - t1)) s, fuzz build and run $$((t3 - t2)) s"
 
 demo: build models
 	bash tools/demo.sh $(BUILD)
