@@ -130,8 +130,8 @@ std::optional<SourceMark> too_deep(const std::string& text, const std::string& f
     // "key: |" or "key: >-": the lines indented below it are text, whatever they hold.
     if (flow == 0 && quote == 0 && line.find_last_of("|>") != std::string_view::npos) {
       const std::string_view tail = line.substr(0, line.find(" #"));
-      const std::size_t bar = tail.find_last_of("|>");
-      if (tail.find_first_not_of("+-0123456789 \t", bar + 1) == std::string_view::npos &&
+      const std::size_t bar = tail.find_last_of("|>");  // none when the '|' or '>' was in the comment
+      if (bar != std::string_view::npos && tail.find_first_not_of("+-0123456789 \t", bar + 1) == std::string_view::npos &&
           (bar == 0 || tail[bar - 1] == ' '))
         block_scalar_indent = indent;
     }

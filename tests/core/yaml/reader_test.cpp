@@ -180,6 +180,9 @@ TEST(YamlReader, AStrayTokenAtTheTopIsASyntaxErrorNotAHang) {
     EXPECT_NE(e.find("t.yaml:"), std::string::npos) << text << ": " << e;
     EXPECT_NE(e.find("YAML syntax error: unexpected token here"), std::string::npos) << text << ": " << e;
   }
+  // Found by fuzz_calibration: a '>' or '|' only in a line's comment is no block scalar (the depth
+  // scan read before the line's start).
+  EXPECT_EQ(error_of([] { parse_document("a: 1 # x>\nb: 2\n", "t.yaml"); }), "");
   // A second document after a first one is still named as such, not taken for a stuck parser.
   EXPECT_EQ(error_of([] { parse_document("a: 1\n---\n---\nb: 2\n", "t.yaml"); }).substr(0, 9), "t.yaml:3:");
 }
