@@ -136,8 +136,11 @@ void write_file_atomic(const fs::path& path, std::string_view bytes) {
   write_file_atomic(path, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
 }
 
-void write_png(const fs::path& path, const cv::Mat& image, int compression) {
-  write_encoded(path, image, ".png", {cv::IMWRITE_PNG_COMPRESSION, compression});
+void write_png(const fs::path& path, const cv::Mat& image, int compression, PngStrategy strategy) {
+  const int zlib_strategy = strategy == PngStrategy::HuffmanOnly ? cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY
+                            : strategy == PngStrategy::Rle        ? cv::IMWRITE_PNG_STRATEGY_RLE
+                                                                  : cv::IMWRITE_PNG_STRATEGY_DEFAULT;
+  write_encoded(path, image, ".png", {cv::IMWRITE_PNG_COMPRESSION, compression, cv::IMWRITE_PNG_STRATEGY, zlib_strategy});
 }
 
 void write_jpeg(const fs::path& path, const cv::Mat& bgr, int quality) {

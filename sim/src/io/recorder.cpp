@@ -70,7 +70,7 @@ Recorder::Encoded Recorder::encode(const SimulatedCapture& c) const {
 
   const fs::path colour = cam / "colour" / (stem + (options_.jpeg_colour ? ".jpg" : ".png"));
   if (options_.jpeg_colour) core::io::write_jpeg(dir_ / colour, f.colour_bgr);
-  else core::io::write_png(dir_ / colour, f.colour_bgr, options_.png_level);
+  else core::io::write_png(dir_ / colour, f.colour_bgr, options_.png_level, kColourPngStrategy);
   files["colour"] = colour.string();
 
   const fs::path depth = cam / "depth" / (stem + ".exr");
@@ -78,7 +78,7 @@ Recorder::Encoded Recorder::encode(const SimulatedCapture& c) const {
   files["depth"] = depth.string();
   if (options_.depth_png) {
     const fs::path mm = cam / "depth_mm" / (stem + ".png");
-    core::io::write_png(dir_ / mm, depth_to_mm16(f.depth_m), options_.png_level);
+    core::io::write_png(dir_ / mm, depth_to_mm16(f.depth_m), options_.png_level, kRunsPngStrategy);
     files["depth_mm"] = mm.string();
   }
   if (options_.registered && !f.registered_depth_m.empty()) {
@@ -90,7 +90,7 @@ Recorder::Encoded Recorder::encode(const SimulatedCapture& c) const {
     const auto label = [&](const char* name, const cv::Mat& img) {
       if (img.empty()) return;
       const fs::path p = cam / "labels" / (stem + "_" + name + ".png");
-      core::io::write_png(dir_ / p, img, options_.png_level);
+      core::io::write_png(dir_ / p, img, options_.png_level, kRunsPngStrategy);
       files[name] = p.string();
     };
     label("colour_instance", c.truth.instance_colour);

@@ -2,8 +2,10 @@
 // default scene (scenes/default.yaml: QHD colour, 512x424 depth, two people): the figures behind
 // RecorderOptions' levels (docs/renderer.md, "Writing files").
 //
-// BM_Encode/<file>/<level>: one file written (encode + atomic write to a temp folder); counters
-// bytes (the file's size) and ms per file on the CPU column.
+// BM_Encode/<file>/<level>/<strategy>: one file written (encode + atomic write to a temp folder);
+// counters bytes (the file's size) and ms per file on the CPU column. Strategy (PNG files only):
+// 0 zlib's default, 1 Huffman only, 2 RLE (core::io::PngStrategy); the recorder's choice per file
+// kind is kColourPngStrategy / kRunsPngStrategy.
 // BM_RecordCapture/<writer threads>: a whole capture as `mvskel render` writes it, 8 files, with
 // the recorder's default levels; with threads > 1 the rate is that of the pool.
 #include <filesystem>
@@ -50,6 +52,7 @@ const char* kNames[] = {"depth.exr", "registered.exr", "colour.png", "depth_mm.p
 void BM_Encode(benchmark::State& state) {
   const auto kind = static_cast<FileKind>(state.range(0));
   const int level = static_cast<int>(state.range(1));
+  const auto strategy = static_cast<core::io::PngStrategy>(state.range(2));
   const SimulatedCapture& c = capture();
   const fs::path f = scratch() / (kind <= kRegisteredExr ? "file.exr" : "file.png");
   const cv::Mat mm = depth_to_mm16(c.frame.depth_m);
@@ -58,12 +61,12 @@ void BM_Encode(benchmark::State& state) {
     switch (kind) {
       case kDepthExr: write_depth_exr(f, c.frame.depth_m, level); break;
       case kRegisteredExr: write_depth_exr(f, c.frame.registered_depth_m, level); break;
-      case kColourPng: core::io::write_png(f, c.frame.colour_bgr, level); break;
-      case kDepthMmPng: core::io::write_png(f, mm, level); break;
+      case kColourPng: core::io::write_png(f, c.frame.colour_bgr, level, strategy); break;
+      case kDepthMmPng: core::io::write_png(f, mm, level, strategy); break;
       case kLabelsPng:
         bytes = 0;
         for (const cv::Mat* m : {&c.truth.instance_colour, &c.truth.part_colour, &c.depth_instance, &c.depth_part}) {
-          core::io::write_png(f, *m, level);
+          core::io::write_png(f, *m, level, strategy);
           bytes += fs::file_size(f);
         }
         break;
@@ -73,7 +76,9 @@ void BM_Encode(benchmark::State& state) {
   state.counters["bytes"] = static_cast<double>(bytes);
   state.SetLabel(kNames[kind]);
 }
-BENCHMARK(BM_Encode)->ArgsProduct({{kDepthExr, kRegisteredExr, kColourPng, kDepthMmPng, kLabelsPng}, {1, 3, 6}})
+BENCHMARK(BM_Encode)->ArgsProduct({{kDepthExr, kRegisteredExr}, {1, 3, 6}, {0}})
+    ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_Encode)->ArgsProduct({{kColourPng, kDepthMmPng, kLabelsPng}, {1, 3, 6}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 void BM_RecordCapture(benchmark::State& state) {

@@ -50,10 +50,21 @@ class AtomicLineWriter {
   std::unique_ptr<Impl> impl_;
 };
 
+// zlib's match-finding strategy for a PNG (OpenCV's IMWRITE_PNG_STRATEGY). PNG is lossless
+// whatever the strategy: it changes size and time, never a pixel.
+//  Default      zlib's LZ77 + Huffman coding.
+//  HuffmanOnly  no LZ77: for images with sensor noise, where LZ77 finds few repeats (a simulated
+//               Kinect colour frame: half the CPU time of Default at level 1, and 6 % smaller).
+//  Rle          matches at distance one only: for label and depth images made of long runs
+//               (smaller than Default at no more time).
+// Figures: build/bench/bench_recorder, BM_Encode (docs/renderer.md, "Writing files").
+enum class PngStrategy { Default, HuffmanOnly, Rle };
+
 // Image files through OpenCV's encoders, with fixed settings so the same pixels give the same
 // bytes. PNG: 8- or 16-bit, 1 or 3 channels; `compression` is zlib's level 0-9 (higher: smaller
 // and slower). Empty images or ones the encoder refuses are an InputError naming the file.
-void write_png(const std::filesystem::path& path, const cv::Mat& image, int compression = 3);
+void write_png(const std::filesystem::path& path, const cv::Mat& image, int compression = 3,
+               PngStrategy strategy = PngStrategy::Default);
 void write_jpeg(const std::filesystem::path& path, const cv::Mat& bgr, int quality = 95);
 
 // The temporary name the writers above use for `path`: hidden, unique per process and call, in

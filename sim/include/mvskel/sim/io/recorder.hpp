@@ -27,9 +27,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/sim/capture.hpp"
 
 namespace mvskel::sim::io {
+
+// The zlib strategy of each kind of PNG the recorder writes (core/io/atomic_file.hpp), chosen by
+// bench_recorder's BM_Encode: colour frames carry sensor noise, label and millimetre images long runs.
+inline constexpr core::io::PngStrategy kColourPngStrategy = core::io::PngStrategy::HuffmanOnly;
+inline constexpr core::io::PngStrategy kRunsPngStrategy = core::io::PngStrategy::Rle;
 
 struct RecorderOptions {
   bool jpeg_colour = false;  // JPEG (quality 95) instead of PNG for colour images
