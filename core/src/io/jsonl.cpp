@@ -176,7 +176,9 @@ std::string json_message(const json::exception& e) {
   return what.rfind("[json.exception.", 0) == 0 && end != std::string::npos ? what.substr(end + 2) : what;
 }
 
-json parse_json(const std::string& line, const SourceMark& where) {
+}  // namespace
+
+json parse_json_line(const std::string& line, const SourceMark& where) {
   DuplicateKeyCheck check;
   json doc;
   try {
@@ -188,6 +190,8 @@ json parse_json(const std::string& line, const SourceMark& where) {
   if (check.duplicate()) throw InputError(where, "field '" + *check.duplicate() + "' appears twice");
   return doc;
 }
+
+namespace {
 
 template <class V>
 ojson array_of(const V& v) {
@@ -244,7 +248,7 @@ std::string format_detection_line(const Detection& d) {
 
 Detection parse_detection_line(const std::string& line, const SourceMark& where) {
   using L = JsonlLimits;
-  const json doc = parse_json(line, where);
+  const json doc = parse_json_line(line, where);
   const Field root(doc, "", where);
   root.only({"camera_index", "camera_name", "frame_index", "stamp_s", "skeletons"});
   Detection d;
@@ -328,7 +332,7 @@ std::string format_track_line(const TrackFrame& f) {
 
 TrackFrame parse_track_line(const std::string& line, const SourceMark& where) {
   using L = JsonlLimits;
-  const json doc = parse_json(line, where);
+  const json doc = parse_json_line(line, where);
   const Field root(doc, "", where);
   root.only({"stamp_s", "camera_index", "frame_index", "tracks"});
   TrackFrame f;

@@ -9,6 +9,8 @@
 
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/core/io/jsonl.hpp"
+#include "mvskel/core/io/read_file.hpp"
 #include "mvskel/sim/io/image_io.hpp"
 #include "mvskel/sim/io/truth_jsonl.hpp"
 #include "thread_counts.hpp"
@@ -211,17 +213,15 @@ void Recorder::finish() {
 
 std::vector<RecordedCaptureEntry> read_frame_index(const fs::path& dir) {
   const fs::path index = dir / "frames.jsonl";
-  std::ifstream in(index);
-  if (!in) throw core::InputError({index.string(), 0, 0}, "not a rendered folder (no frames.jsonl)");
+  if (!fs::is_regular_file(index)) throw core::InputError({index.string(), 0, 0}, "not a rendered folder (no frames.jsonl)");
+  core::io::LineReader in(index, kMaxFrameIndexLineBytes);
   std::vector<RecordedCaptureEntry> entries;
   std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
+  while (in.next(line)) {
     if (line.empty()) continue;
-    const core::SourceMark where{index.string(), line_no, 0};
+    const core::SourceMark where{index.string(), in.line_number(), 0};
+    const nlohmann::json j = core::io::parse_json_line(line, where);
     try {
-      const auto j = nlohmann::json::parse(line);
       RecordedCaptureEntry e;
       e.camera_index = j.at("camera_index").get<int>();
       e.camera_name = j.at("camera_name").get<std::string>();
@@ -256,28 +256,27 @@ core::RgbdFrame load_recorded_frame(const RecordedCaptureEntry& e) {
   return f;
 }
 
-RecordedTruthReader::RecordedTruthReader(const fs::path& dir) : file_(dir / "ground_truth.jsonl"), in_(file_) {
-  if (!in_)
+RecordedTruthReader::RecordedTruthReader(const fs::path& dir) : file_(dir / "ground_truth.jsonl") {
+  if (!fs::is_regular_file(file_))
     throw core::InputError({file_.string(), 0, 0},
                            "cannot open the ground truth (rendered folder without ground_truth.jsonl?)");
+  in_ = std::make_unique<core::io::LineReader>(file_, kMaxTruthLineBytes);
 }
+
+RecordedTruthReader::~RecordedTruthReader() = default;
+RecordedTruthReader::RecordedTruthReader(RecordedTruthReader&&) noexcept = default;
+RecordedTruthReader& RecordedTruthReader::operator=(RecordedTruthReader&&) noexcept = default;
 
 core::FrameTruth RecordedTruthReader::next(const RecordedCaptureEntry& e) {
   std::string line;
   do {
-    if (!std::getline(in_, line))
-      throw core::InputError({file_.string(), line_no_, 0}, "ends before the capture of camera '" + e.camera_name +
-                                                           "' frame " + std::to_string(e.frame_index) +
-                                                           " listed in frames.jsonl");
-    ++line_no_;
+    if (!in_->next(line))
+      throw core::InputError({file_.string(), in_->line_number(), 0}, "ends before the capture of camera '" + e.camera_name +
+                                                                     "' frame " + std::to_string(e.frame_index) +
+                                                                     " listed in frames.jsonl");
   } while (line.empty());
-  const core::SourceMark where{file_.string(), line_no_, 0};
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(line);
-  } catch (const nlohmann::json::exception& ex) {
-    throw core::InputError(where, std::string("bad ground-truth record: ") + ex.what());
-  }
+  const core::SourceMark where{file_.string(), in_->line_number(), 0};
+  const nlohmann::json j = core::io::parse_json_line(line, where);
   core::FrameTruth t = truth_from_json(j, where);
   if (t.camera_index != e.camera_index || t.frame_index != e.frame_index)
     throw core::InputError(where, "camera " + std::to_string(t.camera_index) + " frame " +

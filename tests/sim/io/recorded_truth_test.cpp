@@ -1,5 +1,7 @@
 // RecordedTruthReader: the ground truth of a rendered folder, in step with frames.jsonl, with the
 // colour label images.
+#include <fstream>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -8,6 +10,8 @@
 #include <opencv2/core.hpp>
 
 #include "mvskel/core/error.hpp"
+#include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/core/io/read_file.hpp"
 #include "mvskel/sim/io/recorder.hpp"
 
 namespace mvskel::sim::io {
@@ -38,6 +42,17 @@ SimulatedCapture capture(int camera, std::uint64_t frame) {
   c.truth.part_colour = cv::Mat::zeros(54, 96, CV_8UC1);
   c.truth.part_colour.at<std::uint8_t>(5, 7) = 3;
   return c;
+}
+
+// What `f` throws as an InputError, or "no error".
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const core::InputError& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 class RecordedTruth : public ::testing::Test {
@@ -84,6 +99,34 @@ TEST_F(RecordedTruth, AnEntryOutOfStepIsAnErrorNamingTheTruthLine) {
     EXPECT_THAT(e.what(), HasSubstr("ground_truth.jsonl:1"));
     EXPECT_THAT(e.what(), HasSubstr("same order"));
   }
+}
+
+// The readers of a rendered folder are as strict as the JSON-lines readers: a line past its limit
+// (a corrupt file cannot take the memory) or a key given twice is an error at file:line.
+TEST_F(RecordedTruth, ALineTooLongOrAKeyGivenTwiceIsAnErrorNamingTheLine) {
+  const auto append = [](const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::app) << text; };
+  {
+    const std::string line = std::string(kMaxFrameIndexLineBytes + 1, ' ') + "{}\n";
+    append(dir_ / "frames.jsonl", line);
+    const std::string e = error_of([&] { read_frame_index(dir_); });
+    EXPECT_THAT(e, HasSubstr("frames.jsonl:4")) << e;
+  }
+  SetUp();
+  append(dir_ / "frames.jsonl", "{\"camera_index\": 0, \"camera_index\": 1}\n");
+  const std::string e = error_of([&] { read_frame_index(dir_); });
+  EXPECT_THAT(e, HasSubstr("frames.jsonl:4")) << e;
+  EXPECT_THAT(e, HasSubstr("'camera_index' appears twice")) << e;
+
+  SetUp();
+  std::string truth = core::io::read_file(dir_ / "ground_truth.jsonl").value();
+  const std::size_t brace = truth.find('{');
+  truth.insert(brace + 1, "\"camera_index\": 0, ");
+  core::io::write_file_atomic(dir_ / "ground_truth.jsonl", truth);
+  const auto entries = read_frame_index(dir_);
+  RecordedTruthReader reader(dir_);
+  const std::string t = error_of([&] { reader.next(entries[0]); });
+  EXPECT_THAT(t, HasSubstr("ground_truth.jsonl:1")) << t;
+  EXPECT_THAT(t, HasSubstr("appears twice")) << t;
 }
 
 TEST_F(RecordedTruth, AMissingLabelImageIsAnErrorNamingIt) {

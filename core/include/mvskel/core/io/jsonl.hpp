@@ -50,6 +50,12 @@ struct TrackFrame {
   std::vector<TrackEstimate> tracks;
 };
 
+// Parses one line of a JSON-lines file, strictly: a syntax error, a number past a double's range
+// (1e999) or a key that appears twice in one object (nlohmann::json would keep the last silently)
+// is an InputError at `where` naming the field. Every JSON-lines reader of the project parses
+// through it.
+nlohmann::json parse_json_line(const std::string& line, const SourceMark& where);
+
 // One line of text (no newline). Numbers are written in the shortest form that reads back to the
 // same double, so write -> read -> write is byte-identical.
 std::string format_detection_line(const Detection& detection);

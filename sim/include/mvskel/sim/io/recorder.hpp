@@ -20,6 +20,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -28,6 +29,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mvskel/core/io/atomic_file.hpp"
+#include "mvskel/core/io/read_file.hpp"
 #include "mvskel/sim/capture.hpp"
 
 namespace mvskel::sim::io {
@@ -116,6 +118,13 @@ struct RecordedCaptureEntry {
   double stamp_s = 0, colour_stamp_s = 0;
   std::filesystem::path colour, depth, registered, colour_instance, colour_part;
 };
+// The longest line the readers accept: a frames.jsonl record names a capture and its files (about
+// 500 bytes); a ground_truth.jsonl record holds every person a camera sees (a scene has at most
+// 256, at about 5 kB each). A longer line is an InputError, so a corrupt file cannot take the memory.
+inline constexpr std::size_t kMaxFrameIndexLineBytes = 64u << 10;  // 64 KiB
+inline constexpr std::size_t kMaxTruthLineBytes = 16u << 20;       // 16 MiB
+// The entries of DIR/frames.jsonl in file order; a missing file, a line past the limit, a line
+// that is not strict JSON (core::io::parse_json_line) or lacks a field is an InputError at file:line.
 std::vector<RecordedCaptureEntry> read_frame_index(const std::filesystem::path& dir);
 // Loads the images of one entry into a frame.
 core::RgbdFrame load_recorded_frame(const RecordedCaptureEntry& entry);
@@ -128,12 +137,14 @@ core::RgbdFrame load_recorded_frame(const RecordedCaptureEntry& entry);
 class RecordedTruthReader {
  public:
   explicit RecordedTruthReader(const std::filesystem::path& dir);
+  ~RecordedTruthReader();
+  RecordedTruthReader(RecordedTruthReader&&) noexcept;
+  RecordedTruthReader& operator=(RecordedTruthReader&&) noexcept;
   core::FrameTruth next(const RecordedCaptureEntry& entry);
 
  private:
   std::filesystem::path file_;
-  std::ifstream in_;
-  int line_no_ = 0;
+  std::unique_ptr<core::io::LineReader> in_;
 };
 
 }  // namespace mvskel::sim::io
