@@ -21,7 +21,7 @@ test:
 	@t0=$$(date +%s); \
 	$(MAKE) build models && t1=$$(date +%s) && \
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) && t2=$$(date +%s) && \
-	$(MAKE) fuzz FUZZ_SECONDS=15 FUZZ_SEED=1 && t3=$$(date +%s) && \
+	$(MAKE) fuzz FUZZ_SECONDS=15 FUZZ_SEED=1 FUZZ_RUNS=20000 && t3=$$(date +%s) && \
 	echo "make test: passed; build $$((t1 - t0)) s, ctest $$((t2 - t1)) s, fuzz build and run $$((t3 - t2)) s"
 
 demo: build models
@@ -41,8 +41,9 @@ asan: deps
 # each target run FUZZ_SECONDS seconds; a crash fails and keeps its input in build-fuzz/fuzz/findings/.
 FUZZ_SECONDS ?= 60
 FUZZ_SEED ?= 0
+FUZZ_RUNS ?= -1
 fuzz: deps
-	FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_SEED=$(FUZZ_SEED) JOBS=$(JOBS) bash fuzz/run.sh
+	FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_SEED=$(FUZZ_SEED) FUZZ_RUNS=$(FUZZ_RUNS) JOBS=$(JOBS) bash fuzz/run.sh
 
 clean:
 	rm -rf $(BUILD) build-asan build-fuzz

@@ -11,6 +11,9 @@ build="${FUZZ_BUILD:-$root/build-fuzz}"
 seconds="${FUZZ_SECONDS:-60}"
 # libFuzzer's -seed: 0 lets it pick one (a new search each run), any other value repeats a run.
 seed="${FUZZ_SEED:-0}"
+# At most this many inputs per target (-1: no limit, only the time). With a seed, a cap makes a run
+# a fixed list of inputs, whatever the machine's speed.
+runs="${FUZZ_RUNS:--1}"
 targets="${FUZZ_TARGETS:-scene rig_file calibration jsonl bvh}"
 
 if [ ! -f "$build/build.ninja" ]; then
@@ -27,12 +30,12 @@ failed=""
 for t in $targets; do
   corpus="$build/fuzz/corpus/$t"
   mkdir -p "$corpus"
-  echo "fuzz_$t: ${seconds} s, seed $seed"
+  echo "fuzz_$t: ${seconds} s, seed $seed, runs $runs"
   # assimp's BVH importer leaks the nodes it built when it gives up on a malformed file (every
   # frame of the report is inside libassimp); that is not ours to fix, so leaks are not findings there.
   leaks=1
   if [ "$t" = bvh ]; then leaks=0; fi
-  if ! ASAN_OPTIONS="detect_leaks=$leaks" "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 -detect_leaks=$leaks \
+  if ! ASAN_OPTIONS="detect_leaks=$leaks" "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -seed="$seed" -runs="$runs" -timeout=10 -rss_limit_mb=2048 -detect_leaks=$leaks \
        -artifact_prefix="$findings/$t-" -print_final_stats=1 "$corpus" "$build/fuzz/seeds/$t" \
        > "$build/fuzz/$t.log" 2>&1; then
     tail -n 40 "$build/fuzz/$t.log"
