@@ -9,7 +9,7 @@ target_include_directories(mvskel_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mvskel_eval
   PUBLIC mvskel_core
-  PRIVATE mvskel_warnings opencv_imgproc opencv_imgcodecs)
+  PRIVATE mvskel_warnings)
 mvskel_use_pch(mvskel_eval)
 
 # report.html's own page (HTML, CSS, JS), compiled in as one string (report_html.cpp); editing

@@ -28,6 +28,9 @@ packages=(
   python3 python3-numpy python3-onnx python3-protobuf
   # report.html's browser test and figures: headless Chromium
   chromium
+  # the PNG figures of the Markdown report and the README: gnuplot's pngcairo terminal, in a
+  # fixed font
+  gnuplot-nox fonts-dejavu-core
 )
 # Node.js and npm: Debian's npm conflicts with a Node.js that ships its own npm (NodeSource), so
 # they are only asked for when no npm is on the PATH.

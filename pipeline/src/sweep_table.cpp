@@ -7,7 +7,6 @@
 #include <map>
 #include <optional>
 
-#include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/eval/report/plot.hpp"
 #include "mvskel/eval/report/report_csv.hpp"
 #include "mvskel/eval/report/run_report.hpp"
@@ -144,7 +143,7 @@ std::vector<std::filesystem::path> write_sweep_plots(const std::filesystem::path
       }
       style.y_label = metric;
       const std::filesystem::path file = dir / ("plot_" + file_safe(metric) + "_vs_" + file_safe(x_axis.name) + ".png");
-      core::io::write_png(file, eval::report::line_plot(series, style), eval::report::kPlotPngCompression);
+      eval::report::write_line_plot(file, series, style);
       written.push_back(file);
     }
   }

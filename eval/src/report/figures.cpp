@@ -2,7 +2,6 @@
 
 #include <cctype>
 
-#include "mvskel/core/io/atomic_file.hpp"
 #include "mvskel/eval/report/plot.hpp"
 #include "mvskel/eval/report/plot_series.hpp"
 #include "mvskel/eval/report/table_i.hpp"
@@ -30,8 +29,9 @@ void write_standard_figures(const std::filesystem::path& dir, const metrics::Pos
     style.title = method + ": position error over time";
     style.x_label = "time (s)";
     style.y_label = "error (mm)";
+    style.y_min = 0.0;  // an error is never negative
     const std::string file = "error_time_" + file_safe(method) + ".png";
-    core::io::write_png(dir / file, line_plot(error_over_time(acc.samples(), joints), style), kPlotPngCompression);
+    write_line_plot(dir / file, error_over_time(acc.samples(), joints), style);
     r.figures.emplace_back(style.title, file);
   }
   if (!samples.empty()) {
@@ -39,8 +39,8 @@ void write_standard_figures(const std::filesystem::path& dir, const metrics::Pos
     style.title = "Position error vs distance to the nearest camera";
     style.x_label = "distance (m)";
     style.y_label = "error (mm)";
-    core::io::write_png(dir / "error_distance.png", scatter_plot(error_vs_camera_distance(samples), style, 1),
-                        kPlotPngCompression);
+    style.y_min = 0.0;
+    write_scatter_plot(dir / "error_distance.png", error_vs_camera_distance(samples), style);
     r.figures.emplace_back(style.title, "error_distance.png");
 
     std::vector<std::string> categories;
@@ -55,9 +55,9 @@ void write_standard_figures(const std::filesystem::path& dir, const metrics::Pos
       }
       bars.push_back(std::move(b));
     }
-    style.title = "Position error per joint (mean, bars: one std)";  // Hershey fonts have no '±'
+    style.title = "Position error per joint (mean ± one std)";
     style.x_label.clear();
-    core::io::write_png(dir / "error_joints.png", bar_chart(categories, bars, style), kPlotPngCompression);
+    write_bar_chart(dir / "error_joints.png", categories, bars, style);
     r.figures.emplace_back(style.title, "error_joints.png");
   }
   for (const auto& [method, acc] : tracking) {
@@ -66,8 +66,7 @@ void write_standard_figures(const std::filesystem::path& dir, const metrics::Pos
     style.title = method + ": track ids over time";
     style.x_label = "time (s)";
     const std::string file = "tracks_" + file_safe(method) + ".png";
-    core::io::write_png(dir / file, track_timeline(track_spans(acc->events(), stamp_of_frame), style),
-                        kPlotPngCompression);
+    write_track_timeline(dir / file, track_spans(acc->events(), stamp_of_frame), style);
     r.figures.emplace_back(style.title, file);
   }
 }

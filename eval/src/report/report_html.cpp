@@ -99,6 +99,7 @@ nlohmann::json chart_series(const metrics::PoseEvaluation& pose,
       std::vector<double> sum(bins, 0.0);
       std::vector<int> n(bins, 0);
       for (std::size_t i = 0; i < s.x.size(); ++i) {
+        if (!std::isfinite(s.y[i])) continue;  // a gap marker (error_over_time)
         const auto b = std::min(bins - 1, static_cast<std::size_t>(std::floor(s.x[i] / kPlaybackPeriod_s)));
         sum[b] += s.y[i];
         ++n[b];

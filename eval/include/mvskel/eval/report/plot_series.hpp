@@ -12,7 +12,9 @@ namespace mvskel::eval::report {
 
 // Series from pose samples. Error over time: one series per joint (in the order given), x the
 // stamp, y the mean over the persons matched at that stamp (position error in mm, or the
-// reprojection error in px where measurable). Error vs distance: one series per method, x the GT
+// reprojection error in px where measurable); where a joint has no value for longer than 1.5
+// output periods (the median step between the samples' stamps), a NaN point between its two
+// neighbours breaks the line. Error vs distance: one series per method, x the GT
 // joint's distance to the nearest camera centre (m), y the position error (mm).
 std::vector<Series> error_over_time(const std::vector<metrics::PoseSample>& samples,
                                     const std::vector<core::Joint>& joints, bool reprojection = false);
