@@ -11,3 +11,4 @@ cd "$(dirname "$0")/.."
 echo
 case "$out" in /*) report="$out/report.md" ;; *) report="$(pwd)/$out/report.md" ;; esac
 echo "demo report: $report"
+if [ -f "${report%.md}.html" ]; then echo "demo report.html: ${report%.md}.html"; fi

@@ -21,7 +21,7 @@ std::string fixed(double v, int decimals = 1) { return eval::report::format_fixe
 
 }  // namespace
 
-std::filesystem::path write_bench_report(const std::filesystem::path& dir, const BenchResult& r) {
+BenchReportFiles write_bench_report(const std::filesystem::path& dir, const BenchResult& r) {
   eval::report::RunReport report;
   report.title = "mvskel bench: " + r.scene_name;
   for (const auto& [method, acc] : r.pose.methods()) report.pose[method] = acc.summary();
@@ -54,8 +54,11 @@ std::filesystem::path write_bench_report(const std::filesystem::path& dir, const
   eval::report::write_run_report(dir, report);
   const std::optional<std::string> no_html = eval::report::write_report_html(
       dir, report, eval::report::chart_series(r.pose, tracking, r.stamp_of_frame), r.playback);
-  if (no_html) std::cerr << *no_html << "\n";
-  return dir / "report.md";
+  if (no_html) {
+    std::cerr << *no_html << "\n";
+    return {dir / "report.md", std::nullopt};
+  }
+  return {dir / "report.md", dir / "report.html"};
 }
 
 std::string bench_summary(const BenchResult& r) {

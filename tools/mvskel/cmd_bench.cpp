@@ -46,8 +46,9 @@ int run(const BenchArgs& a) {
   if (progress) progress->finish();
   std::cout << pipeline::bench_summary(r);
   if (!a.out_dir.empty()) {
-    const auto report = pipeline::write_bench_report(a.out_dir, r);
-    std::cout << "report: " << report.string() << "\n";
+    const pipeline::BenchReportFiles report = pipeline::write_bench_report(a.out_dir, r);
+    std::cout << "report: " << report.markdown.string() << "\n";
+    if (report.html) std::cout << "report.html: " << report.html->string() << "\n";
   }
   return 0;
 }

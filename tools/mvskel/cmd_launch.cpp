@@ -88,7 +88,11 @@ int run(Args& a) {
   if (!a.out_dir.empty() && a.o.log_dir.empty()) a.o.log_dir = std::filesystem::path(a.out_dir) / "logs";
   const pipeline::BenchResult r = pipeline::nodes::run_launch(scene, a.scene, a.o, this_program());
   std::cout << pipeline::bench_summary(r) << network_summary(r.info["network"]);
-  if (!a.out_dir.empty()) std::cout << "report: " << pipeline::write_bench_report(a.out_dir, r).string() << "\n";
+  if (!a.out_dir.empty()) {
+    const pipeline::BenchReportFiles report = pipeline::write_bench_report(a.out_dir, r);
+    std::cout << "report: " << report.markdown.string() << "\n";
+    if (report.html) std::cout << "report.html: " << report.html->string() << "\n";
+  }
   return 0;
 }
 
