@@ -59,6 +59,10 @@ TEST_F(ReportView, BenchWritesOneSelfContainedPage) {
   EXPECT_EQ(page.find("src=\"http"), std::string::npos);
   EXPECT_EQ(page.find("/*MVSKEL_"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir_ / "report.md"));
+  // bench names both reports, one line each.
+  EXPECT_NE(bench_output_.find("report: " + (dir_ / "report.md").string() + "\n"), std::string::npos) << bench_output_;
+  EXPECT_NE(bench_output_.find("report.html: " + (dir_ / "report.html").string() + "\n"), std::string::npos)
+      << bench_output_;
 }
 
 TEST_F(ReportView, PageWorksInHeadlessChromium) {
