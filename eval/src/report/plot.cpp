@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "mvskel/core/io/atomic_file.hpp"
 #include "report/gnuplot.hpp"
@@ -27,8 +28,8 @@ constexpr const char* kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", 
                                     "#800000", "#006400", "#ff00ff", "#00ff7f", "#7fff00"};
 constexpr std::size_t kPaletteSize = sizeof kPalette / sizeof kPalette[0];
 
-// Font: DejaVu Sans (Debian's fonts-dejavu-core), so the text, and with it the layout, is the
-// same wherever install-deps ran.
+// Font: DejaVu Sans (Debian's fonts-dejavu-core, installed by install-deps), named, so the text
+// and with it the layout do not depend on which fonts fontconfig would pick by default.
 constexpr const char* kFont = "DejaVu Sans,10";
 
 // What every figure starts with: terminal, output, labels, ranges, legend.
@@ -36,6 +37,9 @@ std::string preamble(const std::filesystem::path& out, const PlotStyle& style) {
   auto range = [](const std::optional<double>& lo, const std::optional<double>& hi) {
     return "[" + (lo ? number(*lo) : std::string("*")) + ":" + (hi ? number(*hi) : std::string("*")) + "]";
   };
+  if (style.width_px <= 0 || style.height_px <= 0)
+    throw std::logic_error("plot: size " + std::to_string(style.width_px) + " x " + std::to_string(style.height_px) +
+                           " px is not positive");
   std::ostringstream s;
   s << "set encoding utf8\n"
     << "set terminal pngcairo size " << style.width_px << "," << style.height_px << " font " << quote(kFont)
@@ -238,6 +242,13 @@ void write_track_timeline(const std::filesystem::path& png, const std::vector<Tr
     for (std::size_t r = 0; r < tracks.size(); r += label_every)
       script += (r ? ", " : "") + quote("track " + std::to_string(tracks[r])) + " " + std::to_string(r);
     script += ")\nset grid noytics\nset style fill solid 1.0 noborder\n";
+    // Time from the scene's start (or the earliest span) to the last span's end, not to the
+    // next tick past it: the lanes end where the run ended.
+    if (!style.x_min && !style.x_max) {
+      double t0 = 0.0, t1 = 0.0;
+      for (const TrackSpan& s : spans) t0 = std::min(t0, s.begin_s), t1 = std::max(t1, s.end_s);
+      if (t1 > t0) script += "set xrange [" + number(t0) + ":" + number(t1) + "]\n";
+    }
     std::vector<std::string> clauses;
     std::size_t colour_rank = 0;
     for (const auto& [truth, rows] : rows_of_truth) {

@@ -302,6 +302,9 @@ TEST(Plots, WithoutDataStillDrawTheirAxes) {
     const Area a = data_area(img);
     EXPECT_GT(a.right - a.left, 400) << name;
   }
+  style.width_px = 0;
+  EXPECT_THROW(write_line_plot(dir / "none.png", {}, style), std::logic_error);
+  EXPECT_FALSE(fs::exists(dir / "none.png"));
 }
 
 TEST(Gnuplot, MissingOrFailingIsAClearError) {

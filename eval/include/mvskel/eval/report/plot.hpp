@@ -11,7 +11,7 @@
 //
 // Failures: gnuplot missing, failing or hanging is a std::runtime_error naming gnuplot (missing:
 // the message says to run tools/install-deps.sh); a file that cannot be written is the
-// core::InputError of core/io/atomic_file.hpp.
+// core::InputError of core/io/atomic_file.hpp; a size that is not positive a std::logic_error.
 #include <cstddef>
 #include <filesystem>
 #include <optional>
