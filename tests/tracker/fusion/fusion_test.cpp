@@ -19,13 +19,17 @@ using test::synthetic::Walker;
 
 // Every applied update as its JSON line (the tracks just after it): a complete, byte-comparable
 // record of what the node produced.
-std::vector<std::string> run_recording(Fusion& fusion, const std::vector<core::Detection>& detections) {
-  std::vector<std::string> lines;
-  fusion.set_hooks({nullptr, [&](const FusionUpdate& u) {
+void record_lines(Fusion& fusion, std::vector<std::string>& lines) {
+  fusion.set_hooks({nullptr, [&fusion, &lines](const FusionUpdate& u) {
                       core::io::TrackFrame f{u.detection->stamp_s, u.detection->camera_index, u.detection->frame_index,
                                    fusion.tracks_at(u.detection->stamp_s)};
                       lines.push_back(core::io::format_track_line(f));
                     }});
+}
+
+std::vector<std::string> run_recording(Fusion& fusion, const std::vector<core::Detection>& detections) {
+  std::vector<std::string> lines;
+  record_lines(fusion, lines);
   for (const core::Detection& d : detections) fusion.push(d);
   fusion.flush();
   return lines;
@@ -160,22 +164,34 @@ TEST(Fusion, QueriesAtAnyTimeDoNotChangeTheState) {
   EXPECT_EQ(got, want);
 }
 
-TEST(Fusion, TooLateDetectionsAreDroppedAndCountedWithoutEffect) {
-  const core::CameraRig rig = test::synthetic::ring_rig(2);
+// The late window's tests: one person walking at velocity_mps before two cameras for duration_s,
+// and what the fusion makes of it in arrival order with a window of 0.1 s.
+struct LateWindowCase {
+  core::CameraRig rig = test::synthetic::ring_rig(2);
+  std::vector<core::Detection> detections;
+  FusionSettings settings;
+  std::vector<std::string> want;
+};
+LateWindowCase late_window_case(const Eigen::Vector2d& velocity_mps, double duration_s) {
+  LateWindowCase c;
   Walker p;
-  p.velocity_mps = {0.3, 0.0};
+  p.velocity_mps = velocity_mps;
   test::synthetic::Options o;
-  o.duration_s = 3.0;
-  const auto detections = test::synthetic::generate(rig, {p}, o);
-  FusionSettings s;
-  s.late_window_s = 0.1;
-  Fusion reference(rig, s), late(rig, s);
-  const auto want = run_recording(reference, detections);
+  o.duration_s = duration_s;
+  c.detections = test::synthetic::generate(c.rig, {p}, o);
+  c.settings.late_window_s = 0.1;
+  Fusion reference(c.rig, c.settings);
+  c.want = run_recording(reference, c.detections);
+  return c;
+}
+
+TEST(Fusion, TooLateDetectionsAreDroppedAndCountedWithoutEffect) {
+  const LateWindowCase c = late_window_case({0.3, 0.0}, 3.0);
+  const auto& detections = c.detections;
+  const auto& want = c.want;
+  Fusion late(c.rig, c.settings);
   std::vector<std::string> got;
-  late.set_hooks({nullptr, [&](const FusionUpdate& u) {
-                    got.push_back(core::io::format_track_line({u.detection->stamp_s, u.detection->camera_index,
-                                                     u.detection->frame_index, late.tracks_at(u.detection->stamp_s)}));
-                  }});
+  record_lines(late, got);
   int dropped = 0;
   for (const core::Detection& d : detections) {
     late.push(d);
@@ -190,6 +206,56 @@ TEST(Fusion, TooLateDetectionsAreDroppedAndCountedWithoutEffect) {
   EXPECT_EQ(late.stats().detections_dropped_late, 5u);
   EXPECT_EQ(late.stats().detections_received, detections.size() + 5);
   EXPECT_EQ(got, want);
+}
+
+// A live node tells the fusion the time (advance_to): each detection is applied once the clock
+// is more than the window past it, whether or not a newer detection has come, in the same order
+// as the data-driven release, and one arriving after its slot was released is refused.
+TEST(Fusion, AdvanceToReleasesExactlyWhatTheClockMadeFinalInTheSameOrder) {
+  const LateWindowCase c = late_window_case({0.3, 0.2}, 2.0);
+  const auto& detections = c.detections;
+  const auto& want = c.want;
+  const FusionSettings& s = c.settings;
+  Fusion clocked(c.rig, s);
+  std::vector<std::string> got;
+  record_lines(clocked, got);
+  // The clock runs 40 ms ahead of the newest capture (its transport), so it, not the data, is
+  // what releases: after each advance exactly the detections older than now - window are applied.
+  const double transport_s = 0.04;
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    ASSERT_TRUE(clocked.push(detections[i]));
+    const double now_s = detections[i].stamp_s + transport_s;
+    clocked.advance_to(now_s);
+    std::size_t due = 0;
+    for (std::size_t k = 0; k <= i; ++k) due += detections[k].stamp_s < now_s - s.late_window_s;
+    ASSERT_EQ(clocked.stats().detections_applied, due) << "at detection " << i;
+    ASSERT_EQ(clocked.buffered(), i + 1 - due);
+    ASSERT_EQ(clocked.next_release_s(), detections[due].stamp_s + s.late_window_s);
+  }
+  // A clock that stops with nothing newer coming still releases what it has passed.
+  const double end_s = detections.back().stamp_s + s.late_window_s + 1e-6;
+  clocked.advance_to(end_s);
+  EXPECT_EQ(clocked.buffered(), 0u);
+  EXPECT_EQ(clocked.next_release_s(), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(got, want) << "the clock changes when detections are applied, never which or in what order";
+
+  // A detection the data rule would still take (within the window of the newest stamp) but whose
+  // slot the clock has released is refused, counted, and changes nothing.
+  core::Detection late = detections.back();
+  late.frame_index += 1000;
+  late.stamp_s = end_s - s.late_window_s - 0.005;
+  ASSERT_GT(late.stamp_s, detections.back().stamp_s - s.late_window_s);
+  EXPECT_FALSE(clocked.push(late));
+  EXPECT_EQ(clocked.stats().detections_dropped_late, 1u);
+  EXPECT_EQ(clocked.stats().detections_received, detections.size() + 1);
+  // A clock that goes back changes nothing; one at the window's edge is still accepted.
+  clocked.advance_to(0.0);
+  late.stamp_s = end_s - s.late_window_s;
+  EXPECT_TRUE(clocked.push(late));
+  EXPECT_EQ(clocked.buffered(), 1u);
+  clocked.flush();
+  EXPECT_EQ(got.size(), want.size() + 1);
+  EXPECT_THROW(clocked.advance_to(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
 }
 
 TEST(Fusion, NoJointIsOutputBeforeItsFilterWasInitialised) {

@@ -41,8 +41,12 @@ bool DetectionBuffer::push(const core::Detection& d) {
   const auto pos = std::upper_bound(queue_.begin(), queue_.end(), slot,
                                     [&](int a, int b) { return before(pool_[a], pool_[b]); });
   queue_.insert(pos, slot);
-  newest_s_ = std::max(newest_s_, d.stamp_s);
+  horizon_s_ = std::max(horizon_s_, d.stamp_s);
   return true;
+}
+
+double DetectionBuffer::oldest_s() const {
+  return queue_.empty() ? std::numeric_limits<double>::infinity() : pool_[static_cast<std::size_t>(queue_.front())].stamp_s;
 }
 
 std::size_t DetectionBuffer::reserved_bytes() const {

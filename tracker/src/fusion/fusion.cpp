@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 
 #include "fusion/association.hpp"
@@ -170,6 +171,14 @@ Fusion::~Fusion() = default;
 void Fusion::set_hooks(FusionHooks hooks) { impl_->hooks = std::move(hooks); }
 bool Fusion::push(const core::Detection& d) { return impl_->push(d); }
 void Fusion::flush() { impl_->drain(std::numeric_limits<double>::infinity()); }
+
+void Fusion::advance_to(double now_s) {
+  if (!std::isfinite(now_s)) throw std::invalid_argument("Fusion::advance_to: now_s is not finite");
+  impl_->buffer.advance_to(now_s);
+  impl_->drain(impl_->buffer.watermark());
+}
+
+double Fusion::next_release_s() const { return impl_->buffer.oldest_s() + impl_->s.late_window_s; }
 
 void Fusion::tracks_at(double t, std::vector<core::TrackEstimate>& out) const {
   std::size_t n = 0;

@@ -3,9 +3,12 @@
 // tracks with per-joint UKF states. See docs/fusion.md for the algorithm and its parameters.
 //
 // Asynchrony: detections are buffered and applied in capture-stamp order (ties: camera index,
-// then frame index), each once the newest stamp seen is more than late_window_s past it. A
-// detection older than that on arrival is dropped and counted. Hence any arrival order within the
-// window gives exactly the result of the sorted order.
+// then frame index), each once the horizon is more than late_window_s past it. The horizon is the
+// newest stamp seen (the data alone: what `bench` and lockstep runs use) or, when the caller keeps
+// the fusion told the time with advance_to(), the latest time told if that is later (a live node:
+// a detection then waits the window and no longer, whether or not a newer one comes). A detection
+// older than the window behind the horizon on arrival is dropped and counted. Hence any arrival
+// order within the window gives exactly the result of the sorted order.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -80,8 +83,19 @@ class Fusion {
   // Takes a detection (copied). Returns false when it was dropped as too late. Throws InputError
   // if its camera_index is not in the rig or its stamp is not finite.
   bool push(const core::Detection& detection);
+  // Tells the fusion that now_s has come on the stamps' clock (the cameras' capture clock: the
+  // simulated clock while a simulator runs, else the wall clock the cameras are synchronised to).
+  // Applies, in the order push() would (stamp, camera, frame), every buffered detection with a
+  // stamp more than late_window_s before now_s, and from then on refuses as late (counted in
+  // detections_dropped_late) any detection that old. A now_s earlier than a time told before, or
+  // than the newest stamp seen, changes nothing. Throws std::invalid_argument if now_s is not finite.
+  void advance_to(double now_s);
   // Applies everything still buffered (end of a stream).
   void flush();
+  // The time at which advance_to() would apply the oldest buffered detection: its stamp plus
+  // late_window_s (+infinity when nothing is buffered). A caller driving the fusion by its clock
+  // can sleep until then.
+  double next_release_s() const;
 
   // Tracks alive at stamp_s, predicted to it; does not change the state. Tracks that would have
   // timed out by stamp_s, and tracks with no joint to output at stamp_s (none seen recently enough

@@ -127,8 +127,9 @@ struct ConfidenceSettings {
 };
 
 struct FusionSettings {
-  // Detections are buffered and applied in stamp order once the newest stamp seen is
-  // late_window_s past them; anything older than that on arrival is dropped (and counted).
+  // Detections are buffered and applied in stamp order once the newest stamp seen (or the time
+  // the fusion was told, Fusion::advance_to) is late_window_s past them; anything older than that
+  // on arrival is dropped (and counted).
   double late_window_s = 0.15;
   AssociationSettings association;
   JointFilterSettings joint_filter;
