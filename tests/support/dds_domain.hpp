@@ -27,6 +27,7 @@ enum DomainSlot : int {
   kSlotNodesDetectionsOnly,
   kSlotRawTopic,
   kSlotRecordReplay,
+  kSlotNodesWallClockRelease,
   kSlotCount
 };
 static_assert(kSlotCount <= 22, "at most 22 slots per group");

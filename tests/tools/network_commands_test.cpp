@@ -56,6 +56,7 @@ void expect_launch_equals_bench(const std::string& extra, test::DomainSlot slot,
   for (const char* f : {"pose_joints.csv", "tracking.csv", "samples.csv"})
     EXPECT_EQ(test::read_text(dir / "bench" / f), test::read_text(dir / "launch" / f)) << f;
   EXPECT_EQ(b["info"]["network"]["mode"], "lockstep");
+  EXPECT_EQ(b["info"]["network"]["nodes"]["fusion"]["release"], "data");  // bench's rule, by the data alone
   EXPECT_EQ(b["info"]["network"]["raw_detections_missing"], 0);
   for (const auto& [node, exit] : b["info"]["network"]["exits"].items()) EXPECT_EQ(exit, "exited with status 0") << node;
 }
@@ -88,6 +89,11 @@ TEST(NetworkCommands, APacedLaunchCompletesAndCountsWhatPacingDrops) {
   EXPECT_EQ(r["pose"]["raw"]["steps"].get<std::uint64_t>() + net["raw_detections_missing"].get<std::uint64_t>(), 60u);
   EXPECT_LE(net["raw_detections_missing"].get<std::uint64_t>(), dropped);
   EXPECT_TRUE(net["nodes"]["sim"].contains("max_lag_s"));
+  // Paced, the late window is let go by the simulated clock, and the figures of each detection's way say so.
+  EXPECT_EQ(net["nodes"]["fusion"]["release"], "clock");
+  EXPECT_EQ(net["nodes"]["fusion"]["clock"], "simulated");
+  for (const char* part : {"input_ms", "hold_ms", "handling_ms"})
+    EXPECT_GT(net["nodes"]["fusion"][part]["count"].get<int>(), 0) << part;
   EXPECT_GT(net["latency_capture_to_track_ms"]["count"].get<int>(), 0);
   EXPECT_GT(net["messages"]["timed_tracks"].get<int>(), 0);  // --rate-hz outputs came too
   EXPECT_NE(launch.output.find("capture->track latency p50"), std::string::npos);
@@ -171,6 +177,57 @@ TEST_F(FusionNodeAlone, DropsMessagesOfUnknownCamerasAndNonFiniteOnesWithOneLogL
   EXPECT_EQ(lines, 2u) << log;  // one for C0's topic, one for C2's
   EXPECT_NE(log.find("names camera 'C9'"), std::string::npos) << log;
   EXPECT_NE(log.find("not finite"), std::string::npos) << log;
+}
+
+// With no simulator the fusion node's clock is the wall clock: detections stamped on it are
+// applied once the late window has passed them though no newer one comes (the data alone would
+// hold the last window's worth until the end of the run), and one arriving for a slot the clock
+// has released is refused as late, although it is within the window of the newest stamp.
+TEST_F(FusionNodeAlone, OnTheWallClockDetectionsAreReleasedOnceTheWindowHasPassed) {
+  start(test::kSlotNodesWallClockRelease);
+  network::Participant p(domain_);
+  network::Writer<network::msg::SkeletonArray> c0(p, network::topics::skeletons("C0"), network::topics::stream_qos());
+  pipeline::nodes::StatusBoard board(p);
+  const auto end = std::chrono::steady_clock::now() + 20s;
+  while (c0.matched_readers() == 0 && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(20ms);
+  ASSERT_GT(c0.matched_readers(), 0);
+  network::SkeletonArrayOut out;
+  double last_stamp_s = 0.0;
+  for (int k = 0; k < 5; ++k) {
+    core::Detection d = detection("C0", 0, network::wall_clock_s());
+    d.frame_index = static_cast<std::uint64_t>(k);
+    last_stamp_s = d.stamp_s;
+    c0.write(out.build(d, 0.0));
+    std::this_thread::sleep_for(10ms);
+  }
+  // The fusion's counters as the node's latest status says them.
+  const auto fusion_detail = [&] {
+    board.poll(100ms);
+    for (const auto& [name, s] : board.latest())
+      if (s.role == "fusion" && !s.detail.empty()) return nlohmann::json::parse(s.detail, nullptr, false);
+    return nlohmann::json();
+  };
+  nlohmann::json detail;
+  while (std::chrono::steady_clock::now() < end) {
+    detail = fusion_detail();
+    if (detail.is_object() && detail["fusion"]["detections_applied"] == 5) break;
+  }
+  ASSERT_TRUE(detail.is_object()) << test::read_text(log_);
+  EXPECT_EQ(detail["fusion"]["detections_applied"], 5) << detail.dump();
+  EXPECT_EQ(detail["release"], "clock");
+  EXPECT_EQ(detail["clock"], "wall");
+  // The window has passed the last stamp on the node's clock; a detection 50 ms before it comes now.
+  core::Detection late = detection("C0", 0, last_stamp_s - 0.05);
+  late.frame_index = 10;
+  c0.write(out.build(late, 0.0));
+  while (std::chrono::steady_clock::now() < end) {
+    detail = fusion_detail();
+    if (detail.is_object() && detail["fusion"]["detections_received"] == 6) break;
+  }
+  EXPECT_EQ(detail["fusion"]["detections_dropped_late"], 1) << detail.dump();
+  EXPECT_EQ(detail["cameras"]["C0"]["dropped_late"], 1) << detail.dump();
+  EXPECT_EQ(detail["fusion"]["detections_applied"], 5);
+  node_.stop();
 }
 
 TEST_F(FusionNodeAlone, SaysWhenANodeWasStartedWithAnotherRig) {

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <sstream>
 
 #include "mvskel/pipeline/bench_report.hpp"
 #include "mvskel/pipeline/nodes/launch.hpp"
@@ -40,11 +41,20 @@ std::string network_summary(const nlohmann::json& net) {
     out << "  " << name << ": cpu " << n.value("cpu_s", 0.0) << " s, rss " << n.value("rss_mb", 0.0) << " MB, dropped "
         << n.value("dropped", 0) << ", rejected " << n.value("rejected", 0)
         << (n.contains("max_lag_s") ? ", behind by up to " + std::to_string(n.value("max_lag_s", 0.0)) + " s" : "") << "\n";
+  const auto quantiles = [](const nlohmann::json& q) {
+    std::ostringstream s;
+    s << "p50 " << q.value("p50", 0.0) << " ms, p99 " << q.value("p99", 0.0) << " ms, max " << q.value("max", 0.0) << " ms";
+    return s.str();
+  };
   for (const auto& [name, n] : net["nodes"].items())
-    if (n.contains("handling_ms"))
-      out << "  " << name << ": receive->publish p50 " << n["handling_ms"].value("p50", 0.0) << " ms, p99 "
-          << n["handling_ms"].value("p99", 0.0) << " ms, max " << n["handling_ms"].value("max", 0.0) << " ms; "
-          << n.value("skeleton_messages_per_s", 0.0) << " skeleton messages/s\n";
+    if (n.contains("handling_ms")) {
+      out << "  " << name << ": receive->publish " << quantiles(n["handling_ms"]) << "; "
+          << n.value("skeleton_messages_per_s", 0.0) << " skeleton messages/s; released by the "
+          << n.value("release", "") << " (" << n.value("clock", "") << " clock)\n";
+      if (n.contains("input_ms"))
+        out << "  " << name << ": capture->arrival " << quantiles(n["input_ms"]) << "; arrival->release "
+            << quantiles(n["hold_ms"]) << "\n";
+    }
   if (net.contains("latency_beyond_late_window_ms"))
     out << "  beyond the late window (" << net.value("late_window_wall_ms", 0.0) << " ms of wall clock at this speed): p50 "
         << net["latency_beyond_late_window_ms"].value("p50", 0.0) << " ms, p99 "

@@ -11,10 +11,19 @@ ClockGuard::ClockGuard(std::size_t cameras, const ClockGuardSettings& settings)
   if (!(settings.window_s > 0.0)) throw std::invalid_argument("ClockGuard: window_s must be > 0");
 }
 
-double ClockGuard::typical_latency_s() const {
+std::vector<double> ClockGuard::offsets_not_ahead() const {
   std::vector<double> good;
   for (const CameraClockState& s : state_)
     if (s.seen && s.offset_s >= -settings_.tolerance_s) good.push_back(s.offset_s);
+  return good;
+}
+
+bool ClockGuard::agrees_within(double within_s) const {
+  return !offsets_not_ahead().empty() && typical_latency_s() <= within_s;
+}
+
+double ClockGuard::typical_latency_s() const {
+  std::vector<double> good = offsets_not_ahead();
   if (good.empty()) return 0.0;
   const auto mid = good.begin() + static_cast<std::ptrdiff_t>((good.size() - 1) / 2);
   std::nth_element(good.begin(), mid, good.end());

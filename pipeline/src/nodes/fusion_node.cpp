@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -30,6 +31,36 @@ using Clock = std::chrono::steady_clock;
   X(tracks_removed) X(tracks_refused_full) X(joints_gated_out) X(joints_reset_by_gate) X(chains_mirrored)     \
   X(track_chains_flipped) X(max_tracks_alive)
 
+// Wall-clock durations in fixed bins, so that memory stays flat however long the node runs:
+// quantiles to one bin, the largest exactly.
+class MsHistogram {
+ public:
+  MsHistogram(double bin_ms, std::size_t bins) : bin_ms_(bin_ms), bins_(bins, 0) {}
+  void add(double ms) {
+    ++bins_[std::min(bins_.size() - 1, static_cast<std::size_t>(std::max(0.0, ms) / bin_ms_))];
+    ++count_;
+    max_ms_ = std::max(max_ms_, ms);
+  }
+  // The upper edge of the bin holding quantile q (0 when empty).
+  double quantile_ms(double q) const {
+    if (count_ == 0) return 0.0;
+    const auto rank = static_cast<std::uint64_t>(q * static_cast<double>(count_ - 1));
+    std::uint64_t seen = 0;
+    for (std::size_t b = 0; b < bins_.size(); ++b)
+      if ((seen += bins_[b]) > rank) return std::min(max_ms_, (static_cast<double>(b) + 1.0) * bin_ms_);
+    return max_ms_;
+  }
+  nlohmann::json json() const {
+    return {{"p50", quantile_ms(0.5)}, {"p99", quantile_ms(0.99)}, {"max", max_ms_}, {"count", count_}};
+  }
+
+ private:
+  double bin_ms_;
+  std::vector<std::uint64_t> bins_;
+  std::uint64_t count_ = 0;
+  double max_ms_ = 0.0;
+};
+
 }  // namespace
 
 std::string fusion_stats_json(const tracker::fusion::FusionStats& s) {
@@ -51,10 +82,13 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
         std::make_unique<network::Reader<msg::SkeletonArray>>(participant, topics::skeletons(c.name), topics::stream_qos()));
     waitset.attach(*readers.back());
   }
+  // The simulated clock wakes the loop too: a paced sim node publishes it every few ms, and each
+  // tick may make buffered detections due.
+  network::Reader<msg::Clock> clock(participant, topics::kClock, topics::stream_qos());
+  waitset.attach(clock);
   network::Writer<msg::SkeletonTrackArray> tracks_writer(participant, topics::kTracks, topics::stream_qos());
   network::Writer<msg::MarkerArray> markers_writer(participant, topics::kMarkers, topics::stream_qos());
   network::Writer<msg::TFMessage> tf_writer(participant, topics::kTfStatic, topics::latched_qos());
-  network::Reader<msg::Clock> clock(participant, topics::kClock, topics::stream_qos());
   StatusPublisher status(participant, o.name, "fusion", "", rig_names(rig));
   StatusBoard board(participant);
   network::TfStaticOut tf_msg;
@@ -65,8 +99,12 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
   network::MarkerArrayOut markers_msg;
   NodeCounters c;
   FusionNodeSummary summary;
-  // The capture wall time of each buffered detection, handed to its output for latency figures.
-  std::map<std::pair<int, std::uint64_t>, double> wall_of;
+  // Each buffered detection's capture wall time (the sim node's or driver's publish, handed to its
+  // output for the capture -> track latency) and its arrival here.
+  struct Walls {
+    double capture_s = 0.0, arrival_s = 0.0;
+  };
+  std::map<std::pair<int, std::uint64_t>, Walls> wall_of;
   core::io::TrackFrame frame;
   const auto publish = [&](double stamp_s, int camera, std::uint64_t frame_index, double wall) {
     frame.stamp_s = stamp_s;
@@ -86,40 +124,39 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
     bool any = false;
   };
   std::vector<CameraFigures> per_camera(rig.cameras.size());
-  // The node's own time per detection: from taking the message that made it due (its own, or a
-  // later one that moved the late window past it) to publishing its tracks. The late window's hold
-  // is not in it: that is a setting, not work. In 10 us bins to 50 ms, so memory stays flat.
-  constexpr double kBinMs = 0.01;
-  std::vector<std::uint64_t> handling_bins(5000, 0);
-  std::uint64_t handling_count = 0;
-  double handling_max_ms = 0.0;
+  // Where a detection's capture -> track latency goes, on the wall clock:
+  //   input     from its capture's publish (capture_wall_s) to its arrival here: the images'
+  //             transport, the camera node's detector, the skeletons' transport;
+  //   hold      from its arrival to its release by the late window;
+  //   handling  the node's own time: from taking the message or the clock tick that made it due
+  //             to publishing its tracks (the window's hold is a setting, not work).
+  MsHistogram input_ms(0.1, 10000), hold_ms(1.0, 10000), handling_ms(0.01, 5000);
   Clock::time_point handling_from = Clock::now();
-  const auto handling_quantile_ms = [&](double q) {
-    if (handling_count == 0) return 0.0;
-    const auto rank = static_cast<std::uint64_t>(q * static_cast<double>(handling_count - 1));
-    std::uint64_t seen = 0;
-    for (std::size_t b = 0; b < handling_bins.size(); ++b)
-      if ((seen += handling_bins[b]) > rank) return (static_cast<double>(b) + 1.0) * kBinMs;
-    return handling_max_ms;
-  };
   std::optional<Clock::time_point> first_input;
   tracker::fusion::FusionHooks hooks;
   hooks.after_apply = [&](const tracker::fusion::FusionUpdate& u) {
     const core::Detection& d = *u.detection;
     ++per_camera[static_cast<std::size_t>(d.camera_index)].applied;
     const auto it = wall_of.find({d.camera_index, d.frame_index});
-    const double wall = it == wall_of.end() ? 0.0 : it->second;
-    if (it != wall_of.end()) wall_of.erase(it);
-    publish(d.stamp_s, d.camera_index, d.frame_index, wall);
-    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - handling_from).count();
-    ++handling_bins[std::min(handling_bins.size() - 1, static_cast<std::size_t>(ms / kBinMs))];
-    ++handling_count;
-    handling_max_ms = std::max(handling_max_ms, ms);
+    Walls wall;
+    if (it != wall_of.end()) {
+      wall = it->second;
+      wall_of.erase(it);
+      hold_ms.add(1000.0 * (network::wall_clock_s() - wall.arrival_s));
+    }
+    publish(d.stamp_s, d.camera_index, d.frame_index, wall.capture_s);
+    handling_ms.add(std::chrono::duration<double, std::milli>(Clock::now() - handling_from).count());
   };
   fusion.set_hooks(hooks);
 
   ClockGuard guard(rig.cameras.size(), {o.clock_tolerance_s.value_or(settings.late_window_s / 2.0), o.clock_window_s});
   bool scene_clock = false;
+  // Paced and live, detections are released by the reference clock (a detection waits the late
+  // window and no longer). In lockstep by the data alone, as `bench` releases them: lockstep
+  // promises bench's exact result, nothing there waits in real time, and the clock could only
+  // differ (its rt/clock is each capture's ready time, the later of its depth and colour stamps,
+  // so a capture whose depth came more than the window after its colour would be refused).
+  bool released_by_clock = false;
   double input_span_s = 0.0;
   const auto detail = [&] {
     nlohmann::json cameras = nlohmann::json::object();
@@ -138,9 +175,11 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
     return nlohmann::json{{"fusion", nlohmann::json::parse(fusion_stats_json(fusion.stats()))},
                           {"cameras", cameras},
                           {"clock", scene_clock ? "simulated" : "wall"},
+                          {"release", released_by_clock ? "clock" : "data"},
                           {"typical_latency_s", typical},
-                          {"handling_ms", {{"p50", handling_quantile_ms(0.5)}, {"p99", handling_quantile_ms(0.99)},
-                                           {"max", handling_max_ms}, {"count", handling_count}}},
+                          {"handling_ms", handling_ms.json()},
+                          {"input_ms", input_ms.json()},
+                          {"hold_ms", hold_ms.json()},
                           {"skeleton_messages_per_s", input_span_s > 0 ? static_cast<double>(c.received) / input_span_s : 0.0}}
         .dump();
   };
@@ -153,8 +192,18 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
   auto last_input = Clock::now();
   auto next_timed = Clock::now();
   double scene_now_s = 0.0;
+  const auto reference_now_s = [&] { return scene_clock ? scene_now_s : network::wall_clock_s(); };
+  const std::chrono::milliseconds idle_wait(o.rate_hz > 0 ? std::max(1, static_cast<int>(500.0 / o.rate_hz)) : 100);
   while (!stop_requested()) {
-    waitset.wait(std::chrono::milliseconds(o.rate_hz > 0 ? std::max(1, static_cast<int>(500.0 / o.rate_hz)) : 100));
+    // On the wall clock nothing else wakes the loop when a detection falls due: wait until then
+    // (to the millisecond, rounded up). The simulated clock's ticks wake it by themselves.
+    std::chrono::milliseconds wait = idle_wait;
+    if (released_by_clock && !scene_clock) {
+      const double due_in_ms = std::ceil(1000.0 * (fusion.next_release_s() - network::wall_clock_s()));
+      if (due_in_ms < static_cast<double>(idle_wait.count()))
+        wait = std::chrono::milliseconds(std::max<long long>(0, static_cast<long long>(due_in_ms)));
+    }
+    waitset.wait(wait);
     board.poll(std::chrono::milliseconds(0));
     clock.take([&](const msg::Clock& m) {
       scene_now_s = std::max(scene_now_s, network::seconds(m.clock));
@@ -197,8 +246,10 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
         if (f.any && d.frame_index < f.last_frame) ++f.reordered;
         f.last_frame = std::max(f.last_frame, d.frame_index);
         f.any = true;
-        d.stamp_s = guard.stamp_to_fuse(i, d.stamp_s, scene_clock ? scene_now_s : network::wall_clock_s());
-        wall_of[{d.camera_index, d.frame_index}] = m.capture_wall_s;
+        d.stamp_s = guard.stamp_to_fuse(i, d.stamp_s, reference_now_s());
+        const double arrival_wall_s = network::wall_clock_s();
+        if (m.capture_wall_s > 0.0) input_ms.add(1000.0 * (arrival_wall_s - m.capture_wall_s));
+        wall_of[{d.camera_index, d.frame_index}] = {m.capture_wall_s, arrival_wall_s};
         if (!fusion.push(d)) {
           ++c.dropped;
           ++f.late;
@@ -211,6 +262,12 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
         // Lockstep: the sim node waits for this before its next capture.
         if (o.lockstep) status.publish(state, c, "");
       });
+    }
+    // The clock releases what the window has passed, once it is known to be on the stamps' base.
+    released_by_clock = !o.lockstep && guard.agrees_within(settings.late_window_s);
+    if (released_by_clock) {
+      handling_from = Clock::now();
+      fusion.advance_to(reference_now_s());
     }
     if (o.rate_hz > 0.0 && Clock::now() >= next_timed) {
       next_timed += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / o.rate_hz));

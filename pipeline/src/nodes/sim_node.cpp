@@ -1,7 +1,9 @@
 #include "mvskel/pipeline/nodes/sim_node.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
 #include <memory>
 #include <optional>
 #include <set>
@@ -172,8 +174,33 @@ SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions
   sim::SimulatedCapture capture;
   std::uint64_t sequence = 0;
   std::vector<core::PersonPose> poses;
+  // Paced, rt/clock ticks on its own thread (sim_node.hpp): scene time (wall - start) x speed,
+  // held at the ready time of the capture still to be published, so that it never announces a
+  // scene time whose capture has not gone out.
+  std::atomic<double> clock_bound_s{0.0};
+  std::atomic<bool> clock_failed{false};
+  std::exception_ptr clock_error;  // written before clock_failed is set
+  std::optional<std::jthread> clock_ticks;
+  if (!o.lockstep)
+    clock_ticks.emplace([&](std::stop_token stop) {
+      const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kPacedClockPeriod_s));
+      double told_s = -1.0;
+      try {
+        for (auto tick = start + period; !stop.stop_requested(); tick += period) {
+          std::this_thread::sleep_until(tick);
+          const double paced_s = std::chrono::duration<double>(Clock::now() - start).count() * o.speed;
+          const double now_s = std::min(paced_s, clock_bound_s.load());
+          if (now_s > told_s) clock_writer.write(msg::Clock{network::ros_time(now_s)});
+          told_s = std::max(told_s, now_s);
+        }
+      } catch (...) {
+        clock_error = std::current_exception();
+        clock_failed = true;
+      }
+    });
   for (;;) {
     if (stop_requested()) break;
+    if (clock_failed) std::rethrow_exception(clock_error);
     // The next capture: rendered, or only scheduled (detections-only).
     sim::sensor::Capture cap;
     if (simulator) {
@@ -188,6 +215,7 @@ SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions
     CameraOut& c = out.at(static_cast<std::size_t>(cap.camera_index));
     // A Kinect hands a capture over once both its images are taken.
     const double ready_s = std::max(cap.stamp_s, cap.colour_stamp_s);
+    clock_bound_s = ready_s;
     if (!o.lockstep) {
       const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(ready_s / o.speed));
       while (Clock::now() < due && !stop_requested()) std::this_thread::sleep_until(std::min(due, Clock::now() + std::chrono::milliseconds(50)));
@@ -218,7 +246,7 @@ SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions
       c.skeletons->write(c.skeletons_msg.build(d, meta.published_wall_s));
     }
     truth_writer.write(truth_msg.build(meta, poses));
-    clock_writer.write(msg::Clock{network::ros_time(ready_s)});
+    if (o.lockstep) clock_writer.write(msg::Clock{network::ros_time(ready_s)});
     ++c.published;
     ++summary.captures;
     counters.published = summary.captures;
@@ -240,6 +268,7 @@ SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions
       board.poll(std::chrono::milliseconds(0));
     }
   }
+  clock_ticks.reset();
   summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   summary.mean_lag_s = summary.captures ? lag_sum / static_cast<double>(summary.captures) : 0.0;
   summary.achieved_speed = summary.wall_s > 0 ? duration_s / summary.wall_s : 0.0;

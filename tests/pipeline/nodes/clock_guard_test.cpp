@@ -1,7 +1,8 @@
 // The fusion node's clock guard: cameras whose clocks agree keep their stamps exactly; a camera
 // ahead (constantly, after a jump, or for one message) is put back onto the fusion node's clock
 // and can never fuse a stamp after its arrival plus the tolerance; a camera behind keeps its
-// stamps and shows its offset.
+// stamps and shows its offset; the guard says whether the reference clock and the stamps share a
+// time base.
 #include <gtest/gtest.h>
 
 #include "mvskel/core/random.hpp"
@@ -129,6 +130,32 @@ TEST(ClockGuard, NoStampIsEverFusedAfterItsArrivalPlusTheTolerance) {
       }
     }
   }
+}
+
+TEST(ClockGuard, AgreesOnlyWhenTheReferenceAndTheStampsShareATimeBase) {
+  ClockGuard guard(2, {});
+  EXPECT_FALSE(guard.agrees_within(0.15)) << "nothing seen: nothing to agree with";
+  core::Rng rng(7);
+  // Scene-time stamps against a wall clock (a replay with no rt/clock): every camera looks ~1.7e9 s behind.
+  const double wall_s = 1.7e9;
+  for (int k = 0; k < 10; ++k)
+    for (int c = 0; c < 2; ++c) {
+      const Arrival a = arrival(rng, c, k);
+      guard.stamp_to_fuse(c, a.true_stamp_s, a.arrival_s + wall_s);
+    }
+  EXPECT_FALSE(guard.agrees_within(0.15));
+  // Then the simulated clock comes: the arrivals' base is the stamps' and the guard agrees at once.
+  for (int k = 10; k < 20; ++k)
+    for (int c = 0; c < 2; ++c) {
+      const Arrival a = arrival(rng, c, k);
+      guard.stamp_to_fuse(c, a.true_stamp_s, a.arrival_s);
+    }
+  EXPECT_TRUE(guard.agrees_within(0.15));
+  EXPECT_FALSE(guard.agrees_within(0.001)) << "the latency is 2-12 ms";
+  // Cameras all ahead are corrected, not agreed with.
+  ClockGuard ahead(1, {});
+  ahead.stamp_to_fuse(0, 10.0, 1.0);
+  EXPECT_FALSE(ahead.agrees_within(0.15));
 }
 
 TEST(ClockGuard, RefusesSettingsThatCannotWork) {

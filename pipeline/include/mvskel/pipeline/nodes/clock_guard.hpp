@@ -61,8 +61,16 @@ class ClockGuard {
   // detection of a camera with a good clock typically arrives. The lower one, so that a minority
   // of cameras behind (or on slow links) does not move it: of two cameras, the earlier.
   double typical_latency_s() const;
+  // Whether the reference clock and the cameras' stamps are on one time base: a camera whose
+  // clock is not ahead has been seen, and the typical latency is at most within_s. The fusion
+  // node releases detections by its clock only then, since a clock on another base (the wall
+  // clock while scene-time stamps are replayed, or before the first rt/clock) is far past every
+  // stamp and would release everything at once and refuse the rest as late.
+  bool agrees_within(double within_s) const;
 
  private:
+  std::vector<double> offsets_not_ahead() const;
+
   ClockGuardSettings settings_;
   std::vector<CameraClockState> state_;
   // Per camera, (arrival, e) of the window's arrivals with e increasing: the front is the minimum

@@ -3,7 +3,13 @@
 // fusion (tracker::fusion::Fusion: the late window applied per arrival, association, per-joint
 // UKF, life cycle) in between, tracks and markers out.
 //
-// Tracks are published after each applied detection, at that detection's stamp (what `mvskel
+// A detection is applied once the late window has passed it. Paced or live, that is decided by
+// the reference clock (the simulated rt/clock while a simulator publishes it, else the wall
+// clock; Fusion::advance_to), so a detection waits the window and no longer; the clock is used
+// only while it agrees with the cameras' stamps (ClockGuard::agrees_within), and until then, and
+// always in lockstep, by the newest stamp seen, as `mvskel bench` does.
+//
+// Tracks are published right after each applied detection, at that detection's stamp (what `mvskel
 // bench` scores), and with --rate-hz also on a timer, predicted to the current scene time (what a
 // live user wants; camera_index -1 in the message). The rig's cameras go out on rt/tf_static.
 //
@@ -12,7 +18,9 @@
 // different set of cameras is reported. A camera whose clock runs ahead of the fusion node's is
 // re-stamped (clock_guard.hpp), so that it cannot make the other cameras' detections late. The
 // status' detail has, per camera, what came, what was applied, refused as late, reordered and
-// re-stamped, and the camera's apparent clock offset.
+// re-stamped, and the camera's apparent clock offset; and where a detection's latency goes on the
+// wall clock (input: capture publish to arrival; hold: arrival to release; handling: the node's
+// own time to publish its tracks).
 #include <optional>
 #include <string>
 

@@ -6,7 +6,11 @@
 //
 // Two ways to run. Paced (the default): capture stamps are played at `speed` x wall time from
 // the start; when rendering falls behind, captures go out late, and the node says by how much
-// (NodeCounters::lag_s, and the summary), never by changing a stamp. Lockstep: after each capture
+// (NodeCounters::lag_s, and the summary), never by changing a stamp. rt/clock is then a clock,
+// published every kPacedClockPeriod_s of wall time (a node waiting for scene time, such as the
+// fusion's late window, sees it pass within milliseconds), which never runs past the capture
+// still to be published: when rendering falls behind, scene time waits for it, as a simulator's
+// clock does. Lockstep: after each capture
 // the node waits until the fusion node has taken the detection of it (its status acknowledges the
 // camera and frame), so the network sees the captures one at a time in the order `mvskel bench`
 // does, and gives its tracks exactly.
@@ -20,6 +24,9 @@
 #include "mvskel/sim/scene/scene.hpp"
 
 namespace mvskel::pipeline::nodes {
+
+// How often a paced sim node publishes rt/clock, in wall time.
+inline constexpr double kPacedClockPeriod_s = 0.002;
 
 struct SimNodeOptions {
   network::DomainSettings domain;
