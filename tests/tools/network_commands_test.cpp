@@ -92,7 +92,7 @@ TEST(NetworkCommands, APacedLaunchCompletesAndCountsWhatPacingDrops) {
   // Paced, the late window is let go by the simulated clock, and the figures of each detection's way say so.
   EXPECT_EQ(net["nodes"]["fusion"]["release"], "clock");
   EXPECT_EQ(net["nodes"]["fusion"]["clock"], "simulated");
-  for (const char* part : {"input_ms", "hold_ms", "handling_ms"})
+  for (const char* part : {"input_ms", "hold_ms", "release_ms", "handling_ms"})
     EXPECT_GT(net["nodes"]["fusion"][part]["count"].get<int>(), 0) << part;
   EXPECT_GT(net["latency_capture_to_track_ms"]["count"].get<int>(), 0);
   EXPECT_GT(net["messages"]["timed_tracks"].get<int>(), 0);  // --rate-hz outputs came too

@@ -53,7 +53,7 @@ std::string network_summary(const nlohmann::json& net) {
           << n.value("release", "") << " (" << n.value("clock", "") << " clock)\n";
       if (n.contains("input_ms"))
         out << "  " << name << ": capture->arrival " << quantiles(n["input_ms"]) << "; arrival->release "
-            << quantiles(n["hold_ms"]) << "\n";
+            << quantiles(n["hold_ms"]) << "; capture->release " << quantiles(n["release_ms"]) << "\n";
     }
   if (net.contains("latency_beyond_late_window_ms"))
     out << "  beyond the late window (" << net.value("late_window_wall_ms", 0.0) << " ms of wall clock at this speed): p50 "

@@ -128,9 +128,11 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
   //   input     from its capture's publish (capture_wall_s) to its arrival here: the images'
   //             transport, the camera node's detector, the skeletons' transport;
   //   hold      from its arrival to its release by the late window;
+  //   release   from its capture's publish to its release: input and hold together, which the
+  //             capture -> track latency has, plus the tracks' way to their reader;
   //   handling  the node's own time: from taking the message or the clock tick that made it due
   //             to publishing its tracks (the window's hold is a setting, not work).
-  MsHistogram input_ms(0.1, 10000), hold_ms(1.0, 10000), handling_ms(0.01, 5000);
+  MsHistogram input_ms(0.1, 10000), hold_ms(1.0, 10000), release_ms(1.0, 10000), handling_ms(0.01, 5000);
   Clock::time_point handling_from = Clock::now();
   std::optional<Clock::time_point> first_input;
   tracker::fusion::FusionHooks hooks;
@@ -142,7 +144,9 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
     if (it != wall_of.end()) {
       wall = it->second;
       wall_of.erase(it);
-      hold_ms.add(1000.0 * (network::wall_clock_s() - wall.arrival_s));
+      const double released_wall_s = network::wall_clock_s();
+      hold_ms.add(1000.0 * (released_wall_s - wall.arrival_s));
+      if (wall.capture_s > 0.0) release_ms.add(1000.0 * (released_wall_s - wall.capture_s));
     }
     publish(d.stamp_s, d.camera_index, d.frame_index, wall.capture_s);
     handling_ms.add(std::chrono::duration<double, std::milli>(Clock::now() - handling_from).count());
@@ -180,6 +184,7 @@ FusionNodeSummary run_fusion_node(const core::CameraRig& rig, const tracker::fus
                           {"handling_ms", handling_ms.json()},
                           {"input_ms", input_ms.json()},
                           {"hold_ms", hold_ms.json()},
+                          {"release_ms", release_ms.json()},
                           {"skeleton_messages_per_s", input_span_s > 0 ? static_cast<double>(c.received) / input_span_s : 0.0}}
         .dump();
   };

@@ -264,7 +264,7 @@ BenchResult Monitor::result() {
         const nlohmann::json& d = all["fusion"];
         nodes[name]["cameras"] = all.value("cameras", nlohmann::json::object());
         for (const char* key : {"clock", "release"}) nodes[name][key] = all.value(key, "");
-        for (const char* key : {"input_ms", "hold_ms", "handling_ms"})
+        for (const char* key : {"input_ms", "hold_ms", "release_ms", "handling_ms"})
           nodes[name][key] = all.value(key, nlohmann::json::object());
         nodes[name]["skeleton_messages_per_s"] = all.value("skeleton_messages_per_s", 0.0);
 #define MVSKEL_FROM_JSON(f) r.fusion_stats.f = d.value(#f, decltype(r.fusion_stats.f){});

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <set>
@@ -268,7 +269,9 @@ SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions
       board.poll(std::chrono::milliseconds(0));
     }
   }
-  clock_ticks.reset();
+  // Scene time runs on past the last capture (nothing is left to wait for), so that the last
+  // captures' detections are released by the clock like every other.
+  clock_bound_s = std::numeric_limits<double>::infinity();
   summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   summary.mean_lag_s = summary.captures ? lag_sum / static_cast<double>(summary.captures) : 0.0;
   summary.achieved_speed = summary.wall_s > 0 ? duration_s / summary.wall_s : 0.0;
@@ -287,6 +290,13 @@ SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions
   status.publish(stop_requested() ? NodeState::Failed : NodeState::Done, counters,
                  stop_requested() ? "stopped" : detail.dump());
   status.flush(std::chrono::milliseconds(2000));
+  // Paced, the clock keeps ticking until the fusion node is done (it finishes a little after this
+  // node and the camera nodes), for at most kClockAfterDone_s.
+  if (clock_ticks) {
+    const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kClockAfterDone_s));
+    while (board.ready("fusion") && !board.done("fusion") && Clock::now() < until && !stop_requested() && !clock_failed)
+      board.poll(std::chrono::milliseconds(20));
+  }
   return summary;
 }
 

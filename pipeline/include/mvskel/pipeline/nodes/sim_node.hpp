@@ -10,7 +10,8 @@
 // published every kPacedClockPeriod_s of wall time (a node waiting for scene time, such as the
 // fusion's late window, sees it pass within milliseconds), which never runs past the capture
 // still to be published: when rendering falls behind, scene time waits for it, as a simulator's
-// clock does. Lockstep: after each capture
+// clock does. After the last capture it runs on until the fusion node is done (at most
+// kClockAfterDone_s), so that the last captures are released by it like the others. Lockstep: after each capture
 // the node waits until the fusion node has taken the detection of it (its status acknowledges the
 // camera and frame), so the network sees the captures one at a time in the order `mvskel bench`
 // does, and gives its tracks exactly.
@@ -27,6 +28,8 @@ namespace mvskel::pipeline::nodes {
 
 // How often a paced sim node publishes rt/clock, in wall time.
 inline constexpr double kPacedClockPeriod_s = 0.002;
+// How long, at most, a paced sim node keeps rt/clock running after it is done, in wall time.
+inline constexpr double kClockAfterDone_s = 5.0;
 
 struct SimNodeOptions {
   network::DomainSettings domain;
