@@ -120,8 +120,10 @@ TEST(NetworkFaults, AKilledFusionNodeComesBackAndReacquiresEveryoneWithinTwoSeco
 TEST(NetworkFaults, LostAndReorderedSkeletonMessagesAreCountedAndTrackingGoesOn) {
   // A jitter of 0.5 s reorders C2's messages even when a loaded machine renders captures slower
   // than the frame period; most of them then come later than the late window, and are counted.
+  // At a quarter of real time, so that C0's detections, which the scene clock lets go 0.15 s of
+  // scene after their capture, have 0.6 s of wall time to come through a loaded machine.
   const nlohmann::json net =
-      launch("--speed 0.5 --duration 2 --fault loss:C2=0.3 --fault delay:C2=0.02 --fault jitter:C2=0.5", test::kSlotFaultLink);
+      launch("--speed 0.25 --duration 2 --fault loss:C2=0.3 --fault delay:C2=0.02 --fault jitter:C2=0.5", test::kSlotFaultLink);
   ASSERT_TRUE(net.contains("nodes"));
   const nlohmann::json& link = net["nodes"]["camera-C2"]["faults"];
   EXPECT_GT(u(link, "link_lost"), 0u) << link;
@@ -135,10 +137,11 @@ TEST(NetworkFaults, LostAndReorderedSkeletonMessagesAreCountedAndTrackingGoesOn)
 TEST(NetworkFaults, ASlowCameraNodesLateDetectionsAreCountedAndTheOtherIsUnaffected) {
   // Its detector takes 0.2 s per capture (six frame periods; the others' simulated detector next
   // to nothing): it detects one capture in six or so. Each arrives 0.2 s after its capture: older
-  // than the fusion's 0.15 s late window when the others' detections flow in real time, so it is
-  // refused and counted; on a machine too loaded for the simulator to keep pace nothing is newer,
-  // and it is fused. Either way each one is accounted for and the other camera loses nothing.
-  const nlohmann::json net = launch("--speed 0.5 --duration 2 --fault slow:C2=0.2", test::kSlotFaultSlow);
+  // than the fusion's 0.15 s late window, which the scene clock lets pass, so it is refused and
+  // counted; on a machine too loaded for the simulator to keep pace scene time waits for the
+  // renderer, and some are fused. Either way each one is accounted for and the other camera loses
+  // nothing (at a quarter of real time, so that C0's have 0.6 s of wall time within the window).
+  const nlohmann::json net = launch("--speed 0.25 --duration 2 --fault slow:C2=0.2", test::kSlotFaultSlow);
   ASSERT_TRUE(net.contains("nodes"));
   EXPECT_LT(u(net["nodes"]["camera-C2"], "processed"), u(net["nodes"]["camera-C0"], "processed"));
   const nlohmann::json& c2 = fused(net, "C2");
