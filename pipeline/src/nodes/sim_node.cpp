@@ -177,8 +177,10 @@ SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions
   std::vector<core::PersonPose> poses;
   // Paced, rt/clock ticks on its own thread (sim_node.hpp): scene time (wall - start) x speed,
   // held at the ready time of the capture still to be published, so that it never announces a
-  // scene time whose capture has not gone out.
+  // scene time whose capture has not gone out; after the last capture, less what the renderer
+  // fell behind by, so that it runs on from there instead of jumping ahead.
   std::atomic<double> clock_bound_s{0.0};
+  std::atomic<double> clock_behind_s{0.0};
   std::atomic<bool> clock_failed{false};
   std::exception_ptr clock_error;  // written before clock_failed is set
   std::optional<std::jthread> clock_ticks;
@@ -189,7 +191,8 @@ SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions
       try {
         for (auto tick = start + period; !stop.stop_requested(); tick += period) {
           std::this_thread::sleep_until(tick);
-          const double paced_s = std::chrono::duration<double>(Clock::now() - start).count() * o.speed;
+          const double paced_s =
+              std::chrono::duration<double>(Clock::now() - start).count() * o.speed - clock_behind_s.load();
           const double now_s = std::min(paced_s, clock_bound_s.load());
           if (now_s > told_s) clock_writer.write(msg::Clock{network::ros_time(now_s)});
           told_s = std::max(told_s, now_s);
@@ -271,6 +274,7 @@ SimNodeSummary run_sim_node(const sim::scene::Scene& scene, const SimNodeOptions
   }
   // Scene time runs on past the last capture (nothing is left to wait for), so that the last
   // captures' detections are released by the clock like every other.
+  clock_behind_s = std::max(0.0, std::chrono::duration<double>(Clock::now() - start).count() * o.speed - clock_bound_s);
   clock_bound_s = std::numeric_limits<double>::infinity();
   summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   summary.mean_lag_s = summary.captures ? lag_sum / static_cast<double>(summary.captures) : 0.0;
