@@ -34,7 +34,7 @@ using test::kMvskelBinary;
 using test::read_text;
 using test::run;
 
-const std::string kTinyScene = MVSKEL_SOURCE_DIR "/scenes/ci_tiny.yaml";
+using test::kTinyScene;
 
 std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
   std::vector<std::vector<std::string>> rows;

@@ -15,6 +15,8 @@
 namespace mvskel::test {
 
 inline const std::string kMvskelBinary = MVSKEL_BINARY_DIR "/bin/mvskel";
+// The smallest shipped scene (two cameras, one person), the one the command tests run.
+inline const std::string kTinyScene = MVSKEL_SOURCE_DIR "/scenes/ci_tiny.yaml";
 
 struct CommandResult {
   int exit_code = -1;

@@ -30,7 +30,7 @@ using namespace std::chrono_literals;
 using test::run;
 using test::shell_arg;
 
-const std::string kTinyScene = MVSKEL_SOURCE_DIR "/scenes/ci_tiny.yaml";
+using test::kTinyScene;
 
 using test::read_json;
 

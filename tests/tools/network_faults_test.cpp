@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 using test::run;
 using test::shell_arg;
 
-const std::string kTinyScene = MVSKEL_SOURCE_DIR "/scenes/ci_tiny.yaml";
+using test::kTinyScene;
 
 // `mvskel launch ci_tiny ARGS -o DIR` in a domain of its own; the report's info.network.
 nlohmann::json launch(const std::string& args, test::DomainSlot slot) {

@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 using test::run;
 using test::shell_arg;
 
-const std::string kTinyScene = MVSKEL_SOURCE_DIR "/scenes/ci_tiny.yaml";
+using test::kTinyScene;
 const fs::path kChromium = "/usr/bin/chromium";
 
 // One bench run shared by the tests of this file (the simulated backend: seconds, not minutes),

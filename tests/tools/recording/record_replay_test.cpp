@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 using network::mcap::Reader;
 
-const std::string kTinyScene = MVSKEL_SOURCE_DIR "/scenes/ci_tiny.yaml";
+using test::kTinyScene;
 const std::vector<std::string> kCameras = {"C0", "C2"};  // scenes/ci_tiny.yaml's
 
 fs::path fresh_dir(const std::string& name) { return test::fresh_output_dir("recording", name); }
