@@ -30,10 +30,7 @@ Eigen::MatrixXd opencv_matrix(const yaml::Value& value) {
   r.get("dt", "the element type").as_choice({"u", "c", "w", "s", "i", "f", "d"}, "element type");
   const std::vector<double> data =
       r.get("data", "the elements, row by row").as_numbers(static_cast<std::size_t>(rows * cols));
-  Eigen::MatrixXd m(rows, cols);
-  for (Eigen::Index i = 0; i < rows; ++i)
-    for (Eigen::Index j = 0; j < cols; ++j) m(i, j) = data[static_cast<std::size_t>(i * cols + j)];
-  return m;
+  return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(data.data(), rows, cols);
 }
 
 }  // namespace mvskel::core::io

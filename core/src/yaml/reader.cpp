@@ -169,7 +169,7 @@ SourceMark mark_of(const YAML::Node& node, const std::string& file, const Source
 
 namespace {
 
-// Counts what a document's events say and where its first node starts.
+// Where a document starts and where its first node is; the rest of its events are ignored.
 class DocumentProbe : public YAML::EventHandler {
  public:
   void OnDocumentStart(const YAML::Mark& mark) override { start = mark; }
@@ -194,7 +194,9 @@ class DocumentProbe : public YAML::EventHandler {
 // Where a second document of `text` starts, or nothing. yaml-cpp 0.7's LoadAll loops forever on a
 // token its document parser does not consume (a lone ',' at the top level: jbeder/yaml-cpp#1040,
 // fixed upstream in 0.8 by PR #1319), so the documents are walked here and the walk ends at the
-// second one, or at one that did not move the parser.
+// second one, or at one that did not move the parser. This parses the first document a second
+// time (after YAML::Load): yaml-cpp installs no node builder for its Parser, and these files are
+// a few kB.
 std::optional<YAML::Mark> second_document_mark(const std::string& text) {
   std::istringstream in(text);
   YAML::Parser parser(in);

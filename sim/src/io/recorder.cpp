@@ -213,9 +213,8 @@ void Recorder::finish() {
 
 std::vector<RecordedCaptureEntry> read_frame_index(const fs::path& dir) {
   const fs::path index = dir / "frames.jsonl";
-  // Any readable file will do (a pipe too); the reader names what it cannot read.
-  if (!fs::exists(index) || fs::is_directory(index))
-    throw core::InputError({index.string(), 0, 0}, "not a rendered folder (no frames.jsonl)");
+  // Any readable file will do (a pipe too); LineReader names what it cannot read.
+  if (!fs::exists(index)) throw core::InputError({index.string(), 0, 0}, "not a rendered folder (no frames.jsonl)");
   core::io::LineReader in(index, kMaxFrameIndexLineBytes);
   std::vector<RecordedCaptureEntry> entries;
   std::string line;
@@ -259,7 +258,7 @@ core::RgbdFrame load_recorded_frame(const RecordedCaptureEntry& e) {
 }
 
 RecordedTruthReader::RecordedTruthReader(const fs::path& dir) : file_(dir / "ground_truth.jsonl") {
-  if (!fs::exists(file_) || fs::is_directory(file_))
+  if (!fs::exists(file_))
     throw core::InputError({file_.string(), 0, 0},
                            "cannot open the ground truth (rendered folder without ground_truth.jsonl?)");
   in_ = std::make_unique<core::io::LineReader>(file_, kMaxTruthLineBytes);
