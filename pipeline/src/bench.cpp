@@ -42,7 +42,8 @@ BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& option
   BenchResult r;
   r.scene_name = scene.path.stem().string();
   r.backend = detector_settings.backend;
-  RunScorer scorer(r, simulator.true_rig(), tracker_rig, fusion_settings.maf_windows, options);
+  RunScorer scorer(r, simulator.true_rig(), tracker_rig, fusion_settings.maf_windows, options,
+                   camera_depth_ranges(scene, options.cameras));
 
   // The simulated backend reads each capture's ground truth from this slot, posted just before
   // its frame is detected; nothing else in the detector sees the truth.

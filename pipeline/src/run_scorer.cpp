@@ -1,5 +1,6 @@
 #include "mvskel/pipeline/run_scorer.hpp"
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -53,13 +54,26 @@ std::vector<eval::metrics::EstimatedPerson> track_people(const std::vector<core:
 
 }  // namespace
 
+std::vector<eval::metrics::DepthRange> camera_depth_ranges(const sim::scene::Scene& scene,
+                                                           const std::vector<std::string>& used) {
+  std::vector<eval::metrics::DepthRange> ranges;
+  for (const sim::scene::SceneCamera& c : scene.cameras) {
+    const bool in_run = used.empty() || std::find(used.begin(), used.end(), c.name) != used.end();
+    ranges.push_back(in_run ? eval::metrics::DepthRange{c.sensor.depth.min_range_m, c.sensor.depth.max_range_m}
+                            : eval::metrics::DepthRange{1.0, 0.0});
+  }
+  return ranges;
+}
+
 RunScorer::RunScorer(BenchResult& result, const core::CameraRig& true_rig, core::CameraRig tracker_rig,
-                     std::vector<int> maf_windows, const BenchOptions& options)
+                     std::vector<int> maf_windows, const BenchOptions& options,
+                     std::vector<eval::metrics::DepthRange> depth_ranges)
     : r_(result), tracker_rig_(std::move(tracker_rig)), maf_windows_(std::move(maf_windows)),
       mot_gate_m_(options.mot_gate_m) {
   eval::metrics::PoseEvalOptions eval_opts;
   eval_opts.match_gate_m = options.mot_gate_m;
   eval_opts.keep_samples = options.keep_samples;
+  eval_opts.depth_range_m = std::move(depth_ranges);
   r_.pose = eval::metrics::PoseEvaluation(true_rig, 0, eval_opts);
   r_.tracking = std::make_unique<eval::metrics::MotAccumulator>();
   r_.playback.cameras = true_rig.cameras;

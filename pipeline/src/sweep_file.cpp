@@ -77,7 +77,7 @@ std::string hash_hex(std::string_view text) {
 const std::vector<std::string>& sweep_metric_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;
-    for (const char* figure : {"_mpjpe_mm", "_reproj_c0_px", "_pck100", "_coverage"})
+    for (const char* figure : {"_mpjpe_mm", "_reproj_c0_px", "_pck100", "_coverage", "_coverage_2views"})
       for (const std::string m : eval::metrics::kMethods) n.push_back(m + figure);
     for (const char* k : {"mota", "idf1", "id_switches", "captures"}) n.emplace_back(k);
     return n;

@@ -37,6 +37,7 @@ nlohmann::json run_sweep_point(const SweepSpec& spec, const SweepPoint& point) {
     figures[m + "_reproj_c0_px"] = number_or_null(acc ? s.overall.reprojection_px.mean() : nan);
     figures[m + "_pck100"] = number_or_null(acc ? pck100(s) : nan);
     figures[m + "_coverage"] = number_or_null(acc ? s.overall.coverage() : nan);
+    figures[m + "_coverage_2views"] = number_or_null(acc ? s.in_two_views.coverage() : nan);
   }
   const eval::metrics::MotSummary mot = r.tracking->summary();
   figures["mota"] = number_or_null(mot.mota);

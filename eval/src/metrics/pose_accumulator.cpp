@@ -1,5 +1,6 @@
 // Accumulation of pose metrics over a run, one accumulator per method (docs/metrics.md).
 #include <cmath>
+#include <stdexcept>
 
 #include "mvskel/eval/metrics/pose_accumulator.hpp"
 
@@ -17,6 +18,30 @@ double nearest_camera_m(const core::CameraRig& rig, const Eigen::Vector3d& p_wor
   return best;
 }
 }  // namespace
+
+bool in_camera_view(const core::RigCamera& camera, const Eigen::Vector3d& p_world_m, const DepthRange& range) {
+  const Eigen::Vector3d p_colour = camera.T_world_colour.inverse() * p_world_m;
+  const Eigen::Vector3d p_depth = camera.T_world_depth().inverse() * p_world_m;
+  if (!(p_colour.z() > 0.0) || !(p_depth.z() > 0.0)) return false;
+  if (p_depth.z() < range.min_m || p_depth.z() > range.max_m) return false;
+  return camera.calib.colour.contains(core::project(camera.calib.colour, p_colour)) &&
+         camera.calib.depth.contains(core::project(camera.calib.depth, p_depth));
+}
+
+int cameras_viewing(const core::CameraRig& rig, const core::PersonPose& person, std::span<const DepthRange> ranges) {
+  if (!ranges.empty() && ranges.size() != rig.cameras.size())
+    throw std::logic_error("cameras_viewing: " + std::to_string(ranges.size()) + " depth ranges for a rig of " +
+                           std::to_string(rig.cameras.size()) + " cameras");
+  int viewing = 0;
+  for (std::size_t c = 0; c < rig.cameras.size(); ++c) {
+    const DepthRange range = ranges.empty() ? DepthRange{} : ranges[c];
+    int joints = 0;
+    for (int j = 0; j < core::kNumJoints; ++j)
+      if (in_camera_view(rig.cameras[c], person.p_world_m[j], range)) ++joints;
+    if (joints >= kMinJointsInView) ++viewing;
+  }
+  return viewing;
+}
 
 double JointSummary::coverage() const {
   return truth_count == 0 ? kNaN : static_cast<double>(covered_count) / static_cast<double>(truth_count);
@@ -37,6 +62,10 @@ PoseAccumulator::PoseAccumulator(core::CameraRig rig, int reference_camera, Pose
   const std::size_t nt = options_.pck_thresholds_mm.size();
   for (auto& j : summary_.joints) j.within_threshold.assign(nt, 0);
   summary_.overall.within_threshold.assign(nt, 0);
+  summary_.in_two_views.within_threshold.assign(nt, 0);
+  if (!options_.depth_range_m.empty() && options_.depth_range_m.size() != rig_.cameras.size())
+    throw std::logic_error("PoseAccumulator: " + std::to_string(options_.depth_range_m.size()) +
+                           " depth ranges for a rig of " + std::to_string(rig_.cameras.size()) + " cameras");
 }
 
 std::vector<PersonMatch> PoseAccumulator::add(double stamp_s, std::span<const core::PersonPose> truth,
@@ -53,9 +82,11 @@ std::vector<PersonMatch> PoseAccumulator::add(double stamp_s, std::span<const co
 
   const core::RigCamera* c0 = rig_.cameras.empty() ? nullptr : &rig_.cameras[reference_camera_];
   for (std::size_t i = 0; i < truth.size(); ++i) {
+    const bool two_views = cameras_viewing(rig_, truth[i], options_.depth_range_m) >= 2;
     for (int j = 0; j < core::kNumJoints; ++j) {
       ++summary_.joints[j].truth_count;
       ++summary_.overall.truth_count;
+      if (two_views) ++summary_.in_two_views.truth_count;
     }
     if (estimate_of[i] < 0) continue;
     const EstimatedPerson& est = estimates[estimate_of[i]];
@@ -66,7 +97,7 @@ std::vector<PersonMatch> PoseAccumulator::add(double stamp_s, std::span<const co
     if (const auto m = pa_mpjpe_mm(est, gt)) summary_.pa_mpjpe_mm.add(*m);
     for (int j = 0; j < core::kNumJoints; ++j) {
       if (!errors[j]) continue;
-      JointSummary* targets[2] = {&summary_.joints[j], &summary_.overall};
+      JointSummary* targets[3] = {&summary_.joints[j], &summary_.overall, two_views ? &summary_.in_two_views : nullptr};
       double repr = kNaN;
       if (c0) {
         if (const auto r = reprojection_error_px(*c0, est.p_world_m[j], gt.p_world_m[j],
@@ -74,6 +105,7 @@ std::vector<PersonMatch> PoseAccumulator::add(double stamp_s, std::span<const co
           repr = *r;
       }
       for (JointSummary* s : targets) {
+        if (!s) continue;
         ++s->covered_count;
         s->error_mm.add(*errors[j]);
         if (pa_errors[j]) s->pa_error_mm.add(*pa_errors[j]);

@@ -42,6 +42,7 @@ nlohmann::json to_json(const metrics::PoseSummary& s) {
           {"mpjpe_mm", to_json(s.mpjpe_mm)},
           {"pa_mpjpe_mm", to_json(s.pa_mpjpe_mm)},
           {"overall", to_json(s.overall, s.pck_thresholds_mm)},
+          {"in_two_views", to_json(s.in_two_views, s.pck_thresholds_mm)},
           {"joints", joints}};
 }
 

@@ -1,6 +1,7 @@
 #include "mvskel/eval/report/report_markdown.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "mvskel/eval/report/number_format.hpp"
@@ -13,7 +14,8 @@ std::string pm(const metrics::RunningStats& s, int decimals = 1) {
   if (s.count() == 0) return "-";
   return format_fixed(s.mean(), decimals) + " ± " + format_fixed(s.stddev(), decimals);
 }
-std::string pct(double share) { return format_fixed(100.0 * share, 1) + " %"; }
+// A share as a percentage; "-" when undefined (no ground truth counted).
+std::string pct(double share) { return std::isnan(share) ? std::string("-") : format_fixed(100.0 * share, 1) + " %"; }
 
 // A settings value as a table cell: numbers to 4 significant digits (a latency of
 // 0.15556255534539606 s reads 0.1556), strings as they are, a list of scalars comma-separated.
@@ -74,17 +76,19 @@ std::string markdown_report(const RunReport& r) {
   if (!r.pose.empty()) {
     const std::vector<double>& th = r.pose.begin()->second.pck_thresholds_mm;
     s += "## Pose accuracy\n\nAll joints pooled; mean ± std. Reprojection error on the reference camera C0 "
-         "(eq. 7, px); MPJPE and PA-MPJPE in mm; PCK and coverage over all ground-truth joints.\n\n"
+         "(eq. 7, px); MPJPE and PA-MPJPE in mm; PCK and coverage over all ground-truth joints; coverage "
+         "(2+ views) over the joints of people in view of two or more cameras (docs/metrics.md).\n\n"
          "| Method | Reprojection (px) | MPJPE (mm) | PA-MPJPE (mm) |";
     for (double t : th) s += " PCK@" + format_fixed(t, 0) + " mm |";
-    s += " Coverage | Matched GT |\n|---|---|---|---|";
+    s += " Coverage | Coverage (2+ views) | Matched GT |\n|---|---|---|---|";
     for (std::size_t k = 0; k < th.size(); ++k) s += "---|";
-    s += "---|---|\n";
+    s += "---|---|---|\n";
     for (const auto& [m, p] : r.pose) {
       s += "| " + m + " | " + pm(p.overall.reprojection_px) + " | " + pm(p.overall.error_mm) + " | " +
            pm(p.overall.pa_error_mm) + " |";
       for (std::size_t k = 0; k < th.size(); ++k) s += " " + pct(p.overall.pck(k)) + " |";
-      s += " " + pct(p.overall.coverage()) + " | " + std::to_string(p.matched_people) + " / " +
+      s += " " + pct(p.overall.coverage()) + " | " + pct(p.in_two_views.coverage()) + " | " +
+           std::to_string(p.matched_people) + " / " +
            std::to_string(p.truth_people) + " |\n";
     }
     s += "\n### Reprojection error per joint (px, C0)\n\n" + joint_table(r.pose, TableMetric::ReprojectionPx);

@@ -85,7 +85,7 @@ struct Monitor::Impl {
         truth_reader(participant, topics::kGroundTruth, topics::stream_qos()),
         tracks_reader(participant, topics::kTracks, topics::stream_qos()), waitset(participant), board(participant),
         status(participant, "monitor", "monitor", "", rig_names(rig)),
-        scorer(result, s.true_rig(), rig, fusion.maf_windows, o) {
+        scorer(result, s.true_rig(), rig, fusion.maf_windows, o, camera_depth_ranges(s, o.cameras)) {
     result.scene_name = s.path.stem().string();
     result.backend = backend;
     waitset.attach(truth_reader);

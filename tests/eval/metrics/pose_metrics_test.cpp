@@ -232,6 +232,70 @@ TEST(PoseAccumulator, PckCoverageAndPerJointStatistics) {
   EXPECT_NEAR(s.joints[core::index(core::Joint::Chest)].error_mm.stddev(), 15.0, 1e-9);
 }
 
+// A Kinect v2 at `position` looking at `target`.
+core::RigCamera kinect_at(const std::string& name, const Eigen::Vector3d& position, const Eigen::Vector3d& target) {
+  core::RigCamera c;
+  c.name = name;
+  c.calib = core::kinect_v2_preset();
+  c.T_world_colour = core::look_at(position, target);
+  return c;
+}
+
+TEST(CameraView, APointIsInViewOnlyInsideBothImagesAndTheDepthRange) {
+  const core::RigCamera cam = kinect_at("k", {0, -3, 1.3}, {0, 0, 1.3});
+  const DepthRange kinect{0.5, 4.5};
+  EXPECT_TRUE(in_camera_view(cam, {0, 0, 1.3}, kinect));
+  EXPECT_FALSE(in_camera_view(cam, {0, -4, 1.3}, kinect));    // behind the camera
+  EXPECT_FALSE(in_camera_view(cam, {0, 2, 1.3}, kinect));     // 5 m away: beyond 4.5 m
+  EXPECT_TRUE(in_camera_view(cam, {0, 2, 1.3}, DepthRange{}));  // no range: any depth
+  EXPECT_FALSE(in_camera_view(cam, {0, -2.7, 1.3}, kinect));  // 0.3 m: nearer than 0.5 m
+  EXPECT_FALSE(in_camera_view(cam, {3, 0, 1.3}, kinect));     // 45 degrees aside: outside the 70-degree depth view
+  EXPECT_FALSE(in_camera_view(cam, {0, 0, 1.3}, DepthRange{1.0, 0.0}));  // an empty range views nothing
+}
+
+TEST(CameraView, APersonIsInACamerasViewWhenMostOfItsJointsAre) {
+  core::CameraRig rig;
+  rig.cameras.push_back(kinect_at("front", {0, -3, 1.3}, {0, 0, 1.3}));
+  rig.cameras.push_back(kinect_at("side", {3, 0, 1.3}, {0, 0, 1.3}));
+  const std::vector<DepthRange> ranges = {{0.5, 4.5}, {0.5, 4.5}};
+  EXPECT_EQ(cameras_viewing(rig, standing(1, {0, 0, 1.0}), ranges), 2);
+  // Raised until only its knees and ankles (4 of 15 joints) are below the images' upper edge (a
+  // Kinect's colour image sees about 27 degrees up: 2.8 m high at 3 m): in neither camera's view.
+  EXPECT_EQ(cameras_viewing(rig, standing(2, {0, 0, 3.3}), ranges), 0);
+  // The side camera moved back to 4.9 m: the person is beyond its 4.5 m range.
+  core::CameraRig far = rig;
+  far.cameras[1] = kinect_at("side", {4.9, 0, 1.3}, {0, 0, 1.3});
+  EXPECT_EQ(cameras_viewing(far, standing(3, {0, 0, 1.0}), ranges), 1);
+  EXPECT_EQ(cameras_viewing(far, standing(3, {0, 0, 1.0}), {}), 2);  // no ranges: any depth
+  EXPECT_THROW(cameras_viewing(rig, standing(4, {0, 0, 1.0}), std::vector<DepthRange>(1)), std::logic_error);
+}
+
+TEST(PoseAccumulator, CoverageInTwoViewsCountsOnlyThePeopleTwoCamerasSee) {
+  core::CameraRig rig;
+  rig.cameras.push_back(kinect_at("front", {0, -3, 1.3}, {0, 0, 1.3}));
+  rig.cameras.push_back(kinect_at("side", {3, 0, 1.3}, {0, 0, 1.3}));
+  PoseEvalOptions options;
+  options.depth_range_m = {{0.5, 4.5}, {0.5, 4.5}};
+  PoseAccumulator acc(rig, 0, options);
+  // Person 1 in the middle (both cameras), person 2 at (-2, 0.5): 5 m from the side camera.
+  const std::vector<core::PersonPose> truth = {standing(1, {0, 0, 1.0}), standing(2, {-2.0, 0.5, 1.0})};
+  ASSERT_EQ(cameras_viewing(rig, truth[0], options.depth_range_m), 2);
+  ASSERT_EQ(cameras_viewing(rig, truth[1], options.depth_range_m), 1);
+  // Only person 2 is estimated: the overall coverage is a half, the 2-view coverage nil.
+  acc.add(0.0, truth, std::vector<EstimatedPerson>{estimate_of(truth[1], 9)});
+  EXPECT_DOUBLE_EQ(acc.summary().overall.coverage(), 0.5);
+  EXPECT_EQ(acc.summary().in_two_views.truth_count, 15);
+  EXPECT_EQ(acc.summary().in_two_views.covered_count, 0);
+  // Then only person 1, 20 mm off: the 2-view figures are person 1's alone.
+  acc.add(0.1, truth, std::vector<EstimatedPerson>{estimate_of(truth[0], 7, {0.02, 0, 0})});
+  EXPECT_EQ(acc.summary().in_two_views.truth_count, 30);
+  EXPECT_EQ(acc.summary().in_two_views.covered_count, 15);
+  EXPECT_DOUBLE_EQ(acc.summary().in_two_views.coverage(), 0.5);
+  EXPECT_NEAR(acc.summary().in_two_views.error_mm.mean(), 20.0, 1e-9);
+  EXPECT_DOUBLE_EQ(acc.summary().in_two_views.pck(0), 0.5);
+  EXPECT_THROW(PoseAccumulator(rig, 0, PoseEvalOptions{.depth_range_m = {{0.5, 4.5}}}), std::logic_error);
+}
+
 TEST(PoseEvaluation, KeepsOneAccumulatorPerMethod) {
   PoseEvaluation ev;
   const std::vector<core::PersonPose> truth = {standing(1, {0, 0, 1.3})};

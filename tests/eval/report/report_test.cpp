@@ -46,6 +46,8 @@ RunReport sample_report() {
   p.overall.within_threshold = {3, 4};
   p.overall.truth_count = 5;
   p.overall.covered_count = 4;
+  p.in_two_views.truth_count = 4;
+  p.in_two_views.covered_count = 3;
   p.overall.error_mm.add(10);
   p.overall.error_mm.add(30);
   p.joints[core::index(core::Joint::RElbow)].reprojection_px.add(12.5);
@@ -68,6 +70,7 @@ TEST(Report, JsonHoldsEveryFigureAndNullForUndefined) {
   EXPECT_DOUBLE_EQ(ukf["overall"]["error_mm"]["std"].get<double>(), 10.0);
   EXPECT_DOUBLE_EQ(ukf["overall"]["pck_50mm"].get<double>(), 0.6);
   EXPECT_DOUBLE_EQ(ukf["overall"]["coverage"].get<double>(), 0.8);
+  EXPECT_DOUBLE_EQ(ukf["in_two_views"]["coverage"].get<double>(), 0.75);
   EXPECT_DOUBLE_EQ(ukf["joints"]["r_elbow"]["reprojection_px"]["mean"].get<double>(), 12.5);
   EXPECT_TRUE(ukf["joints"]["head"]["error_mm"]["mean"].is_null());
   EXPECT_TRUE(ukf["joints"]["head"]["coverage"].is_null());
@@ -120,7 +123,7 @@ TEST(Report, MarkdownAndFolderWriter) {
   const RunReport r = sample_report();
   const std::string md = markdown_report(r);
   EXPECT_EQ(md.rfind("# unit\n", 0), 0u);
-  EXPECT_NE(md.find("| UKF | - | 20.0 ± 10.0 | - | 60.0 % | 80.0 % | 80.0 % | 0 / 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| UKF | - | 20.0 ± 10.0 | - | 60.0 % | 80.0 % | 80.0 % | 75.0 % | 0 / 0 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| Method | r-shoulder |"), std::string::npos);
   EXPECT_NE(md.find("| UKF | n/a | 12.5 ± 0.0 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| UKF | 1.000 | 0.250 | 1.000 | 0 | 0 | 0 | 0 | 1 / 0 / 0 |"), std::string::npos) << md;

@@ -16,6 +16,11 @@
 
 namespace mvskel::pipeline {
 
+// The depth range of each of the scene's cameras, in rig order (its sensor model's); a camera
+// not among `used` (names; empty = all) gets an empty range, so no one counts as in its view.
+std::vector<eval::metrics::DepthRange> camera_depth_ranges(const sim::scene::Scene& scene,
+                                                           const std::vector<std::string>& used = {});
+
 class RunScorer {
  public:
   // Fills result.pose, result.tracking, result.stamp_of_frame and result.playback.frames (one
@@ -23,8 +28,11 @@ class RunScorer {
   // reprojection error's reference camera C0 (the paper's annotators clicked true pixels);
   // `tracker_rig` is the calibration the detections were lifted with (raw skeletons go to the
   // world through it). `maf_windows` are the baselines to score (FusionSettings::maf_windows).
+  // `depth_ranges` (one per true_rig camera, or empty) decide which GT people are in view of two
+  // or more cameras (eval::metrics::PoseEvalOptions::depth_range_m): camera_depth_ranges(scene).
   RunScorer(BenchResult& result, const core::CameraRig& true_rig, core::CameraRig tracker_rig,
-            std::vector<int> maf_windows, const BenchOptions& options);
+            std::vector<int> maf_windows, const BenchOptions& options,
+            std::vector<eval::metrics::DepthRange> depth_ranges);
 
   // The raw method: `truth` is the people at detection.stamp_s.
   void add_detection(const core::Detection& detection, std::span<const core::PersonPose> truth);

@@ -18,8 +18,21 @@
 
 namespace mvskel::eval::metrics {
 
+// The depths one camera measures (its sensor model's range: libfreenect2's 0.5 - 4.5 m for a
+// Kinect v2).
+struct DepthRange {
+  double min_m = 0.0;
+  double max_m = std::numeric_limits<double>::infinity();
+};
+
 struct PoseEvalOptions {
   double match_gate_m = 0.5;                  // centroid distance beyond which GT and estimate are not paired
+  // Per rig camera (empty: any positive depth, for every camera). A GT joint is in a camera's view
+  // when it projects into both its colour and its depth image, in front of it, at a depth within
+  // this range; occlusion is not considered. A GT person is in the camera's view when a majority
+  // of its joints are (kMinJointsInView). PoseSummary::in_two_views pools the person-steps seen
+  // so by two or more cameras: the part of a run a multi-view tracker can be asked to cover.
+  std::vector<DepthRange> depth_range_m;
   std::vector<double> pck_thresholds_mm = {50.0, 100.0};
   bool reprojection_truth_inside_image = true;
   bool keep_samples = true;                   // keep per-joint samples for the plots
@@ -52,6 +65,7 @@ struct PoseSummary {
   std::vector<double> pck_thresholds_mm;
   core::JointArray<JointSummary> joints{};
   JointSummary overall;           // all joints pooled
+  JointSummary in_two_views;      // all joints pooled, of the GT people in view of 2+ cameras only
   RunningStats mpjpe_mm;          // per matched person-step MPJPE
   RunningStats pa_mpjpe_mm;       // per matched person-step PA-MPJPE
   std::int64_t steps = 0;
@@ -90,6 +104,19 @@ inline constexpr const char* kMethodMaf40 = "MAF_40";
 inline constexpr const char* kMethodRaw = "raw";
 // All of them, in the order the reports list them.
 inline constexpr std::array<const char*, 4> kMethods = {kMethodUkf, kMethodMaf30, kMethodMaf40, kMethodRaw};
+
+// Joints of a GT person that must be in a camera's view for the person to be (a majority of 15).
+inline constexpr int kMinJointsInView = core::kNumJoints / 2 + 1;
+
+// Inputs: a rig camera, a world point, the camera's depth range. Output: whether the point is in
+// the camera's view in the sense of PoseEvalOptions::depth_range_m (both images, lens distortion
+// included, depth within range). Never fails.
+bool in_camera_view(const core::RigCamera& camera, const Eigen::Vector3d& p_world_m, const DepthRange& range);
+
+// Inputs: a rig, one GT person, per-camera depth ranges (empty or one per camera). Output: how
+// many of the rig's cameras have a majority of the person's joints in view. Throws
+// std::logic_error when `ranges` is neither empty nor one per camera.
+int cameras_viewing(const core::CameraRig& rig, const core::PersonPose& person, std::span<const DepthRange> ranges);
 
 // One accumulator per method, all sharing the rig, reference camera and options.
 class PoseEvaluation {
