@@ -13,9 +13,10 @@ target_link_libraries(mvskel_tracker
 mvskel_use_pch(mvskel_tracker)
 
 # The measurement model's fitted defaults (docs/fusion.md section 2): the files that
-# `mvskel calibrate-noise` wrote on the training scene, one per detector backend, compiled in as
+# `mvskel calibrate-noise` wrote on the training scene, one per detector backend (and per preset of
+# the simulated one), compiled in as
 # text so the tracker reads no file at run time. Rerunning the command and rebuilding refits them.
-set(MVSKEL_CALIBRATION_BACKENDS simulated movenet)
+set(MVSKEL_CALIBRATION_BACKENDS simulated simulated_perfect simulated_harsh movenet)
 set(MVSKEL_CALIBRATION_ENTRIES "")
 foreach(backend IN LISTS MVSKEL_CALIBRATION_BACKENDS)
   set(file ${CMAKE_CURRENT_SOURCE_DIR}/calibration/${backend}.yaml)

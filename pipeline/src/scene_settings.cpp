@@ -10,8 +10,8 @@ tracker::detector::DetectorSettings detector_settings(const sim::scene::Scene& s
 }
 
 tracker::fusion::FusionSettings fusion_settings(const sim::scene::Scene& scene, std::string_view backend) {
-  const std::string scene_backend = backend.empty() ? detector_settings(scene).backend : std::string(backend);
-  return tracker::fusion::parse_fusion_settings(scene.tracker, scene.path.string(), scene_backend);
+  const std::string calibration(detector_settings(scene).calibration(backend));
+  return tracker::fusion::parse_fusion_settings(scene.tracker, scene.path.string(), calibration);
 }
 
 tracker::fusion::FusionSettings load_fusion_settings(const std::filesystem::path& file) {

@@ -11,12 +11,16 @@
 
 namespace mvskel::tracker {
 
-// (backend, YAML text) for each calibrated backend.
+// (calibration name, YAML text) for each compiled-in calibration: "simulated" (the simulated
+// backend's openpose_like preset), "simulated_<preset>" for its other presets, "movenet".
 const std::vector<std::pair<std::string_view, std::string_view>>& fitted_calibration_texts();
 
-// The calibrated backend whose model applies to `backend`: "movenet" for the CNN backends (cnn,
-// movenet, posenet, openpose: the one CNN calibrated so far), else "simulated".
-std::string_view calibration_for_backend(std::string_view backend);
+// The calibration whose model applies to a detector: for the simulated backend the one fitted for
+// its preset (`simulated_preset`, e.g. "perfect" -> "simulated_perfect"; "simulated" for
+// openpose_like, an empty or an uncalibrated preset); "movenet" for the CNN backends (cnn, movenet,
+// posenet, openpose: the one CNN calibrated so far). A calibration name given as `backend` maps
+// to itself, so the result can be passed on wherever a backend is expected.
+std::string_view calibration_for_backend(std::string_view backend, std::string_view simulated_preset = {});
 
 // The YAML text of `calibration_for_backend(backend)`.
 std::string_view fitted_calibration_text(std::string_view backend);

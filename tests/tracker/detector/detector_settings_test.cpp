@@ -59,6 +59,21 @@ TEST(DetectorSettings, OffsetsAreTheBackendsFittedOnesUnlessTheSceneGivesThem) {
   EXPECT_DOUBLE_EQ(lifting.inward_offset_m[core::index(core::Joint::Chest)], 0.0) << "joints the table omits: none";
 }
 
+TEST(DetectorSettings, EachSimulatedPresetHasItsOwnFitAndTheCnnBackendsShareMoveNets) {
+  const auto openpose_like = parse("detector: {backend: simulated}\n");
+  EXPECT_EQ(openpose_like.calibration(), "simulated");
+  const auto perfect = parse("detector:\n  backend: simulated\n  simulated: {preset: perfect}\n");
+  EXPECT_EQ(perfect.calibration(), "simulated_perfect");
+  EXPECT_EQ(parse("detector:\n  simulated: {preset: harsh}\n").calibration(), "simulated_harsh");
+  EXPECT_EQ(perfect.calibration("movenet"), "movenet") << "a backend override leaves the preset aside";
+  EXPECT_EQ(parse("detector: {backend: posenet}\n").calibration(), "movenet");
+  // The perfect preset's offsets are its own fit, not the openpose_like preset's.
+  const auto own = DetectorSettings::fitted_lifting("simulated_perfect").inward_offset_m;
+  EXPECT_EQ(perfect.lifting_for("simulated").inward_offset_m, own);
+  EXPECT_NE(own, DetectorSettings::fitted_lifting("simulated").inward_offset_m);
+  EXPECT_EQ(openpose_like.lifting_for("simulated").inward_offset_m, DetectorSettings::fitted_lifting("simulated").inward_offset_m);
+}
+
 TEST(DetectorSettings, PresetThenOverridesWhateverTheKeyOrder) {
   const auto s = parse(R"(
 detector:

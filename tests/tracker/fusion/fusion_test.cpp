@@ -35,12 +35,14 @@ std::vector<std::string> run_recording(Fusion& fusion, const std::vector<core::D
   return lines;
 }
 
-// The paper's measurement model (3D positions, isotropic noise): what the tests below were
-// written for; the bearing model, the default, has its own tests (bearing_test.cpp).
+// The paper's measurement and process model (3D positions, isotropic noise, its acceleration
+// density): what the tests below were written for, on walkers that move at constant velocity;
+// the bearing model, the default, has its own tests (bearing_test.cpp).
 FusionSettings position_model() {
   FusionSettings s;
   s.joint_filter.noise.kind = MeasurementKind::Position;
   s.joint_filter.noise.joint = MeasurementNoise::isotropic_paper_noise();
+  s.joint_filter.accel_psd_m2ps3 = kPaperAccelPsd_m2ps3;
   return s;
 }
 

@@ -24,7 +24,7 @@ TEST(FusionSettings, MissingSectionGivesTheDefaults) {
   const FusionSettings s = parse("duration_s: 3\n");
   EXPECT_EQ(s.late_window_s, FusionSettings{}.late_window_s);
   EXPECT_EQ(s.maf_windows, (std::vector<int>{30, 40}));
-  EXPECT_DOUBLE_EQ(s.joint_filter.accel_psd_m2ps3, 100.0 / 30.0);
+  EXPECT_DOUBLE_EQ(s.joint_filter.accel_psd_m2ps3, 10.0);
 }
 
 TEST(FusionSettings, ReadsEveryKey) {
@@ -83,6 +83,17 @@ tracker:
   EXPECT_EQ(s.confidence.sigma_ref_m, 0.1);
 }
 
+TEST(FusionSettings, TheDefaultNoiseIsTheFitOfTheCalibrationNamed) {
+  const YAML::Node root = YAML::Load("tracker: {}\n");
+  const FusionSettings perfect = parse_fusion_settings(root["tracker"], "scene.yaml", "simulated_perfect");
+  const FusionSettings openpose_like = parse_fusion_settings(root["tracker"], "scene.yaml", "simulated");
+  const auto fitted = MeasurementNoise::fitted_joint_noise("simulated_perfect");
+  const int wrist = core::index(core::Joint::RWrist);
+  EXPECT_EQ(perfect.joint_filter.noise.joint[wrist].sigma_lateral_m, fitted[wrist].sigma_lateral_m);
+  // A perfect 2D detector's bearings are far tighter than an OpenPose-like one's.
+  EXPECT_LT(fitted[wrist].sigma_lateral_m, 0.5 * openpose_like.joint_filter.noise.joint[wrist].sigma_lateral_m);
+}
+
 TEST(FusionSettings, DefaultsAreTheCompiledInFitAndThePaperPresetIsTheOriginal) {
   const FusionSettings d = parse("tracker: {}\n");
   EXPECT_EQ(d.joint_filter.noise.kind, MeasurementKind::Bearing);
@@ -97,6 +108,7 @@ TEST(FusionSettings, DefaultsAreTheCompiledInFitAndThePaperPresetIsTheOriginal) 
   const FusionSettings p = parse("tracker:\n  late_window_s: 0.2\n  preset: paper\n");
   EXPECT_EQ(p.joint_filter.noise.kind, MeasurementKind::Position);
   EXPECT_EQ(p.joint_filter.outlier_gate_probability, 0.0);
+  EXPECT_DOUBLE_EQ(p.joint_filter.accel_psd_m2ps3, 100.0 / 30.0) << "the original's process noise";
   EXPECT_EQ(p.late_window_s, 0.2);
   for (const JointNoise& n : p.joint_filter.noise.joint) {
     EXPECT_EQ(n.sigma_lateral_m, 0.0346);

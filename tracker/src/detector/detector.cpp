@@ -62,7 +62,7 @@ Detector make_simulated_detector(const DetectorSettings& settings, const core::P
     throw core::InputError("detector: make_simulated_detector was asked for backend '" + settings.backend +
                      "'; that backend is built by its own module and handed to the Detector constructor");
   return Detector(std::make_unique<SimulatedBackend>(settings.simulated, settings.seed.value_or(default_seed), std::move(truth)), colour,
-                  settings.lifting);
+                  settings.lifting_for(settings.backend));
 }
 
 }  // namespace mvskel::tracker::detector

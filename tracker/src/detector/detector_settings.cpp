@@ -140,8 +140,12 @@ LifterSettings DetectorSettings::fitted_lifting(std::string_view backend) {
 
 LifterSettings DetectorSettings::lifting_for(std::string_view b) const {
   LifterSettings s = lifting;
-  if (!inward_offsets_given) s.inward_offset_m = fitted_lifting(b).inward_offset_m;
+  if (!inward_offsets_given) s.inward_offset_m = fitted_lifting(calibration_for_backend(b, simulated.preset)).inward_offset_m;
   return s;
+}
+
+std::string_view DetectorSettings::calibration(std::string_view b) const {
+  return calibration_for_backend(b.empty() ? std::string_view(backend) : b, simulated.preset);
 }
 
 DetectorSettings parse_detector_settings(const YAML::Node& node, const std::string& file) {

@@ -163,6 +163,7 @@ FusionSettings paper_fusion_settings() {
   FusionSettings s;
   s.joint_filter.noise.kind = MeasurementKind::Position;
   s.joint_filter.noise.joint = MeasurementNoise::isotropic_paper_noise();
+  s.joint_filter.accel_psd_m2ps3 = kPaperAccelPsd_m2ps3;
   s.joint_filter.outlier_gate_probability = 0.0;
   s.joint_filter.max_output_sigma_m = 1e9;
   return s;

@@ -41,8 +41,13 @@ struct DetectorSettings {
   // `backend` on the training scene (compiled in from tracker/calibration/<backend>.yaml).
   static LifterSettings fitted_lifting(std::string_view backend);
   // These settings' lifting for `backend`: the scene's own offsets if it gave them, else the
-  // fitted ones of that backend (the CNN backends share MoveNet's).
+  // fitted ones of that backend (the CNN backends share MoveNet's; the simulated backend's are
+  // its preset's).
   LifterSettings lifting_for(std::string_view backend) const;
+  // The name of the compiled-in calibration (tracker/calibration/<name>.yaml) that models this
+  // detector run with `backend` (empty: these settings' own backend): the one to hand to
+  // fusion::parse_fusion_settings, so the fusion's noise matches the detector's error.
+  std::string_view calibration(std::string_view backend = {}) const;
 };
 
 // `node` is the `detector:` section (a null node gives the defaults); `file` names the source in

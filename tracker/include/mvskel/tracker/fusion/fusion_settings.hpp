@@ -55,8 +55,9 @@ struct MeasurementNoise {
   // or the wall behind a thin limb, which the gate cannot yet tell at a first observation.
   double initial_depth_sigma_m = 0.25;
 
-  // The per-joint noise `mvskel calibrate-noise` fitted for a detector backend (the CNN backends
-  // share MoveNet's), compiled in from tracker/calibration/<backend>.yaml.
+  // The per-joint noise `mvskel calibrate-noise` fitted for a detector backend or calibration name
+  // (the CNN backends share MoveNet's; calibration_for_backend), compiled in from
+  // tracker/calibration/<name>.yaml.
   static core::JointArray<JointNoise> fitted_joint_noise(std::string_view backend = "simulated");
   static core::JointArray<JointNoise> isotropic_paper_noise();
 };
@@ -73,10 +74,16 @@ struct AssociationSettings {
   double centroid_velocity_variance_m2ps2 = 1.0;  // at track creation
 };
 
+// The original's process noise: acceleration variance 100 per step of dt = 1/30 (discrete white
+// noise); as a continuous density that keeps its per-step velocity variance at 30 Hz, 100 / 30.
+inline constexpr double kPaperAccelPsd_m2ps3 = 100.0 / 30.0;
+
 struct JointFilterSettings {
-  // The original: acceleration variance 100 per step of dt = 1/30 (discrete white noise). As a
-  // continuous density that keeps its per-step velocity variance at 30 Hz: 100 / 30 m^2/s^3.
-  double accel_psd_m2ps3 = 100.0 / 30.0;
+  // White-acceleration density of a joint: sigma_a^2 tau for limb accelerations of sigma_a ~ 10
+  // m/s^2 correlated over tau ~ 0.1 s, and the best of a grid (3.3, 5, 10, 15, 20, 30) on the
+  // training scene with both the openpose_like and the perfect detector (docs/fusion.md section
+  // 4). The original's is kPaperAccelPsd_m2ps3 (paper_fusion_settings).
+  double accel_psd_m2ps3 = 10.0;
   MeasurementNoise noise;
   double initial_velocity_variance_m2ps2 = 1.0;
   // A joint unseen for longer is no longer output, and its next observation restarts its filter
@@ -148,7 +155,8 @@ FusionSettings paper_fusion_settings();
 // Parses a `tracker:` section (the node itself, not its parent). Every key is optional; an unknown
 // key, a wrong type or a value out of range is an InputError at file:line:col of the node.
 // `preset: paper` starts from paper_fusion_settings() (whatever the key order), the other keys
-// override it. `backend` names the detector backend whose fitted noise is the default
+// override it. `backend` names the detector backend, or the calibration
+// (detector::DetectorSettings::calibration), whose fitted noise is the default
 // (MeasurementNoise::fitted_joint_noise).
 FusionSettings parse_fusion_settings(const YAML::Node& node, const std::string& file,
                                      std::string_view backend = "simulated");
