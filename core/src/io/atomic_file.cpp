@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstring>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include <unistd.h>
 
 #include "mvskel/core/error.hpp"
+#include "png_encode.hpp"
 
 namespace mvskel::core::io {
 namespace {
@@ -136,11 +138,13 @@ void write_file_atomic(const fs::path& path, std::string_view bytes) {
   write_file_atomic(path, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
 }
 
-void write_png(const fs::path& path, const cv::Mat& image, int compression, PngStrategy strategy) {
-  const int zlib_strategy = strategy == PngStrategy::HuffmanOnly ? cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY
-                            : strategy == PngStrategy::Rle        ? cv::IMWRITE_PNG_STRATEGY_RLE
-                                                                  : cv::IMWRITE_PNG_STRATEGY_DEFAULT;
-  write_encoded(path, image, ".png", {cv::IMWRITE_PNG_COMPRESSION, compression, cv::IMWRITE_PNG_STRATEGY, zlib_strategy});
+void write_png(const fs::path& path, const cv::Mat& image, int compression, PngStrategy strategy, PngFilter filter) {
+  if (compression < 0 || compression > 9)
+    throw std::invalid_argument("write_png: compression = " + std::to_string(compression) + ": must be in 0-9");
+  const int depth = image.depth(), channels = image.channels();
+  if (image.empty() || (depth != CV_8U && depth != CV_16U) || (channels != 1 && channels != 3 && channels != 4))
+    throw write_error(path, "cannot encode the image as png (an 8- or 16-bit image of 1, 3 or 4 channels)");
+  write_file_atomic(path, detail::encode_png(image, compression, strategy, filter));
 }
 
 void write_jpeg(const fs::path& path, const cv::Mat& bgr, int quality) {

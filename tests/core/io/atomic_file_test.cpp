@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/io/atomic_file.hpp"
@@ -157,6 +158,56 @@ TEST(ImageFile, SamePixelsGiveTheSameBytesAndEmptyImagesAreRefused) {
   cv::Mat bgr(8, 8, CV_8UC3, cv::Scalar(10, 200, 30));
   io::write_jpeg(d / "d.jpg", bgr, 90);
   EXPECT_EQ(read_all(d / "d.jpg").substr(0, 2), "\xff\xd8");
+}
+
+// PNG is lossless whatever the level, zlib strategy and row filter: every combination reads back,
+// through OpenCV's decoder (what docs/formats.md tells users to read them with), as the pixels
+// written, for every sample type the writers use and a view into a larger image (rows not
+// contiguous). The images are noise and runs, so each filter has something to predict.
+TEST(ImageFile, PngReadsBackExactlyForEveryLevelStrategyAndFilter) {
+  const fs::path d = fresh_dir("png_modes");
+  cv::RNG rng(7);
+  std::vector<cv::Mat> images;
+  for (const int type : {CV_8UC1, CV_8UC3, CV_8UC4, CV_16UC1, CV_16UC3}) {
+    cv::Mat img(37, 53, type, cv::Scalar::all(0));
+    rng.fill(img(cv::Rect(0, 0, 53, 20)), cv::RNG::UNIFORM, 0, type == CV_16UC1 || type == CV_16UC3 ? 65536 : 256);
+    img(cv::Rect(10, 25, 30, 8)).setTo(cv::Scalar(3, 700, 9, 255));
+    images.push_back(img);
+  }
+  cv::Mat wide(40, 80, CV_16UC1);
+  rng.fill(wide, cv::RNG::UNIFORM, 0, 65536);
+  images.push_back(wide(cv::Rect(5, 3, 61, 30)));
+  for (const cv::Mat& img : images)
+    for (const int level : {0, 1, 6})
+      for (const auto strategy : {io::PngStrategy::Default, io::PngStrategy::HuffmanOnly, io::PngStrategy::Rle})
+        for (const auto filter : {io::PngFilter::None, io::PngFilter::Sub, io::PngFilter::Up, io::PngFilter::Adaptive}) {
+          io::write_png(d / "x.png", img, level, strategy, filter);
+          const cv::Mat back = cv::imread((d / "x.png").string(), cv::IMREAD_UNCHANGED);
+          ASSERT_EQ(back.type(), img.type()) << "level " << level;
+          ASSERT_EQ(back.size(), img.size());
+          EXPECT_EQ(cv::norm(back, img, cv::NORM_INF), 0.0)
+              << "type " << img.type() << " level " << level << " strategy " << static_cast<int>(strategy)
+              << " filter " << static_cast<int>(filter);
+        }
+}
+
+// The settings decide the bytes: a different filter gives another file, and the same settings
+// the same one; level 0 stores the rows, so its file is larger than the raw samples.
+TEST(ImageFile, PngSettingsAreTheCallersAndTypesBeyondPngAreRefused) {
+  const fs::path d = fresh_dir("png_settings");
+  cv::Mat img(30, 40, CV_8UC3);
+  cv::RNG(3).fill(img, cv::RNG::NORMAL, 128, 4);
+  io::write_png(d / "sub.png", img, 1, io::PngStrategy::HuffmanOnly, io::PngFilter::Sub);
+  io::write_png(d / "up.png", img, 1, io::PngStrategy::HuffmanOnly, io::PngFilter::Up);
+  io::write_png(d / "sub2.png", img, 1, io::PngStrategy::HuffmanOnly, io::PngFilter::Sub);
+  EXPECT_NE(read_all(d / "sub.png"), read_all(d / "up.png"));
+  EXPECT_EQ(read_all(d / "sub.png"), read_all(d / "sub2.png"));
+  io::write_png(d / "stored.png", img, 0, io::PngStrategy::Default, io::PngFilter::None);
+  EXPECT_GT(read_all(d / "stored.png").size(), img.total() * img.elemSize());
+  EXPECT_THROW(io::write_png(d / "f.png", cv::Mat(4, 4, CV_32FC1, cv::Scalar(1))), InputError);
+  EXPECT_THROW(io::write_png(d / "c2.png", cv::Mat(4, 4, CV_8UC2, cv::Scalar(1))), InputError);
+  EXPECT_THROW(io::write_png(d / "l.png", img, 10), std::invalid_argument);
+  EXPECT_EQ(names_in(d), (std::vector<std::string>{"stored.png", "sub.png", "sub2.png", "up.png"}));
 }
 
 }  // namespace mvskel::core

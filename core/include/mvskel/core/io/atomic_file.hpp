@@ -50,21 +50,28 @@ class AtomicLineWriter {
   std::unique_ptr<Impl> impl_;
 };
 
-// zlib's match-finding strategy for a PNG (OpenCV's IMWRITE_PNG_STRATEGY). PNG is lossless
-// whatever the strategy: it changes size and time, never a pixel.
+// zlib's match-finding strategy for a PNG. PNG is lossless whatever the strategy: it changes
+// size and time, never a pixel.
 //  Default      zlib's LZ77 + Huffman coding.
 //  HuffmanOnly  no LZ77: for images with sensor noise, where LZ77 finds few repeats (a simulated
-//               Kinect colour frame: half the CPU time of Default at level 1, and 6 % smaller).
-//  Rle          matches at distance one only: for label and depth images made of long runs
-//               (smaller than Default at no more time).
+//               Kinect colour frame).
+//  Rle          matches at distance one only: for label and depth images made of long runs.
 // Figures: build/bench/bench_recorder, BM_Encode (docs/renderer.md, "Writing files").
 enum class PngStrategy { Default, HuffmanOnly, Rle };
 
-// Image files through OpenCV's encoders, with fixed settings so the same pixels give the same
-// bytes. PNG: 8- or 16-bit, 1 or 3 channels; `compression` is zlib's level 0-9 (higher: smaller
-// and slower). Empty images or ones the encoder refuses are an InputError naming the file.
+// The filter applied to every row before zlib (ISO/IEC 15948, 9.2): None, Sub (the difference
+// to the pixel on the left), Up (to the pixel above), or Adaptive: libpng's choice per row of the
+// five filters by the smallest sum of absolute differences, which runs all five on every row
+// (about half the CPU of a level-1 colour frame, for 3 % less size). Lossless whatever the filter.
+enum class PngFilter { None, Sub, Up, Adaptive };
+
+// Image files with fixed settings so the same pixels give the same bytes. PNG through libpng: 8-
+// or 16-bit, 1, 3 (BGR) or 4 (BGRA) channels; `compression` is zlib's level 0-9 (0 stores the
+// rows uncompressed; higher: smaller and slower). JPEG through OpenCV. Empty images, other types
+// or ones the encoder refuses are an InputError naming the file; a level outside 0-9 is
+// std::invalid_argument.
 void write_png(const std::filesystem::path& path, const cv::Mat& image, int compression = 3,
-               PngStrategy strategy = PngStrategy::Default);
+               PngStrategy strategy = PngStrategy::Default, PngFilter filter = PngFilter::Adaptive);
 void write_jpeg(const std::filesystem::path& path, const cv::Mat& bgr, int quality = 95);
 
 // The temporary name the writers above use for `path`: hidden, unique per process and call, in
