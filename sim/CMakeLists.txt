@@ -4,6 +4,8 @@
 # captures from a scene (simulator.hpp). It links core only: it produces frames and truth, it never
 # sees the tracker.
 file(GLOB_RECURSE MVSKEL_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# libdeflate: the ZIP blocks of depth EXRs (src/io/exr_zip_writer.hpp).
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 add_library(mvskel_sim STATIC ${MVSKEL_SIM_SOURCES})
 add_library(mvskel::sim ALIAS mvskel_sim)
 target_include_directories(mvskel_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -12,7 +14,8 @@ target_include_directories(mvskel_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(mvskel_sim
   PUBLIC mvskel_core
   PRIVATE mvskel_warnings assimp::assimp PkgConfig::OSMESA OpenGL::EGL ${MESHOPTIMIZER_LIBRARY}
-          opencv_imgproc opencv_imgcodecs OpenEXR::OpenEXR Threads::Threads)
+          opencv_imgproc opencv_imgcodecs OpenEXR::OpenEXR OpenEXR::OpenEXRCore PkgConfig::LIBDEFLATE
+          Threads::Threads)
 # Shipped rig maps (scenes/rigs/) and the assimp-testmodels folder that `assimp:` paths name.
 target_compile_definitions(mvskel_sim PRIVATE MVSKEL_SOURCE_DIR="${MVSKEL_SOURCE_DIR}"
                                               MVSKEL_ASSIMP_MODELS_DIR="${MVSKEL_ASSIMP_MODELS_DIR}")

@@ -10,6 +10,8 @@ packages=(
   libeigen3-dev libopencv-dev libosmesa6-dev libgl-dev mesa-common-dev libassimp-dev libglm-dev
   libegl-dev libegl-mesa0
   libopenexr-dev libimath-dev
+  # the recorder's image encoders: libpng (PNG rows and filters), libdeflate (EXR ZIP blocks)
+  libpng-dev libdeflate-dev
   # the camera network: Cyclone DDS (C library and headers; idlc, its IDL compiler)
   cyclonedds-dev cyclonedds-tools
   # batch work across hosts: GNU parallel runs `mvskel sweep --jobs-file` lists

@@ -1,5 +1,5 @@
 // `mvskel render scene.yaml -o DIR [--frames N] [--cameras a,b] [--gl auto|osmesa|egl] [--threads N]
-// [--overwrite]`: renders a scene into a folder of
+// [--files compact|fast] [--overwrite]`: renders a scene into a folder of
 // colour, depth (EXR metres and 16-bit PNG millimetres), registered depth, label images,
 // per-camera calibration (iai_kinect2 layout), the rig file and ground truth (JSON lines), with a
 // manifest.
@@ -32,6 +32,7 @@ struct RenderArgs {
   std::vector<std::string> cameras;
   double duration_s = 0;
   bool jpeg = false;
+  std::string files = "compact";
   std::string gl = "auto";
   int threads = 0;
   bool overwrite = false;
@@ -85,6 +86,7 @@ int run_render(const RenderArgs& a) {
 
   sim::io::RecorderOptions ropts;
   ropts.jpeg_colour = a.jpeg;
+  ropts.files = a.files == "fast" ? sim::io::FileEncoding::Fast : sim::io::FileEncoding::Compact;
   ropts.writer_threads = a.threads;
   sim::io::Recorder recorder(a.out_dir, names, info, ropts);
   cli::ProgressBar bar("render", simulator.capture_count(), "captures");
@@ -117,6 +119,10 @@ const cli::Registration reg{{"render", "Render a scene into a folder of Kinect f
     app.add_option("--duration", args->duration_s, "Override the scene's duration (s, at most 3600)")
         ->check(cli::scene_duration());
     app.add_flag("--jpeg", args->jpeg, "Colour as JPEG (quality 95) instead of PNG");
+    app.add_option("--files", args->files,
+                   "compact: every file zlib-compressed; fast: colour PNG uncompressed and depth EXR run-length "
+                   "coded (less CPU, larger folders); both lossless")
+        ->check(CLI::IsMember({"compact", "fast"}));
     app.add_option("--gl", args->gl, "OpenGL context: auto (a GPU through EGL if there is one, else OSMesa), osmesa, egl")->check(CLI::IsMember({"auto", "osmesa", "egl"}));
     app.add_option("--threads", args->threads,
                    "Simulator workers and file writers each (0: one per core; the output is the same for any)")

@@ -13,11 +13,12 @@
 
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/io/atomic_file.hpp"
+#include "exr_zip_writer.hpp"
 
 namespace mvskel::sim::io {
 namespace fs = std::filesystem;
 
-void write_depth_exr(const fs::path& path, const cv::Mat& depth_m, int zip_level) {
+void write_depth_exr(const fs::path& path, const cv::Mat& depth_m, int zip_level, ExrCompression compression) {
   if (depth_m.type() != CV_32FC1 || depth_m.empty())
     throw std::invalid_argument("write_depth_exr: expected a non-empty CV_32FC1 image for " + path.string());
   if (zip_level < 0 || zip_level > 9) throw std::invalid_argument("write_depth_exr: zip_level must be in 0-9");
@@ -26,11 +27,15 @@ void write_depth_exr(const fs::path& path, const cv::Mat& depth_m, int zip_level
     // One FLOAT channel named Y (luminance): OpenCV's EXR reader maps only R, G, B (and Y) to
     // image channels, so cv::imread(f, IMREAD_UNCHANGED) returns CV_32FC1 metres; a channel named
     // Z (the depth convention of renderers) reads there as an all-zero image, without an error.
-    // Every OpenEXR tool reads any channel name. ZIP is lossless and deterministic; the level is
-    // set here so the bytes do not follow a library default.
+    // Every OpenEXR tool reads any channel name. Each compression is lossless and deterministic;
+    // the zip level is set here so the bytes do not follow a library default. ZIP blocks are
+    // deflated by libdeflate at the same level (exr_zip_writer.hpp: half the CPU of zlib's).
+    if (compression == ExrCompression::Zip) {
+      detail::write_zip_exr(tmp, img, kDepthExrChannel, zip_level);
+      return;
+    }
     Imf::Header header(img.cols, img.rows);
-    header.compression() = Imf::ZIP_COMPRESSION;
-    header.zipCompressionLevel() = zip_level;
+    header.compression() = compression == ExrCompression::None ? Imf::NO_COMPRESSION : Imf::RLE_COMPRESSION;
     header.channels().insert(kDepthExrChannel, Imf::Channel(Imf::FLOAT));
     Imf::OutputFile file(tmp.c_str(), header);
     Imf::FrameBuffer fb;

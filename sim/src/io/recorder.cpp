@@ -70,29 +70,35 @@ Recorder::Encoded Recorder::encode(const SimulatedCapture& c) const {
   const std::string stem = frame_stem(f.frame_index);
   nlohmann::json files;
 
+  const bool fast = options_.files == FileEncoding::Fast;
+  const auto png = [&](const fs::path& p, const cv::Mat& img, int level, PngEncoding e) {
+    core::io::write_png(dir_ / p, img, level, e.strategy, e.filter);
+  };
+  const ExrCompression exr = fast ? ExrCompression::Rle : ExrCompression::Zip;
+
   const fs::path colour = cam / "colour" / (stem + (options_.jpeg_colour ? ".jpg" : ".png"));
   if (options_.jpeg_colour) core::io::write_jpeg(dir_ / colour, f.colour_bgr);
-  else core::io::write_png(dir_ / colour, f.colour_bgr, options_.png_level, kColourPngStrategy);
+  else png(colour, f.colour_bgr, fast ? 0 : options_.png_level, kColourPng);
   files["colour"] = colour.string();
 
   const fs::path depth = cam / "depth" / (stem + ".exr");
-  write_depth_exr(dir_ / depth, f.depth_m, options_.exr_zip_level);
+  write_depth_exr(dir_ / depth, f.depth_m, options_.exr_zip_level, exr);
   files["depth"] = depth.string();
   if (options_.depth_png) {
     const fs::path mm = cam / "depth_mm" / (stem + ".png");
-    core::io::write_png(dir_ / mm, depth_to_mm16(f.depth_m), options_.png_level, kRunsPngStrategy);
+    png(mm, depth_to_mm16(f.depth_m), options_.png_level, kDepthMmPng);
     files["depth_mm"] = mm.string();
   }
   if (options_.registered && !f.registered_depth_m.empty()) {
     const fs::path reg = cam / "registered" / (stem + ".exr");
-    write_depth_exr(dir_ / reg, f.registered_depth_m, options_.exr_zip_level);
+    write_depth_exr(dir_ / reg, f.registered_depth_m, options_.exr_zip_level, exr);
     files["registered"] = reg.string();
   }
   if (options_.labels) {
     const auto label = [&](const char* name, const cv::Mat& img) {
       if (img.empty()) return;
       const fs::path p = cam / "labels" / (stem + "_" + name + ".png");
-      core::io::write_png(dir_ / p, img, options_.png_level, kRunsPngStrategy);
+      png(p, img, options_.png_level, kLabelPng);
       files[name] = p.string();
     };
     label("colour_instance", c.truth.instance_colour);

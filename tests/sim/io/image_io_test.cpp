@@ -60,6 +60,28 @@ TEST(DepthExr, OpenCvImreadReadsFloatMetres) {
   EXPECT_EQ(read.at<float>(10, 10), 0.0f);  // no return stays 0
 }
 
+// Every compression the recorder may use is lossless: the floats read back bit for bit, through
+// OpenEXR (read_depth_exr) and through OpenCV, and each gives the same bytes for the same image.
+TEST(DepthExr, EveryCompressionReadsBackExactly) {
+  const fs::path d = tmp_dir("exr_compressions");
+  cv::Mat depth = ramp_depth();
+  depth(cv::Rect(0, 200, 512, 100)).setTo(0.0f);  // a run of no returns, what RLE codes
+  for (const auto c : {ExrCompression::None, ExrCompression::Rle, ExrCompression::Zip}) {
+    write_depth_exr(d / "a.exr", depth, 1, c);
+    write_depth_exr(d / "b.exr", depth, 1, c);
+    EXPECT_EQ(bytes(d / "a.exr"), bytes(d / "b.exr"));
+    EXPECT_EQ(cv::norm(read_depth_exr(d / "a.exr"), depth, cv::NORM_INF), 0.0) << static_cast<int>(c);
+    const cv::Mat read = cv::imread((d / "a.exr").string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(read.type(), CV_32FC1);
+    EXPECT_EQ(cv::norm(read, depth, cv::NORM_INF), 0.0) << static_cast<int>(c);
+  }
+  // The compression is what the file says it is: uncompressed holds every float.
+  write_depth_exr(d / "none.exr", depth, 1, ExrCompression::None);
+  write_depth_exr(d / "zip.exr", depth, 1, ExrCompression::Zip);
+  EXPECT_GT(bytes(d / "none.exr").size(), depth.total() * sizeof(float));
+  EXPECT_LT(bytes(d / "zip.exr").size(), bytes(d / "none.exr").size());
+}
+
 TEST(DepthExr, MissingOrCorruptFileNamesIt) {
   const fs::path d = tmp_dir("exr_bad");
   try {

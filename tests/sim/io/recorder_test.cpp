@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "mvskel/sim/io/recorder.hpp"
 
@@ -79,6 +80,62 @@ TEST(Recorder, WriterThreadsWriteTheSameBytes) {
   const auto entries = read_frame_index(root / "3");
   ASSERT_EQ(entries.size(), 8u);
   for (std::size_t i = 0; i < entries.size(); ++i) EXPECT_EQ(entries[i].frame_index, i / 2);
+  fs::remove_all(root);
+}
+
+// Fast stores the colour PNG uncompressed and run-length codes the EXRs: a larger folder with the
+// same values. Every file reads back equal to the Compact folder's, and the bytes still do not
+// depend on the writer threads.
+TEST(Recorder, FastFilesHoldTheSameValuesAsCompactOnes) {
+  const fs::path root = fs::temp_directory_path() / "mvskel_recorder_fast";
+  fs::remove_all(root);
+  const auto noisy = [](int camera, std::uint64_t frame) {
+    SimulatedCapture c = make_capture(camera, frame, 0.033 * static_cast<double>(frame));
+    cv::RNG rng(frame + 1);
+    rng.fill(c.frame.colour_bgr, cv::RNG::NORMAL, 120, 6);
+    rng.fill(c.frame.depth_m, cv::RNG::UNIFORM, 0.5f, 4.5f);
+    c.frame.depth_m(cv::Rect(0, 0, 51, 10)).setTo(0.0f);
+    c.truth.instance_colour(cv::Rect(20, 10, 30, 30)).setTo(2);
+    return c;
+  };
+  const std::vector<std::pair<std::string, RecorderOptions>> runs = {
+      {"compact", RecorderOptions{.writer_threads = 1}},
+      {"fast1", RecorderOptions{.files = FileEncoding::Fast, .writer_threads = 1}},
+      {"fast3", RecorderOptions{.files = FileEncoding::Fast, .writer_threads = 3}}};
+  for (const auto& [name, options] : runs) {
+    Recorder rec(root / name, {"k0", "k1"}, {{"name", "test"}}, options);
+    for (std::uint64_t f = 0; f < 4; ++f) rec.write(noisy(static_cast<int>(f % 2), f / 2));
+    rec.finish();
+  }
+  const auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  std::size_t compared = 0;
+  for (const auto& e : fs::recursive_directory_iterator(root / "compact")) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), root / "compact");
+    EXPECT_EQ(bytes(root / "fast1" / rel), bytes(root / "fast3" / rel)) << rel;
+    const std::string ext = rel.extension().string();
+    if (ext != ".png" && ext != ".exr") {
+      EXPECT_EQ(bytes(root / "fast1" / rel), bytes(e.path())) << rel;  // index, truth, manifest
+      continue;
+    }
+    const cv::Mat compact = cv::imread(e.path().string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat fast = cv::imread((root / "fast1" / rel).string(), cv::IMREAD_UNCHANGED);
+    ASSERT_FALSE(compact.empty()) << rel;
+    ASSERT_EQ(fast.type(), compact.type()) << rel;
+    ASSERT_EQ(fast.size(), compact.size()) << rel;
+    EXPECT_EQ(cv::norm(fast, compact, cv::NORM_INF), 0.0) << rel;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 4u * 6u);
+  const fs::path colour = "k0/colour/000000.png", depth = "k0/depth/000000.exr";
+  EXPECT_GT(bytes(root / "fast1" / colour).size(), bytes(root / "compact" / colour).size());
+  EXPECT_NE(bytes(root / "fast1" / depth), bytes(root / "compact" / depth));
+  const core::RgbdFrame f = load_recorded_frame(read_frame_index(root / "fast3")[0]);
+  EXPECT_EQ(cv::norm(f.colour_bgr, noisy(0, 0).frame.colour_bgr, cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(f.depth_m, noisy(0, 0).frame.depth_m, cv::NORM_INF), 0.0);
   fs::remove_all(root);
 }
 

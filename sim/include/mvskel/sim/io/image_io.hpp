@@ -11,10 +11,18 @@ namespace mvskel::sim::io {
 
 inline constexpr const char* kDepthExrChannel = "Y";
 
-// depth_m: non-empty CV_32FC1 and zip_level in 0-9 (zlib's levels, default OpenEXR 3.1's own;
-// else std::invalid_argument).
+// The OpenEXR compression of a depth file's blocks; all lossless for FLOAT channels, so they
+// change size and time, never a value (figures: bench_recorder's BM_Encode, docs/renderer.md).
+//  None  the raw floats.
+//  Rle   run-length coding of the byte-interleaved samples: the empty (0) background.
+//  Zip   zlib over 16-row blocks after a byte-difference predictor, at `zip_level`.
+enum class ExrCompression { None, Rle, Zip };
+
+// depth_m: non-empty CV_32FC1 and zip_level in 0-9 (zlib's levels, used by Zip only; default
+// OpenEXR 3.1's own); else std::invalid_argument.
 // Throws std::runtime_error (OpenEXR's Iex errors derive from it) when the file cannot be written.
-void write_depth_exr(const std::filesystem::path& path, const cv::Mat& depth_m, int zip_level = 4);
+void write_depth_exr(const std::filesystem::path& path, const cv::Mat& depth_m, int zip_level = 4,
+                     ExrCompression compression = ExrCompression::Zip);
 // CV_32FC1 metres from channel Y; InputError for a missing file, no such channel or a file
 // OpenEXR cannot read.
 cv::Mat read_depth_exr(const std::filesystem::path& path);

@@ -34,16 +34,33 @@
 
 namespace mvskel::sim::io {
 
-// The zlib strategy of each kind of PNG the recorder writes (core/io/atomic_file.hpp), chosen by
-// bench_recorder's BM_Encode: colour frames carry sensor noise, label and millimetre images long runs.
-inline constexpr core::io::PngStrategy kColourPngStrategy = core::io::PngStrategy::HuffmanOnly;
-inline constexpr core::io::PngStrategy kRunsPngStrategy = core::io::PngStrategy::Rle;
+// How each kind of PNG the recorder writes is encoded (core/io/atomic_file.hpp), chosen by
+// bench_recorder's BM_Encode (docs/renderer.md, "Writing files"): colour frames carry sensor noise,
+// which LZ77 finds few repeats in; millimetre and label images are long runs, and label images
+// repeat the row above. A single fixed filter, not libpng's adaptive one, which costs about as
+// much CPU again as zlib on these images.
+struct PngEncoding {
+  core::io::PngStrategy strategy;
+  core::io::PngFilter filter;
+};
+inline constexpr PngEncoding kColourPng{core::io::PngStrategy::HuffmanOnly, core::io::PngFilter::Sub};
+inline constexpr PngEncoding kDepthMmPng{core::io::PngStrategy::Rle, core::io::PngFilter::Sub};
+inline constexpr PngEncoding kLabelPng{core::io::PngStrategy::Rle, core::io::PngFilter::Up};
+
+// What the recorder trades between folder size and encoding CPU; every choice is lossless, so the
+// values read back are the same either way.
+//  Compact  zlib at png_level / exr_zip_level for every file.
+//  Fast     the colour PNG stored without compression (zlib level 0) and the depth EXRs
+//           run-length coded: the two kinds whose compression is most of the CPU; the millimetre
+//           and label PNGs, cheap to compress and 50 times smaller for it, as Compact.
+enum class FileEncoding { Compact, Fast };
 
 struct RecorderOptions {
   bool jpeg_colour = false;  // JPEG (quality 95) instead of PNG for colour images
   bool labels = true;
   bool registered = true;
   bool depth_png = true;
+  FileEncoding files = FileEncoding::Compact;
   // zlib levels (0-9) of the PNG and of the EXR files' ZIP blocks: docs/renderer.md measures each
   // file type's encoding time and size against the level; 1 keeps encoding below the simulator's
   // own cost per capture at a few percent more bytes than 6.
