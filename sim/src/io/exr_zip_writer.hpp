@@ -2,7 +2,7 @@
 // A one-channel FLOAT scanline EXR with ZIP compression, its blocks deflated by libdeflate rather
 // than by OpenEXR 3.1's own zlib call: the same standard ZIP blocks (OpenEXR file layout, "ZIP
 // compression": 16 scanlines, bytes split into two halves, a byte-difference predictor, then a
-// zlib stream), which every OpenEXR reader decodes, at about half the CPU of zlib at level 1 on
+// zlib stream), which every OpenEXR reader decodes, at 0.55-0.75 of the CPU of zlib at level 1 on
 // the recorder's depth images (bench_recorder's BM_Encode, docs/renderer.md "Writing files").
 // OpenEXR's core C API (openexr.h) writes the header, the offset table and the chunks.
 #include <filesystem>

@@ -29,7 +29,7 @@ void write_depth_exr(const fs::path& path, const cv::Mat& depth_m, int zip_level
     // Z (the depth convention of renderers) reads there as an all-zero image, without an error.
     // Every OpenEXR tool reads any channel name. Each compression is lossless and deterministic;
     // the zip level is set here so the bytes do not follow a library default. ZIP blocks are
-    // deflated by libdeflate at the same level (exr_zip_writer.hpp: half the CPU of zlib's).
+    // deflated by libdeflate at the same level (exr_zip_writer.hpp: less CPU than zlib's).
     if (compression == ExrCompression::Zip) {
       detail::write_zip_exr(tmp, img, kDepthExrChannel, zip_level);
       return;
