@@ -37,6 +37,8 @@ BenchReportFiles write_bench_report(const std::filesystem::path& dir, const Benc
                            {"max_tracks_alive", r.fusion_stats.max_tracks_alive},
                            {"joints_gated_out", r.fusion_stats.joints_gated_out},
                            {"joints_reset_by_gate", r.fusion_stats.joints_reset_by_gate},
+                           {"joints_reset_by_depth", r.fusion_stats.joints_reset_by_depth},
+                           {"skeletons_explained", r.fusion_stats.skeletons_explained},
                            {"chains_mirrored", r.fusion_stats.chains_mirrored},
                            {"track_chains_flipped", r.fusion_stats.track_chains_flipped}};
   report.info["latency"] = {{"buffering_s", stats_json(r.buffering_latency_s)},
@@ -86,7 +88,8 @@ std::string bench_summary(const BenchResult& r) {
   const std::uint64_t depths = f.depths_applied + f.depths_rejected;
   out << "joint measurements: depths applied " << f.depths_applied << ", rejected " << f.depths_rejected << " ("
       << fixed(depths > 0 ? 100.0 * static_cast<double>(f.depths_rejected) / static_cast<double>(depths) : 0.0, 1)
-      << " %), bearings alone " << f.bearings_alone << ", gated out " << f.joints_gated_out << "\n";
+      << " %), bearings alone " << f.bearings_alone << ", gated out " << f.joints_gated_out
+      << ", filters reset along the ray " << f.joints_reset_by_depth << "\n";
   out << "latency capture->fused: " << fixed(r.latency_ms.mean()) << " ms mean (buffering "
       << fixed(1000 * r.buffering_latency_s.mean()) << " ms); compute per capture: simulate "
       << fixed(r.times.simulate_ms.mean()) << " ms, detect " << fixed(r.times.detect_ms.mean(), 2) << " ms, fuse "

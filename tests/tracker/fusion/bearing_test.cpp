@@ -86,6 +86,33 @@ TEST(BearingModel, APersistentDepthFromTheOnlyCameraIsTakenOnceTheCheckOpens) {
   EXPECT_LT((wrist - T * (p_cam + p_cam.normalized())).norm(), 0.05);
 }
 
+TEST(BearingModel, AFilterThatEveryDepthContradictsRestartsAtTheLiftedPoint) {
+  // The wrist is 1 m further along camera 0's ray from t = 1 s on (as a filter that has slid
+  // along the ray sees correct depths): the bearing agrees, every depth is refused, and after
+  // outlier_reset_after of them the filter restarts where the depths put it.
+  const core::CameraRig rig = test::synthetic::ring_rig(1);
+  FusionSettings s;
+  ASSERT_EQ(s.joint_filter.outlier_reset_after, 5);
+  Fusion fusion(rig, s);
+  const Eigen::Vector3d wrist = wrist_at(fusion, with_far_wrist(rig, 1.0, 1000), 1.3);
+  EXPECT_EQ(fusion.stats().joints_reset_by_depth, 1u);
+  EXPECT_EQ(fusion.stats().depths_rejected, 5u) << "the fifth refused depth restarts the filter";
+  const core::Isometry3 T = rig.cameras[0].T_world_colour;
+  const Eigen::Vector3d p_cam = T.inverse() * standing().joint_world(core::Joint::RWrist, 1.3);
+  EXPECT_LT((wrist - T * (p_cam + p_cam.normalized())).norm(), 0.05);
+}
+
+TEST(BearingModel, AnotherCamerasAgreeingDepthsKeepAFilterFromRestarting) {
+  // Camera 0's wrist depth is on the wall from t = 1 s on; camera 1's depths, in between, agree
+  // with the filter, so no run of refusals reaches outlier_reset_after and the wrist stays put.
+  const core::CameraRig rig = test::synthetic::ring_rig(2);
+  Fusion fusion(rig, FusionSettings{});
+  const Eigen::Vector3d wrist = wrist_at(fusion, with_far_wrist(rig, 1.0, 1000), 3.0);
+  EXPECT_GT(fusion.stats().depths_rejected, 50u);
+  EXPECT_EQ(fusion.stats().joints_reset_by_depth, 0u);
+  EXPECT_LT((wrist - standing().joint_world(core::Joint::RWrist, 3.0)).norm(), 0.02);
+}
+
 TEST(JointUkfBearing, BearingsFromThreeCamerasTriangulateAStaticPoint) {
   const core::CameraRig rig = test::synthetic::ring_rig(3);
   const Eigen::Vector3d truth(0.2, -0.3, 1.1);

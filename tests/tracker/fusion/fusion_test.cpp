@@ -463,6 +463,45 @@ TEST(Fusion, LowConfidenceAndDuplicateSkeletonsDoNotStartTracks) {
   EXPECT_GT(fusion.stats().skeletons_duplicate, 0u);
 }
 
+TEST(Fusion, ASkeletonOfTwoTrackedPeoplesJointsStartsNoTrackButANewPersonDoes) {
+  // A and B stand 1.2 m apart, seen by two cameras; C walks in at t = 1 s. From t = 0.5 s camera
+  // 0 also reports a skeleton with A's upper body, B's legs and a chest between them (a 2D
+  // detector joining two overlapping people): its centroid is 0.6 m from both tracks, beyond
+  // the centroid check, but its joints are where A's and B's are.
+  const core::CameraRig rig = test::synthetic::ring_rig(2);
+  Walker a, b, c;
+  a.start_xy_m = {-0.6, 0.0};
+  b.start_xy_m = {0.6, 0.0};
+  c.start_xy_m = {0.0, 1.8};
+  c.velocity_mps = {0.0, -0.3};
+  c.visible_from_s = 1.0;
+  test::synthetic::Options o;
+  o.duration_s = 2.0;
+  auto detections = test::synthetic::generate(rig, {a, b, c}, o);
+  int ghosts = 0;
+  for (core::Detection& d : detections) {
+    if (d.camera_index != 0 || d.stamp_s < 0.5) continue;
+    const core::DetectedSkeleton& sa = d.skeletons.at(0);
+    const core::DetectedSkeleton& sb = d.skeletons.at(1);
+    core::DetectedSkeleton mixed = sa;
+    for (core::Joint j : {core::Joint::RHip, core::Joint::RKnee, core::Joint::RAnkle, core::Joint::LHip,
+                          core::Joint::LKnee, core::Joint::LAnkle})
+      mixed.joints[core::index(j)] = sb.joints[core::index(j)];
+    const int chest = core::index(core::Joint::Chest);
+    mixed.joints[chest].p_camera_m = 0.5 * (sa.joints[chest].p_camera_m + sb.joints[chest].p_camera_m);
+    mixed.joints[chest].uv_px = core::project(rig.cameras[0].calib.colour, mixed.joints[chest].p_camera_m);
+    d.skeletons.push_back(mixed);
+    ++ghosts;
+  }
+  ASSERT_GT(ghosts, 20);
+  Fusion fusion(rig, FusionSettings{});
+  for (const core::Detection& d : detections) fusion.push(d);
+  fusion.flush();
+  EXPECT_EQ(fusion.stats().tracks_created, 3u) << "A, B and C; no track from the mixed skeleton";
+  EXPECT_EQ(fusion.stats().skeletons_explained, static_cast<std::uint64_t>(ghosts));
+  EXPECT_EQ(fusion.tracks_at(2.0).size(), 3u);
+}
+
 TEST(Fusion, GateIsTheChiSquareQuantileNotTheProbability) {
   Fusion fusion(test::synthetic::ring_rig(1), FusionSettings{});
   EXPECT_NEAR(fusion.gate(), 13.815510557964274, 1e-9);

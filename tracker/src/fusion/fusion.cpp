@@ -124,6 +124,35 @@ struct Fusion::Impl {
     }
   }
 
+  // Whether most of the skeleton's lifted joints (more than half) lie within duplicate_radius_m of
+  // the same joint, or its mirror, of a live track, each track's running filter predicted to t at
+  // constant velocity. Two bodies' joints are no closer than their centres (duplicate_radius_m), so
+  // such a skeleton is a tracked person seen again: split by the 2D detector, or assembled from two
+  // people's joints where they overlap in this view, which puts its centroid between them and out
+  // of reach of the centroid check. A new person's joints are where no track's are.
+  bool explained_by_tracks(const WorldSkeleton& w, double t) const {
+    const double r2 = s.life_cycle.duplicate_radius_m * s.life_cycle.duplicate_radius_m;
+    int lifted = 0, explained = 0;
+    for (int i = 0; i < core::kNumJoints; ++i) {
+      const WorldJoint& z = w.joints[i];
+      if (!z.valid) continue;
+      ++lifted;
+      const int mirror = core::index(core::mirror(static_cast<core::Joint>(i)));
+      bool near = false;
+      for (std::size_t r = 0; r < tracks.alive().size() && !near; ++r) {
+        const TrackState& tr = tracks.at(tracks.alive()[r]);
+        for (const int k : {i, mirror}) {
+          if (!joint_running(tr, k, t, s.joint_filter)) continue;
+          const JointUkf& f = tr.ukf[k];
+          const Eigen::Vector3d p = f.x().head<3>() + f.x().tail<3>() * std::max(0.0, t - f.stamp_s());
+          near = near || (p - z.p_world_m).squaredNorm() <= r2;
+        }
+      }
+      explained += near ? 1 : 0;
+    }
+    return 2 * explained > lifted;
+  }
+
   // The life cycle's start: an unassociated skeleton confident and complete enough, and not too
   // close to a live track or one started from this same detection, starts a track.
   void create_tracks(double t, int ns) {
@@ -147,6 +176,10 @@ struct Fusion::Impl {
       for (const auto& xy : occupied_xy) duplicate = duplicate || (xy - w.centroid_xy_m).norm() < lc.duplicate_radius_m;
       if (duplicate) {
         ++stats.skeletons_duplicate;
+        continue;
+      }
+      if (explained_by_tracks(w, t)) {
+        ++stats.skeletons_explained;
         continue;
       }
       TrackState* tr = tracks.start(t);

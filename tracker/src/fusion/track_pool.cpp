@@ -51,6 +51,7 @@ TrackState* TrackPool::start(double t) {
   for (auto& f : tr.ukf) f.reset();
   tr.joint_seen_s.fill(t);
   tr.gated_run.fill(0);
+  tr.depth_refused_run.fill(0);
   tr.mirrored_run.fill(0);
   for (auto& set : tr.maf)
     for (auto& m : set) m.clear();

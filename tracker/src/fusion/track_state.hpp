@@ -27,6 +27,7 @@ struct TrackState {
   core::JointArray<JointUkf> ukf;
   core::JointArray<double> joint_seen_s{};
   core::JointArray<int> gated_run{};  // consecutive observations refused by the outlier gate, per joint
+  core::JointArray<int> depth_refused_run{};  // consecutive lifted depths refused by the depth check, per joint
   std::array<int, kLimbChains.size()> mirrored_run{};  // consecutive detections with the chain mirrored
   std::vector<core::JointArray<MovingAverage>> maf;    // one set per MAF window, allocated with the slot
 };

@@ -29,6 +29,7 @@ void TrackUpdater::update_joints(TrackState& tr, WorldSkeleton& w, double t, Fus
 
 void TrackUpdater::restart(TrackState& tr, int i, double t, const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
   tr.ukf[i].initialise(t, p, R, s_.joint_filter.initial_velocity_variance_m2ps2);
+  tr.depth_refused_run[i] = 0;
   for (auto& set : tr.maf) set[i].clear();
 }
 
@@ -108,6 +109,18 @@ void TrackUpdater::update_bearing_joint(TrackState& tr, WorldSkeleton& w, int i,
   const double d2_range = f.update_range(w.T_camera_world, z.range_m, z.sigma_range_m, gates_.depth);
   const bool depth_ok = d2_range <= gates_.depth;
   ++(depth_ok ? stats.depths_applied : stats.depths_rejected);
+  // Bearings alone do not bound a filter along its rays: one that has picked up a wrong velocity
+  // along them (a fast punch seen by one camera) slides on at that speed, every bearing agreeing
+  // and every depth refused. Depths refused outlier_reset_after times in a row, from whichever
+  // cameras, mean the filter, not the depths, has lost the joint (the outlier gate's argument):
+  // it restarts at the lifted point, with the widened along-ray spread of a first observation.
+  if (depth_ok) {
+    tr.depth_refused_run[i] = 0;
+  } else if (++tr.depth_refused_run[i] >= jf.outlier_reset_after) {
+    ++stats.joints_reset_by_depth;
+    start();
+    return;
+  }
   observed(tr, i, t, depth_ok ? &z.p_world_m : nullptr);
 }
 
@@ -150,6 +163,7 @@ void TrackUpdater::check_left_right(TrackState& tr, WorldSkeleton& w, double t, 
       std::swap(tr.ukf[r], tr.ukf[l]);
       std::swap(tr.joint_seen_s[r], tr.joint_seen_s[l]);
       std::swap(tr.gated_run[r], tr.gated_run[l]);
+      std::swap(tr.depth_refused_run[r], tr.depth_refused_run[l]);
       for (auto& set : tr.maf) std::swap(set[r], set[l]);
     }
     tr.mirrored_run[c] = 0;

@@ -44,6 +44,12 @@ struct FusionStats {
   std::uint64_t depths_applied = 0;
   std::uint64_t depths_rejected = 0;
   std::uint64_t bearings_alone = 0;
+  // Filters re-initialised after outlier_reset_after depths in a row were refused while their
+  // bearings agreed: the filter had slid along the viewing ray (docs/fusion.md section 4).
+  std::uint64_t joints_reset_by_depth = 0;
+  // Unassociated skeletons most of whose joints lie where a live track's joints are: a fragment of
+  // a tracked person (or of two), not a new one (docs/fusion.md section 5).
+  std::uint64_t skeletons_explained = 0;
   std::size_t max_tracks_alive = 0;
 };
 
