@@ -24,6 +24,22 @@ std::vector<core::Detection> with_far_wrist(const core::CameraRig& rig, double f
   return test::synthetic::standing_with_far_joint(rig, core::Joint::RWrist, from_s, frames, 0.005);
 }
 
+// The standing person for `duration_s`; from t = 1 s on, camera 0's right-wrist depth is 0.5 m
+// nearer along the viewing ray than the wrist (what a filter that slid away along the ray sees).
+// With `only_camera_0`, the other cameras never see the wrist (no keypoint at all).
+std::vector<core::Detection> with_near_wrist(const core::CameraRig& rig, double duration_s, bool only_camera_0) {
+  test::synthetic::Options o;
+  o.duration_s = duration_s;
+  o.noise_sigma_m = 0.005;
+  auto detections = test::synthetic::generate(rig, {standing()}, o);
+  for (core::Detection& d : detections) {
+    core::DetectedJoint& j = d.skeletons.at(0).joints[kWrist];
+    if (d.camera_index == 0 && d.stamp_s >= 1.0 && j.valid) j.p_camera_m -= 0.5 * j.p_camera_m.normalized();
+    if (d.camera_index != 0 && only_camera_0) j = core::DetectedJoint{};
+  }
+  return detections;
+}
+
 Eigen::Vector3d wrist_at(Fusion& fusion, const std::vector<core::Detection>& detections, double t) {
   for (const core::Detection& d : detections)
     if (d.stamp_s <= t + 1e-9) fusion.push(d);
@@ -81,33 +97,35 @@ TEST(BearingModel, APersistentDepthFromTheOnlyCameraIsTakenOnceTheCheckOpens) {
   Fusion fusion(rig, FusionSettings{});
   const Eigen::Vector3d wrist = wrist_at(fusion, with_far_wrist(rig, 1.0, 1000), 3.0);
   EXPECT_GT(fusion.stats().depths_rejected, 0u);
+  EXPECT_EQ(fusion.stats().joints_reset_by_depth, 0u) << "with one camera a restart onto the wall would stay";
   const core::Isometry3 T = rig.cameras[0].T_world_colour;
   const Eigen::Vector3d p_cam = T.inverse() * standing().joint_world(core::Joint::RWrist, 3.0);
   EXPECT_LT((wrist - T * (p_cam + p_cam.normalized())).norm(), 0.05);
 }
 
 TEST(BearingModel, AFilterThatEveryDepthContradictsRestartsAtTheLiftedPoint) {
-  // The wrist is 1 m further along camera 0's ray from t = 1 s on (as a filter that has slid
-  // along the ray sees correct depths): the bearing agrees, every depth is refused, and after
-  // outlier_reset_after of them the filter restarts where the depths put it.
-  const core::CameraRig rig = test::synthetic::ring_rig(1);
+  // Two cameras, the wrist seen by camera 0 alone; from t = 1 s on its depth is 0.5 m nearer
+  // along the ray (what a filter that has slid away along the ray sees): the bearing agrees,
+  // every depth is refused, and the fifth (outlier_reset_after) restarts the filter there.
+  const core::CameraRig rig = test::synthetic::ring_rig(2);
   FusionSettings s;
   ASSERT_EQ(s.joint_filter.outlier_reset_after, 5);
   Fusion fusion(rig, s);
-  const Eigen::Vector3d wrist = wrist_at(fusion, with_far_wrist(rig, 1.0, 1000), 1.3);
+  const Eigen::Vector3d wrist = wrist_at(fusion, with_near_wrist(rig, 2.0, true), 1.3);
   EXPECT_EQ(fusion.stats().joints_reset_by_depth, 1u);
   EXPECT_EQ(fusion.stats().depths_rejected, 5u) << "the fifth refused depth restarts the filter";
   const core::Isometry3 T = rig.cameras[0].T_world_colour;
   const Eigen::Vector3d p_cam = T.inverse() * standing().joint_world(core::Joint::RWrist, 1.3);
-  EXPECT_LT((wrist - T * (p_cam + p_cam.normalized())).norm(), 0.05);
+  EXPECT_LT((wrist - T * (p_cam - 0.5 * p_cam.normalized())).norm(), 0.05);
 }
 
 TEST(BearingModel, AnotherCamerasAgreeingDepthsKeepAFilterFromRestarting) {
-  // Camera 0's wrist depth is on the wall from t = 1 s on; camera 1's depths, in between, agree
-  // with the filter, so no run of refusals reaches outlier_reset_after and the wrist stays put.
+  // Camera 0's wrist depth is 0.5 m in front of the wrist from t = 1 s on (an occluding hand);
+  // camera 1's depths, in between, agree with the filter, so no run of refusals reaches
+  // outlier_reset_after and the wrist stays put.
   const core::CameraRig rig = test::synthetic::ring_rig(2);
   Fusion fusion(rig, FusionSettings{});
-  const Eigen::Vector3d wrist = wrist_at(fusion, with_far_wrist(rig, 1.0, 1000), 3.0);
+  const Eigen::Vector3d wrist = wrist_at(fusion, with_near_wrist(rig, 3.0, false), 3.0);
   EXPECT_GT(fusion.stats().depths_rejected, 50u);
   EXPECT_EQ(fusion.stats().joints_reset_by_depth, 0u);
   EXPECT_LT((wrist - standing().joint_world(core::Joint::RWrist, 3.0)).norm(), 0.02);

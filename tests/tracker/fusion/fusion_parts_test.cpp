@@ -143,7 +143,7 @@ TEST(Associator, ForbidsPairsOverTheGateEvenWhenTheyWouldBeCheapestInTotal) {
   FusionSettings s;
   const FusionGates g = FusionGates::of(s);
   TrackPool pool(s);
-  TrackUpdater updater(s, g);
+  TrackUpdater updater(s, g, 2);
   FusionStats stats;
   started(pool, updater, s, {0.0, 0.0}, 0.0, stats);
   started(pool, updater, s, {3.0, 0.0}, 0.0, stats);
@@ -164,7 +164,7 @@ TEST(Associator, CrossingPeopleGetTheOptimalAssignment) {
   FusionSettings s;
   const FusionGates g = FusionGates::of(s);
   TrackPool pool(s);
-  TrackUpdater updater(s, g);
+  TrackUpdater updater(s, g, 2);
   FusionStats stats;
   started(pool, updater, s, {0.0, 0.0}, 0.0, stats);
   started(pool, updater, s, {0.6, 0.0}, 0.0, stats);
@@ -181,7 +181,7 @@ TEST(TrackUpdater, GatesAWildJointUntilItPersistsThenRestartsItsFilter) {
   s.joint_filter.outlier_reset_after = 3;
   const FusionGates g = FusionGates::of(s);
   TrackPool pool(s);
-  TrackUpdater updater(s, g);
+  TrackUpdater updater(s, g, 2);
   FusionStats stats;
   TrackState& tr = started(pool, updater, s, {0.0, 0.0}, 0.0, stats);
   const int wrist = core::index(core::Joint::RWrist);
@@ -207,7 +207,7 @@ TEST(TrackOutput, LeavesOutJointsNotRunningOrTooUncertain) {
   FusionSettings s = position_model();
   const FusionGates g = FusionGates::of(s);
   TrackPool pool(s);
-  TrackUpdater updater(s, g);
+  TrackUpdater updater(s, g, 2);
   FusionStats stats;
   TrackState& tr = started(pool, updater, s, {1.0, 2.0}, 0.0, stats);
   core::TrackEstimate e;

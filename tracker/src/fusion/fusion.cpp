@@ -56,7 +56,7 @@ struct Fusion::Impl {
         buffer(s.late_window_s),
         tracks(s),
         associator(s.association, gates.association, s.life_cycle.max_tracks),
-        updater(s, gates) {
+        updater(s, gates, static_cast<int>(rig.cameras.size())) {
     const auto n = static_cast<std::size_t>(s.life_cycle.max_tracks);
     world.resize(kReservedSkeletons);
     skeleton_taken.reserve(kReservedSkeletons);

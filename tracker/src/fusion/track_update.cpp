@@ -7,7 +7,8 @@
 
 namespace mvskel::tracker::fusion {
 
-TrackUpdater::TrackUpdater(const FusionSettings& settings, const FusionGates& gates) : s_(settings), gates_(gates) {}
+TrackUpdater::TrackUpdater(const FusionSettings& settings, const FusionGates& gates, int cameras)
+    : s_(settings), gates_(gates), restart_on_refused_depths_(cameras >= 2) {}
 
 void TrackUpdater::update(TrackState& tr, WorldSkeleton& w, double t, FusionStats& stats) {
   tr.centroid.predict(t, s_.association.centroid_accel_psd_m2ps3);
@@ -114,7 +115,10 @@ void TrackUpdater::update_bearing_joint(TrackState& tr, WorldSkeleton& w, int i,
   // and every depth refused. Depths refused outlier_reset_after times in a row, from whichever
   // cameras, mean the filter, not the depths, has lost the joint (the outlier gate's argument):
   // it restarts at the lifted point, with the widened along-ray spread of a first observation.
-  if (depth_ok) {
+  // Only in a network of several cameras: there a restart onto a wrong surface is undone by the
+  // next other camera's bearing, while with one camera nothing would correct it (the depth is
+  // taken once the check opens instead).
+  if (depth_ok || !restart_on_refused_depths_) {
     tr.depth_refused_run[i] = 0;
   } else if (++tr.depth_refused_run[i] >= jf.outlier_reset_after) {
     ++stats.joints_reset_by_depth;

@@ -14,8 +14,9 @@ namespace mvskel::tracker::fusion {
 
 class TrackUpdater {
  public:
-  // Both must outlive the updater.
-  TrackUpdater(const FusionSettings& settings, const FusionGates& gates);
+  // Both must outlive the updater. `cameras`: the network's size (with two or more, a filter whose
+  // depths are refused outlier_reset_after times in a row restarts; docs/fusion.md section 4).
+  TrackUpdater(const FusionSettings& settings, const FusionGates& gates, int cameras);
 
   // The full update: centroid predicted to t and updated, then update_joints(). The check may
   // mirror chains of `skeleton`.
@@ -39,6 +40,7 @@ class TrackUpdater {
 
   const FusionSettings& s_;
   const FusionGates& gates_;
+  const bool restart_on_refused_depths_;
   core::JointArray<JointPrediction> predictions_{};  // scratch of the check
 };
 
