@@ -276,6 +276,7 @@ BenchResult Monitor::result() {
         MVSKEL_FROM_JSON(joints_gated_out) MVSKEL_FROM_JSON(joints_reset_by_gate)
         MVSKEL_FROM_JSON(chains_mirrored) MVSKEL_FROM_JSON(track_chains_flipped)
         MVSKEL_FROM_JSON(max_tracks_alive)
+        MVSKEL_FROM_JSON(joints_reset_by_depth) MVSKEL_FROM_JSON(skeletons_explained)
 #undef MVSKEL_FROM_JSON
       }
     }
