@@ -70,14 +70,15 @@ std::string bench_summary(const BenchResult& r) {
   if (r.info.contains("renderer"))
     out << "renderer: " << r.info["renderer"].get<std::string>() << ", " << r.info.value("simulator_threads", 1)
         << " simulator thread(s)\n";
-  out << "method   MPJPE mm   PA-MPJPE mm   reproj C0 px   PCK@100   coverage   coverage 2+ views\n";
+  out << "method   MPJPE mm   PA-MPJPE mm   reproj C0 px   PCK@100   coverage   in 2+ views: PCK@100   coverage\n";
   for (const auto& [method, acc] : r.pose.methods()) {
     const eval::metrics::PoseSummary& s = acc.summary();
-    char line[180];
-    std::snprintf(line, sizeof line, "%-8s %8s   %11s   %12s   %7s   %8s   %17s\n", method.c_str(),
+    char line[200];
+    std::snprintf(line, sizeof line, "%-8s %8s   %11s   %12s   %7s   %8s                %7s   %8s\n", method.c_str(),
                   fixed(s.overall.error_mm.mean()).c_str(), fixed(s.overall.pa_error_mm.mean()).c_str(),
                   fixed(s.overall.reprojection_px.mean()).c_str(), fixed(100 * s.overall.pck(1)).c_str(),
-                  fixed(100 * s.overall.coverage()).c_str(), fixed(100 * s.in_two_views.coverage()).c_str());
+                  fixed(100 * s.overall.coverage()).c_str(), fixed(100 * s.in_two_views.pck(1)).c_str(),
+                  fixed(100 * s.in_two_views.coverage()).c_str());
     out << line;
   }
   const eval::metrics::MotSummary m = r.tracking->summary();
