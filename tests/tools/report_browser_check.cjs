@@ -52,16 +52,24 @@ const check = (ok, what) => { console.log((ok ? 'ok   ' : 'FAIL ') + what); if (
     const frames = await page.evaluate(() => window.mvskelReport.frameCount);
     check(frames >= 2, `playback has frames (${frames})`);
     const joints = (set) => page.evaluate((s) => JSON.stringify(window.mvskelReport.drawn[s] || []), set);
-    const before = { truth: await joints('truth'), UKF: await joints('UKF') };
     // Move the slider as a user does: set its value and fire its input event.
-    await page.evaluate((last) => {
+    const slide_to = (frame) => page.evaluate((f) => {
       const s = document.getElementById('slider');
-      s.value = String(last);
+      s.value = String(f);
       s.dispatchEvent(new Event('input'));
-    }, Math.max(1, frames - 1));
+    }, frame);
+    const before = { truth: await joints('truth'), UKF: await joints('UKF') };
+    // Two frames inside the run, where a track is output (none is before its validation, and none
+    // need be once its joints have gone unseen at the end), then the last frame.
+    await slide_to(Math.floor(frames / 3));
+    const third = { truth: await joints('truth'), UKF: await joints('UKF') };
+    await slide_to(Math.floor((2 * frames) / 3));
+    const two_thirds = { truth: await joints('truth'), UKF: await joints('UKF') };
+    await slide_to(Math.max(1, frames - 1));
     const after = { truth: await joints('truth'), UKF: await joints('UKF') };
     check(before.truth !== '[]' && after.truth !== before.truth, 'the slider moves the ground-truth skeletons');
-    check(after.UKF !== '[]' && after.UKF !== before.UKF, 'the slider moves the UKF skeletons');
+    check(third.UKF !== '[]' && two_thirds.UKF !== '[]' && two_thirds.UKF !== third.UKF,
+          'the slider moves the UKF skeletons');
     const share_end = await page.evaluate(() => window.mvskelReport.drawnPixelShare());
     check(share_end > 0.01, `3D canvas still drawn at the last frame (${(100 * share_end).toFixed(1)} %)`);
 

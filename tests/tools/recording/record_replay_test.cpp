@@ -164,7 +164,14 @@ void RecordReplay::replayed_skeletons_give_the_recorded_tracks() {
                                          "/mvskel/tracks", "--domain", domain_, "--loopback", "--duration", "120"},
                                         dir / "record.log");
   ASSERT_TRUE(log_says(dir / "record.log", "record: recording into")) << test::read_text(dir / "record.log");
-  fusion.pid = pipeline::spawn_logged({test::kMvskelBinary, "fusion-node", kTinyScene, "--domain", domain_, "--loopback"},
+  // The replay is paced by the wall clock, and the fusion node then releases detections by it: on
+  // a loaded machine a stall longer than the late window (0.15 s) would make it refuse detections
+  // the recorded run applied. The window decides when detections are applied, never which or in
+  // what order (docs/fusion.md section 1), so a wide one leaves the tracks as recorded.
+  const fs::path settings = dir / "settings.yaml";
+  std::ofstream(settings) << "tracker: {late_window_s: 2.0}\n";
+  fusion.pid = pipeline::spawn_logged({test::kMvskelBinary, "fusion-node", kTinyScene, "--settings", settings.string(),
+                                       "--domain", domain_, "--loopback"},
                                       dir / "fusion.log");
   // The fusion node's skeleton readers (one per camera) and status reader, and the recorder's
   // status reader.

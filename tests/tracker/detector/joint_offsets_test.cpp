@@ -61,6 +61,7 @@ TEST(JointOffsets, EstimatedOffsetsBringLiftedJointsCloserToTheTrueJoints) {
   EXPECT_NEAR(e.offset_m[core::index(core::Joint::RElbow)], 0.05, 0.01);
   s.lifting.inward_offsets = true;
   s.lifting.inward_offset_m = e.offset_m;
+  s.inward_offsets_given = true;  // these offsets, not the preset's fitted ones
   TruthSlot inside_truth;
   Detector inside = make_simulated_detector(s, scene.camera, 1, inside_truth.source());
   const core::Detection moved = test::detect(inside, inside_truth, frame, truth);
