@@ -1,7 +1,7 @@
 #pragma once
-// The measurement model the tracker uses when a scene gives none: per detector backend, the YAML
-// that `mvskel calibrate-noise` wrote on the training scene (tracker/calibration/<backend>.yaml,
-// compiled in; docs/fusion.md section 2). Its `detector: lifting: inward_offset_m` gives the
+// The measurement model the tracker uses when a scene gives none: per detector backend (and per
+// preset of the simulated one), the YAML that `mvskel calibrate-noise` wrote on the training scene
+// (tracker/calibration/<name>.yaml, compiled in; docs/fusion.md section 2). Its `detector: lifting: inward_offset_m` gives the
 // lifter's offsets (detector/joint_offsets.hpp fitted_inward_offsets), its `tracker: joint_filter:
 // noise: joints` the fusion's per-joint noise (fusion_settings.hpp fitted_joint_noise).
 #include <string_view>
