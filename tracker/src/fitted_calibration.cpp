@@ -6,22 +6,14 @@
 namespace mvskel::tracker {
 
 std::string_view calibration_for_backend(std::string_view backend, std::string_view simulated_preset) {
-  const auto compiled = [](std::string_view name) -> std::string_view {
-    for (const auto& [n, text] : fitted_calibration_texts())
-      if (n == name) return n;
-    return {};
-  };
-  if (backend == "simulated") {
-    if (simulated_preset.empty()) return "simulated";
-    const std::string per_preset = "simulated_" + std::string(simulated_preset);
-    const std::string_view name = compiled(per_preset);
-    return name.empty() ? std::string_view("simulated") : name;
-  }
-  if (backend.starts_with("simulated_")) {
-    const std::string_view name = compiled(backend);
-    return name.empty() ? std::string_view("simulated") : name;
-  }
-  return "movenet";
+  if (backend != "simulated" && !backend.starts_with("simulated_")) return "movenet";
+  // The simulated backend's preset's own calibration, or a calibration name as given.
+  const std::string name = backend == "simulated" && !simulated_preset.empty()
+                               ? "simulated_" + std::string(simulated_preset)
+                               : std::string(backend);
+  for (const auto& [n, text] : fitted_calibration_texts())
+    if (n == name) return n;
+  return "simulated";  // openpose_like, or a preset without a fit of its own
 }
 
 std::string_view fitted_calibration_text(std::string_view backend) {

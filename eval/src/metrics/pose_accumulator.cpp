@@ -17,15 +17,21 @@ double nearest_camera_m(const core::CameraRig& rig, const Eigen::Vector3d& p_wor
   }
   return best;
 }
-}  // namespace
-
-bool in_camera_view(const core::RigCamera& camera, const Eigen::Vector3d& p_world_m, const DepthRange& range) {
-  const Eigen::Vector3d p_colour = camera.T_world_colour.inverse() * p_world_m;
-  const Eigen::Vector3d p_depth = camera.T_world_depth().inverse() * p_world_m;
+// in_camera_view with the camera's world-to-colour and world-to-depth transforms given, so that
+// cameras_viewing inverts them once per camera rather than once per joint.
+bool in_view(const core::RigCamera& camera, const core::Isometry3& T_colour_world, const core::Isometry3& T_depth_world,
+             const Eigen::Vector3d& p_world_m, const DepthRange& range) {
+  const Eigen::Vector3d p_colour = T_colour_world * p_world_m;
+  const Eigen::Vector3d p_depth = T_depth_world * p_world_m;
   if (!(p_colour.z() > 0.0) || !(p_depth.z() > 0.0)) return false;
   if (p_depth.z() < range.min_m || p_depth.z() > range.max_m) return false;
   return camera.calib.colour.contains(core::project(camera.calib.colour, p_colour)) &&
          camera.calib.depth.contains(core::project(camera.calib.depth, p_depth));
+}
+}  // namespace
+
+bool in_camera_view(const core::RigCamera& camera, const Eigen::Vector3d& p_world_m, const DepthRange& range) {
+  return in_view(camera, camera.T_world_colour.inverse(), camera.T_world_depth().inverse(), p_world_m, range);
 }
 
 int cameras_viewing(const core::CameraRig& rig, const core::PersonPose& person, std::span<const DepthRange> ranges) {
@@ -34,10 +40,13 @@ int cameras_viewing(const core::CameraRig& rig, const core::PersonPose& person, 
                            std::to_string(rig.cameras.size()) + " cameras");
   int viewing = 0;
   for (std::size_t c = 0; c < rig.cameras.size(); ++c) {
+    const core::RigCamera& camera = rig.cameras[c];
     const DepthRange range = ranges.empty() ? DepthRange{} : ranges[c];
+    const core::Isometry3 T_colour_world = camera.T_world_colour.inverse();
+    const core::Isometry3 T_depth_world = camera.T_world_depth().inverse();
     int joints = 0;
     for (int j = 0; j < core::kNumJoints; ++j)
-      if (in_camera_view(rig.cameras[c], person.p_world_m[j], range)) ++joints;
+      if (in_view(camera, T_colour_world, T_depth_world, person.p_world_m[j], range)) ++joints;
     if (joints >= kMinJointsInView) ++viewing;
   }
   return viewing;
