@@ -16,7 +16,7 @@ mvskel_use_pch(mvskel_tracker)
 # `mvskel calibrate-noise` wrote on the training scene, one per detector backend (and per preset of
 # the simulated one), compiled in as
 # text so the tracker reads no file at run time. Rerunning the command and rebuilding refits them.
-set(MVSKEL_CALIBRATION_BACKENDS simulated simulated_perfect simulated_harsh movenet)
+set(MVSKEL_CALIBRATION_BACKENDS simulated simulated_perfect simulated_harsh movenet movenet_full_frame)
 set(MVSKEL_CALIBRATION_ENTRIES "")
 foreach(backend IN LISTS MVSKEL_CALIBRATION_BACKENDS)
   set(file ${CMAKE_CURRENT_SOURCE_DIR}/calibration/${backend}.yaml)

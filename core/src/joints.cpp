@@ -134,26 +134,47 @@ KeypointSet<2> coco17_to_paper15(const std::array<Eigen::Vector2d, 17>& uv, cons
   return out;
 }
 
+namespace {
+
+// The original's first CHEST rule, shared by both 3D rules: with NECK and both hips valid,
+// q + normalize(neck - q)/6 for the hip centre q.
+std::optional<Eigen::Vector3d> sixth_of_a_metre_towards_neck(const JointArray<Eigen::Vector3d>& p,
+                                                             const JointArray<bool>& valid) {
+  if (!valid[index(Joint::Neck)] || !valid[index(Joint::RHip)] || !valid[index(Joint::LHip)]) return std::nullopt;
+  const Eigen::Vector3d q = 0.5 * (p[index(Joint::RHip)] + p[index(Joint::LHip)]);
+  const Eigen::Vector3d up = p[index(Joint::Neck)] - q;
+  if (!(up.norm() > 1e-9)) return std::nullopt;
+  return Eigen::Vector3d(q + up.normalized() / 6.0);
+}
+
+bool hips_and_shoulders(const JointArray<bool>& valid) {
+  return valid[index(Joint::RHip)] && valid[index(Joint::LHip)] && valid[index(Joint::RShoulder)] &&
+         valid[index(Joint::LShoulder)];
+}
+
+}  // namespace
+
 std::optional<Eigen::Vector3d> chest_rule(const JointArray<Eigen::Vector3d>& p, const JointArray<bool>& valid) {
-  const auto ok = [&](Joint j) { return valid[index(j)]; };
   const auto at = [&](Joint j) -> const Eigen::Vector3d& { return p[index(j)]; };
-  if (ok(Joint::Neck) && ok(Joint::RHip) && ok(Joint::LHip)) {
-    const Eigen::Vector3d q = 0.5 * (at(Joint::RHip) + at(Joint::LHip));
-    const Eigen::Vector3d up = at(Joint::Neck) - q;
-    if (up.norm() > 1e-9) {
-      Eigen::Vector3d chest = q + up.normalized() / 6.0;
-      chest.z() = 0.5 * (q.z() + at(Joint::Neck).z());
-      return chest;
-    }
+  if (auto chest = sixth_of_a_metre_towards_neck(p, valid)) {
+    chest->z() = 0.5 * (0.5 * (at(Joint::RHip).z() + at(Joint::LHip).z()) + at(Joint::Neck).z());
+    return chest;
   }
-  if (ok(Joint::RHip) && ok(Joint::LHip) && ok(Joint::RShoulder) && ok(Joint::LShoulder))
+  if (hips_and_shoulders(valid))
     return 0.4 * (at(Joint::RHip) + at(Joint::LHip)) + 0.1 * (at(Joint::LShoulder) + at(Joint::RShoulder));
   return std::nullopt;
 }
 
+std::optional<Eigen::Vector3d> chest_along_spine(const JointArray<Eigen::Vector3d>& p, const JointArray<bool>& valid) {
+  if (auto chest = sixth_of_a_metre_towards_neck(p, valid)) return chest;
+  if (hips_and_shoulders(valid))
+    return Eigen::Vector3d((p[index(Joint::RHip)] + p[index(Joint::LHip)]) / 3.0 +
+                           (p[index(Joint::LShoulder)] + p[index(Joint::RShoulder)]) / 6.0);
+  return std::nullopt;
+}
+
 std::optional<Eigen::Vector2d> chest_2d(const JointArray<Eigen::Vector2d>& uv, const JointArray<bool>& valid) {
-  const auto ok = [&](Joint j) { return valid[index(j)]; };
-  if (ok(Joint::RHip) && ok(Joint::LHip) && ok(Joint::RShoulder) && ok(Joint::LShoulder))
+  if (hips_and_shoulders(valid))
     return (uv[index(Joint::RHip)] + uv[index(Joint::LHip)]) / 3.0 +
            (uv[index(Joint::LShoulder)] + uv[index(Joint::RShoulder)]) / 6.0;
   return std::nullopt;

@@ -37,6 +37,7 @@ BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& option
   if (options.paper) {
     fusion_settings = tracker::fusion::paper_fusion_settings();
     detector_settings.lifting.inward_offsets = false;
+    detector_settings.lifting.chest_rule = tracker::detector::ChestRule::Original;
   }
 
   BenchResult r;

@@ -1,6 +1,9 @@
 // Joint sets: the paper's 15-joint model, COCO-17 and BODY_25, names in files, mappings, CHEST.
 #include <map>
+#include <random>
 #include <set>
+
+#include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
 
@@ -116,7 +119,7 @@ TEST(JointMappings, Coco17ToPaper15SynthesisesNeckAndChest) {
   EXPECT_EQ(missing.confidence[index(Joint::RShoulder)], 0.0f);
 }
 
-TEST(ChestRule, FirstRuleWithNeckAndHips) {
+TEST(ChestRule, FirstRuleWithNeckAndHipsAndItsPointIn3D) {
   JointArray<Eigen::Vector3d> p{};
   JointArray<bool> valid{};
   p[index(Joint::RHip)] = {0.1, 0.0, 2.0};
@@ -130,6 +133,10 @@ TEST(ChestRule, FirstRuleWithNeckAndHips) {
   EXPECT_NEAR(chest->x(), q.x() + dir.x() / 6, 1e-12);
   EXPECT_NEAR(chest->y(), q.y() + dir.y() / 6, 1e-12);
   EXPECT_NEAR(chest->z(), 0.5 * (2.1 + 2.4), 1e-12);  // z is the mean of q.z and neck.z
+  // chest_along_spine: the same point in 3D, no coordinate replaced.
+  const auto spine = chest_along_spine(p, valid);
+  ASSERT_TRUE(spine);
+  EXPECT_LT((*spine - (q + dir / 6.0)).norm(), 1e-12);
 }
 
 TEST(ChestRule, SecondRuleWithoutNeckAndNoneWithoutHips) {
@@ -146,6 +153,41 @@ TEST(ChestRule, SecondRuleWithoutNeckAndNoneWithoutHips) {
   valid[index(Joint::LHip)] = false;
   EXPECT_FALSE(chest_rule(p, valid));
   EXPECT_FALSE(chest_2d({}, valid));
+}
+
+TEST(ChestAlongSpine, MovesWithTheBodyUnderEveryRigidTransform) {
+  // A property the original's rule lacks (its z is a camera-frame coordinate): the chest of a
+  // moved body is the moved chest, for random rotations and translations.
+  JointArray<Eigen::Vector3d> p{};
+  JointArray<bool> valid{};
+  p[index(Joint::RHip)] = {0.1, 0.0, 2.0};
+  p[index(Joint::LHip)] = {-0.1, 0.05, 2.2};
+  p[index(Joint::Neck)] = {0.02, -0.5, 2.4};
+  p[index(Joint::RShoulder)] = {0.2, -0.45, 2.3};
+  p[index(Joint::LShoulder)] = {-0.2, -0.47, 2.5};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (bool with_neck : {true, false}) {
+    for (Joint j : {Joint::RHip, Joint::LHip, Joint::RShoulder, Joint::LShoulder}) valid[index(j)] = true;
+    valid[index(Joint::Neck)] = with_neck;
+    const Eigen::Vector3d base = *chest_along_spine(p, valid);
+    for (int trial = 0; trial < 50; ++trial) {
+      const Eigen::Matrix3d R =
+          Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+      const Eigen::Vector3d t(u(rng), u(rng), 3.0 + u(rng));
+      JointArray<Eigen::Vector3d> moved = p;
+      for (auto& x : moved) x = R * x + t;
+      const auto chest = chest_along_spine(moved, valid);
+      ASSERT_TRUE(chest);
+      EXPECT_LT((*chest - (R * base + t)).norm(), 1e-9) << "neck " << with_neck << ", trial " << trial;
+    }
+  }
+  // Without the neck: a third of the way from the hip centre to the shoulder centre.
+  const Eigen::Vector3d hips = 0.5 * (p[index(Joint::RHip)] + p[index(Joint::LHip)]);
+  const Eigen::Vector3d shoulders = 0.5 * (p[index(Joint::RShoulder)] + p[index(Joint::LShoulder)]);
+  EXPECT_LT((*chest_along_spine(p, valid) - (hips + (shoulders - hips) / 3.0)).norm(), 1e-12);
+  valid[index(Joint::LHip)] = false;
+  EXPECT_FALSE(chest_along_spine(p, valid));
 }
 
 TEST(Mirror, IsAnInvolutionThatSwapsSides) {

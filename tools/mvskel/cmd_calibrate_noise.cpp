@@ -18,6 +18,7 @@
 #include "mvskel/pipeline/calibration_run.hpp"
 #include "mvskel/pipeline/scene_settings.hpp"
 #include "mvskel/sim/scene/scene_loader.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_settings.hpp"
 #include "mvskel/tracker/detector/measurement_calibration.hpp"
 #include "mvskel/tracker/detector/simulated_params.hpp"
 #include "number_checks.hpp"
@@ -28,7 +29,7 @@ namespace mvskel::cli {
 namespace {
 
 struct CalibrateNoiseArgs {
-  std::string scene, output, backend, preset, sensor;
+  std::string scene, output, backend, preset, sensor, tiling;
   double duration_s = 4.0;
   double max_abs_offset_m = 0.3;
 };
@@ -43,17 +44,18 @@ std::string command_line(const CalibrateNoiseArgs& a) {
   std::string c = "mvskel calibrate-noise " + a.scene + " --duration " + fixed(a.duration_s, 1);
   if (!a.backend.empty()) c += " --backend " + a.backend;
   if (!a.preset.empty()) c += " --preset " + a.preset;
+  if (!a.tiling.empty()) c += " --tiling " + a.tiling;
   if (!a.sensor.empty()) c += " --sensor " + a.sensor;
   if (a.max_abs_offset_m != 0.3) c += " --max-offset " + fixed(a.max_abs_offset_m, 3);
   return c;
 }
 
 std::string calibration_yaml(const core::JointArray<tracker::detector::JointMeasurementFit>& fit,
-                             const CalibrateNoiseArgs& a, const std::string& backend,
+                             const CalibrateNoiseArgs& a, const std::string& backend, const std::string& tiling,
                              const pipeline::CalibrationRunSummary& run, std::size_t matched) {
   std::ostringstream out;
   out << "# Written by `" << command_line(a) << "`:\n"
-      << "# backend " << backend << (backend == "simulated" ? " (preset " + (a.preset.empty() ? std::string("of the scene") : a.preset) + ")" : std::string()) << ", " << run.captures << " captures, " << matched << "/" << run.skeletons
+      << "# backend " << backend << (backend == "simulated" ? " (preset " + (a.preset.empty() ? std::string("of the scene") : a.preset) + ")" : " (tiling " + tiling + ")") << ", " << run.captures << " captures, " << matched << "/" << run.skeletons
       << " skeletons matched to ground truth. Fitted, not tuned: docs/fusion.md section 2.\n"
       << "# Per joint: the inward offset (median along-ray distance from the lifted surface point to\n"
       << "# the true joint) and the robust spreads sigma_lateral(z) = sigma_lateral_m + lateral_per_m z\n"
@@ -85,6 +87,14 @@ int run_calibrate_noise(const CalibrateNoiseArgs& a) {
     if (!preset) throw core::InputError("--preset: unknown simulated-backend preset '" + a.preset + "'");
     settings.simulated = *preset;
   }
+  if (!a.tiling.empty()) {
+    YAML::Node cnn = settings.cnn.IsMap() ? YAML::Clone(settings.cnn) : YAML::Node(YAML::NodeType::Map);
+    cnn["tiling"] = a.tiling;
+    settings.cnn = cnn;
+  }
+  // The tiling the fit is for (and a misspelt --tiling an error before the run).
+  const std::string tiling = tracker::detector::cnn::cnn_tiling_name(
+      tracker::detector::cnn::parse_cnn_tiling(settings.cnn, a.tiling.empty() ? a.scene : "--tiling"));
   // The surface as the depth camera sees it: the offsets are what is being measured.
   settings.lifting.inward_offsets = false;
 
@@ -119,7 +129,7 @@ int run_calibrate_noise(const CalibrateNoiseArgs& a) {
                   1000.0 * f.depth_per_m2, f.lateral_samples, f.depth_samples, 100.0 * f.outlier_fraction());
     std::cout << line;
   }
-  const std::string yaml = calibration_yaml(fit, a, settings.backend, run, matched);
+  const std::string yaml = calibration_yaml(fit, a, settings.backend, tiling, run, matched);
   if (a.output.empty()) {
     std::cout << "\n" << yaml;
   } else {
@@ -139,6 +149,7 @@ const cli::Registration reg{{"calibrate-noise",
         ->check(cli::positive_number());
     app.add_option("--backend", a->backend, "Detector backend instead of the scene's (simulated, movenet, ...)");
     app.add_option("--preset", a->preset, "Simulated-backend preset instead of the scene's (perfect, openpose_like, harsh)");
+    app.add_option("--tiling", a->tiling, "CNN backends: the tiling instead of the scene's (full_frame, tiles_2x1, person_crops)");
     app.add_option("--sensor", a->sensor, "Replace every camera's sensor model by this preset (ideal, kinect_v2, ...)");
     app.add_option("--max-offset", a->max_abs_offset_m,
                    "Lifted depths farther than this (m) from the offset are another surface, default 0.3")

@@ -37,7 +37,7 @@ TEST(DetectorSettings, AbsentSectionGivesTheDefaults) {
   EXPECT_DOUBLE_EQ(s.lifting.min_depth_m, 0.001);
   EXPECT_DOUBLE_EQ(s.lifting.max_depth_deviation_m, 0.8);
   EXPECT_EQ(s.lifting.min_valid_joints, 8);
-  EXPECT_TRUE(s.lifting.chest_rule);
+  EXPECT_EQ(s.lifting.chest_rule, ChestRule::AlongSpine);
   // Beyond the paper: the inward offsets are on, at the values fitted for the simulated backend.
   EXPECT_TRUE(s.lifting.inward_offsets);
   EXPECT_FALSE(s.inward_offsets_given);
@@ -74,6 +74,26 @@ TEST(DetectorSettings, EachSimulatedPresetHasItsOwnFitAndTheCnnBackendsShareMove
   EXPECT_EQ(openpose_like.lifting_for("simulated").inward_offset_m, DetectorSettings::fitted_lifting("simulated").inward_offset_m);
 }
 
+TEST(DetectorSettings, TheCnnTilingPicksMoveNetsFitForIt) {
+  // PersonCrops (the default) roughly halves MoveNet's pixel error, so its fit is its own.
+  EXPECT_EQ(parse("detector: {backend: cnn}\n").calibration(), "movenet");
+  EXPECT_EQ(parse("detector: {backend: cnn, cnn: {tiling: person_crops}}\n").calibration(), "movenet");
+  const auto full = parse("detector: {backend: cnn, cnn: {tiling: full_frame}}\n");
+  EXPECT_EQ(full.calibration(), "movenet_full_frame");
+  EXPECT_EQ(parse("detector: {backend: movenet, cnn: {tiling: tiles_2x1}}\n").calibration(), "movenet_full_frame");
+  EXPECT_EQ(full.calibration("simulated"), "simulated") << "the simulated backend has no tiling";
+  EXPECT_EQ(full.lifting_for("cnn").inward_offset_m, DetectorSettings::fitted_lifting("movenet_full_frame").inward_offset_m);
+  EXPECT_NE(DetectorSettings::fitted_lifting("movenet_full_frame").inward_offset_m,
+            DetectorSettings::fitted_lifting("movenet").inward_offset_m);
+  try {
+    (void)parse("detector:\n  backend: cnn\n  cnn: {tiling: quarters}\n").calibration();
+    FAIL() << "expected an InputError";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("detector.cnn.tiling"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("quarters"), std::string::npos) << e.what();
+  }
+}
+
 TEST(DetectorSettings, PresetThenOverridesWhateverTheKeyOrder) {
   const auto s = parse(R"(
 detector:
@@ -89,7 +109,7 @@ detector:
     epsilon_px_at_1080p: 9
     window: square
     min_valid_joints: 5
-    chest_rule: false
+    chest_rule: off
     inward_offsets: true
     inward_offset_m: {head: 0.09, chest: 0.12}
 )");
@@ -104,7 +124,7 @@ detector:
   EXPECT_DOUBLE_EQ(s.lifting.epsilon_px_at_1080p, 9);
   EXPECT_EQ(s.lifting.window, DepthWindow::Square);
   EXPECT_EQ(s.lifting.min_valid_joints, 5);
-  EXPECT_FALSE(s.lifting.chest_rule);
+  EXPECT_EQ(s.lifting.chest_rule, ChestRule::Off);
   EXPECT_TRUE(s.lifting.inward_offsets);
   EXPECT_DOUBLE_EQ(s.lifting.inward_offset_m[core::index(core::Joint::Head)], 0.09);
   EXPECT_DOUBLE_EQ(s.lifting.inward_offset_m[core::index(core::Joint::Chest)], 0.12);

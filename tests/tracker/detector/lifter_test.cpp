@@ -240,9 +240,14 @@ TEST(Lifter, ChestRuleFillsAMissingChestFromTheLiftedJoints) {
   EXPECT_LT((chest.p_camera_m - *expected).norm(), 1e-12);
   EXPECT_LT((chest.uv_px - core::project(w.scene.camera, *expected)).norm(), 1e-9);
   EXPECT_FLOAT_EQ(chest.confidence, 1.0f);
+  // Along the spine: core chest_along_spine on the same joints.
+  LifterSettings spine;
+  spine.chest_rule = ChestRule::AlongSpine;
+  ASSERT_TRUE(Lifter(w.scene.camera, spine).lift(s, w.frame.registered_depth_m, out));
+  EXPECT_LT((out.joints[core::index(core::Joint::Chest)].p_camera_m - *core::chest_along_spine(p, valid)).norm(), 1e-12);
   // Switched off: no chest.
   LifterSettings off;
-  off.chest_rule = false;
+  off.chest_rule = ChestRule::Off;
   ASSERT_TRUE(Lifter(w.scene.camera, off).lift(s, w.frame.registered_depth_m, out));
   EXPECT_FALSE(out.joints[core::index(core::Joint::Chest)].valid);
   // A chest the backend gave is lifted, not replaced.

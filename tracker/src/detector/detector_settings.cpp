@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "detector/simulated_fields.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_settings.hpp"
 #include "fitted_calibration.hpp"
 #include "joint_table.hpp"
 #include "mvskel/core/error.hpp"
@@ -95,7 +96,9 @@ void parse_lifting(const Value& section, LifterSettings& out) {
     out.min_valid_joints = static_cast<int>(v->as_integer(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
     checked(*v);
   }
-  out.chest_rule = r.boolean_or("chest_rule", out.chest_rule);
+  if (auto v = r.find("chest_rule"))
+    out.chest_rule = v->as_enum<ChestRule>(
+        {{"off", ChestRule::Off}, {"original", ChestRule::Original}, {"along_spine", ChestRule::AlongSpine}}, "chest_rule");
   out.inward_offsets = r.boolean_or("inward_offsets", out.inward_offsets);
   if (auto t = r.find("inward_offset_m")) {
     out.inward_offset_m.fill(0.0);  // joints the table leaves out have no offset
@@ -133,6 +136,7 @@ LifterSettings DetectorSettings::fitted_lifting(std::string_view backend) {
     it = cache.emplace(std::string(name), offsets).first;
   }
   LifterSettings s;
+  s.chest_rule = ChestRule::AlongSpine;  // the offsets put hips and neck at joint centres: no depth to replace
   s.inward_offsets = true;
   s.inward_offset_m = it->second;
   return s;
@@ -140,16 +144,19 @@ LifterSettings DetectorSettings::fitted_lifting(std::string_view backend) {
 
 LifterSettings DetectorSettings::lifting_for(std::string_view b) const {
   LifterSettings s = lifting;
-  if (!inward_offsets_given) s.inward_offset_m = fitted_lifting(calibration_for_backend(b, simulated.preset)).inward_offset_m;
+  if (!inward_offsets_given) s.inward_offset_m = fitted_lifting(calibration(b)).inward_offset_m;
   return s;
 }
 
 std::string_view DetectorSettings::calibration(std::string_view b) const {
-  return calibration_for_backend(b.empty() ? std::string_view(backend) : b, simulated.preset);
+  const std::string_view name = b.empty() ? std::string_view(backend) : b;
+  if (name == "simulated") return calibration_for_backend(name, simulated.preset);
+  return calibration_for_backend(name, cnn::cnn_tiling_name(cnn::parse_cnn_tiling(cnn, file)));
 }
 
 DetectorSettings parse_detector_settings(const YAML::Node& node, const std::string& file) {
   DetectorSettings out;
+  out.file = file;
   MapReader r = Value(node, file, "detector").as_map_or_empty({"backend", "seed", "simulated", "cnn", "lifting"});
   if (auto b = r.find("backend")) {
     // cnn: the model is `cnn.model`; movenet / posenet / openpose name it here.

@@ -125,14 +125,15 @@ bool Lifter::lift(const Skeleton2D& sk, const cv::Mat& depth, core::DetectedSkel
     }
 
   core::DetectedJoint& chest = out.joints[core::index(core::Joint::Chest)];
-  if (s.chest_rule && !chest.valid) {
+  if (s.chest_rule != ChestRule::Off && !chest.valid) {
     core::JointArray<Eigen::Vector3d> p;
     core::JointArray<bool> valid;
     for (int j = 0; j < core::kNumJoints; ++j) {
       p[j] = out.joints[j].p_camera_m;
       valid[j] = out.joints[j].valid;
     }
-    if (auto c = core::chest_rule(p, valid); c && c->z() > 0) {
+    const auto c = s.chest_rule == ChestRule::Original ? core::chest_rule(p, valid) : core::chest_along_spine(p, valid);
+    if (c && c->z() > 0) {
       // Confidence of a synthesised joint: the weakest of its sources (as core coco17_to_paper15).
       const auto conf = [&](core::Joint j) { return out.joints[core::index(j)].confidence; };
       const bool first_rule = valid[core::index(core::Joint::Neck)] && valid[core::index(core::Joint::RHip)] &&

@@ -72,6 +72,15 @@ KeypointSet<2> coco17_to_paper15(const std::array<Eigen::Vector2d, 17>& uv_px,
 // 0.4 (rhip + lhip) + 0.1 (lshoulder + rshoulder). Returns nullopt when neither applies.
 std::optional<Eigen::Vector3d> chest_rule(const JointArray<Eigen::Vector3d>& p_camera,
                                           const JointArray<bool>& valid);
+// CHEST where the ground truth puts it (scenes/rigs: 1/6 m above the hip centre along the spine),
+// in 3D on camera-frame points in metres: with NECK and both hips valid, q + normalize(neck - q)/6;
+// otherwise, with both hips and both shoulders, chest_2d's weights, a third of the way from the hip
+// centre to the shoulder centre. Unlike chest_rule no coordinate is replaced: the original's
+// z = mean(q.z, neck.z) puts CHEST at the depth half-way to the neck's while it lies a third of the
+// way there, an error along the ray of a sixth of the hip-to-neck depth difference, which a camera
+// looking down on a person makes large (docs/detector.md). Returns nullopt when neither applies.
+std::optional<Eigen::Vector3d> chest_along_spine(const JointArray<Eigen::Vector3d>& p_camera,
+                                                 const JointArray<bool>& valid);
 // The 2D counterpart used to place CHEST in the image, with both hips and both shoulders: the
 // first rule's point, 1/6 m from the hip centre towards the shoulders, taking the hip-centre to
 // shoulder-centre distance as 0.5 m (0.288 of the standing height by Drillis & Contini's segment

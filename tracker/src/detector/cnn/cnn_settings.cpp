@@ -57,7 +57,18 @@ OpenPoseSettings parse_openpose(const core::yaml::Value& value, const std::strin
   return s;
 }
 
+CnnTiling tiling_value(const core::yaml::Value& v) {
+  return v.as_enum<CnnTiling>({{cnn_tiling_name(CnnTiling::FullFrame), CnnTiling::FullFrame},
+                               {cnn_tiling_name(CnnTiling::Tiles2x1), CnnTiling::Tiles2x1},
+                               {cnn_tiling_name(CnnTiling::PersonCrops), CnnTiling::PersonCrops}});
+}
+
 }  // namespace
+
+CnnTiling parse_cnn_tiling(const YAML::Node& node, const std::string& file) {
+  if (!node.IsDefined() || node.IsNull() || !node.IsMap() || !node["tiling"].IsDefined()) return CnnSettings{}.tiling;
+  return tiling_value(core::yaml::Value(node["tiling"], file, "detector.cnn.tiling"));
+}
 
 CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file, std::optional<CnnModel> backend_model) {
   CnnSettings s;
@@ -93,10 +104,7 @@ CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file, 
     if (s.model != CnnModel::OpenPose && s.max_people > 6)
       v->fail("at most 6 for " + std::string(cnn_model_name(s.model)) + " (MoveNet MultiPose's maximum per inference)");
   }
-  if (auto v = m.find("tiling"))
-    s.tiling = v->as_enum<CnnTiling>({{"full_frame", CnnTiling::FullFrame},
-                                      {"tiles_2x1", CnnTiling::Tiles2x1},
-                                      {"person_crops", CnnTiling::PersonCrops}});
+  if (auto v = m.find("tiling")) s.tiling = tiling_value(*v);
   s.tile_overlap = m.number_or("tile_overlap", s.tile_overlap, Range::half_open(0.0, 0.5));
   s.crop_margin = m.number_or("crop_margin", s.crop_margin, Range::closed(0.0, 2.0));
   s.duplicate_iou = m.number_or("duplicate_iou", s.duplicate_iou, Range::probability());
@@ -111,6 +119,10 @@ CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file, 
   }
   m.finish();
   return s;
+}
+
+const char* cnn_tiling_name(CnnTiling t) {
+  return t == CnnTiling::FullFrame ? "full_frame" : t == CnnTiling::Tiles2x1 ? "tiles_2x1" : "person_crops";
 }
 
 const char* cnn_model_name(CnnModel m) {

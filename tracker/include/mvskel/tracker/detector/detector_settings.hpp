@@ -32,6 +32,7 @@ struct DetectorSettings {
   std::optional<std::uint64_t> seed;  // the simulated backend's seed; unset = the scene's seed
   SimulatedBackendParams simulated = *simulated_backend_preset("openpose_like");
   YAML::Node cnn;                     // the `cnn:` subsection, unparsed (null when absent)
+  std::string file;                   // the scene file the settings came from (error messages)
   // The scene's lifting settings. Unless the scene gives `inward_offset_m`, the offsets are the
   // ones fitted for the backend (offsets_for_backend below; docs/detector.md "Inward offsets").
   LifterSettings lifting = fitted_lifting("simulated");
@@ -45,8 +46,10 @@ struct DetectorSettings {
   // its preset's).
   LifterSettings lifting_for(std::string_view backend) const;
   // The name of the compiled-in calibration (tracker/calibration/<name>.yaml) that models this
-  // detector run with `backend` (empty: these settings' own backend): the one to hand to
-  // fusion::parse_fusion_settings, so the fusion's noise matches the detector's error.
+  // detector run with `backend` (empty: these settings' own backend; the simulated backend's
+  // preset or the CNN's `cnn.tiling` picks among a backend's fits): the one to hand to
+  // fusion::parse_fusion_settings, so the fusion's noise matches the detector's error. A malformed
+  // `cnn.tiling` is an InputError at its line.
   std::string_view calibration(std::string_view backend = {}) const;
 };
 

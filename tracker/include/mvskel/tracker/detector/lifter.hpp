@@ -19,6 +19,13 @@ enum class DepthWindow {
   Square,  // the original code's +-epsilon window (Chebyshev distance <= epsilon)
 };
 
+// How the lifter synthesises CHEST when the backend gives none.
+enum class ChestRule {
+  Off,         // no CHEST
+  Original,    // core chest_rule: the original's, depth replaced by the hips' and neck's mean
+  AlongSpine,  // core chest_along_spine: the same point in 3D, as the ground truth defines CHEST
+};
+
 struct LifterSettings {
   // Window radius at 1080p; scaled by colour height / 1080 (3.5 px at 960x540). 7 px is the
   // original code's +-7 window.
@@ -29,7 +36,7 @@ struct LifterSettings {
   double min_depth_m = 0.001;          // Z < 1 mm: invalid
   double max_depth_deviation_m = 0.8;  // |Z - median joint depth of the skeleton| > 0.8 m: invalid
   int min_valid_joints = 8;            // fewer measured valid joints: the skeleton is dropped
-  bool chest_rule = true;              // synthesise CHEST (core chest_rule) when none is valid
+  ChestRule chest_rule = ChestRule::Original;  // CHEST when the backend gives no valid one
   // Beyond the paper (off by default): move each valid joint from the body surface inward along
   // the viewing ray by inward_offset_m[joint] metres (estimated by estimate_joint_offsets).
   bool inward_offsets = false;

@@ -64,7 +64,9 @@ struct CnnSettings {
   // keypoint score. 0.2 is our choice (the model cards give none), see docs/cnn-backend.md.
   float person_threshold = 0.2f;
   int max_people = 6;  // MoveNet MultiPose decodes at most 6 people per inference (OpenPose: up to 96)
-  CnnTiling tiling = CnnTiling::FullFrame;
+  // PersonCrops by default: re-detecting each person in a crop of its own halves MoveNet's 2D error on
+  // rendered Kinect frames (docs/cnn-backend.md: median 9.2 -> 4.7 px) for one more inference per person.
+  CnnTiling tiling = CnnTiling::PersonCrops;
   double tile_overlap = 0.1;  // Tiles2x1: each half extends this fraction of the width past the middle
   double crop_margin = 0.25;  // PersonCrops: the crop is the person's box grown by this on each side
   // Two detections (from overlapping tiles or crops) are the same person when the boxes around
@@ -77,6 +79,9 @@ struct CnnSettings {
   double posenet_nms_radius_px = 20.0;
   OpenPoseSettings openpose;  // model == OpenPose only
 };
+
+// "full_frame", "tiles_2x1", "person_crops": the scene file's names.
+const char* cnn_tiling_name(CnnTiling tiling);
 
 // $MVSKEL_MODELS_DIR if set, else $HOME/.cache/mvskel/models (where `make models` writes).
 std::string default_models_dir();
@@ -94,5 +99,9 @@ std::string default_model_path(CnnModel model);
 // directory of `file`.
 CnnSettings parse_cnn_settings(const YAML::Node& node, const std::string& file,
                                std::optional<CnnModel> backend_model = std::nullopt);
+// The `tiling` of that section alone (CnnSettings' default when absent or null), with the same
+// names and errors as parse_cnn_settings; the measurement model is chosen by it before a backend
+// exists (DetectorSettings::calibration).
+CnnTiling parse_cnn_tiling(const YAML::Node& node, const std::string& file);
 
 }  // namespace mvskel::tracker::detector::cnn
