@@ -39,6 +39,7 @@ BenchReportFiles write_bench_report(const std::filesystem::path& dir, const Benc
                            {"joints_reset_by_gate", r.fusion_stats.joints_reset_by_gate},
                            {"joints_reset_by_depth", r.fusion_stats.joints_reset_by_depth},
                            {"skeletons_explained", r.fusion_stats.skeletons_explained},
+                           {"bone_length_updates", r.fusion_stats.bone_length_updates},
                            {"chains_mirrored", r.fusion_stats.chains_mirrored},
                            {"track_chains_flipped", r.fusion_stats.track_chains_flipped}};
   report.info["latency"] = {{"buffering_s", stats_json(r.buffering_latency_s)},

@@ -29,7 +29,8 @@ using Clock = std::chrono::steady_clock;
   X(detections_received) X(detections_applied) X(detections_dropped_late) X(skeletons_received)               \
   X(skeletons_associated) X(skeletons_unusable) X(skeletons_rejected) X(skeletons_duplicate) X(tracks_created) \
   X(tracks_removed) X(tracks_refused_full) X(joints_gated_out) X(joints_reset_by_gate) X(chains_mirrored)     \
-  X(track_chains_flipped) X(max_tracks_alive) X(joints_reset_by_depth) X(skeletons_explained)
+  X(track_chains_flipped) X(max_tracks_alive) X(joints_reset_by_depth) X(skeletons_explained)            \
+  X(bone_length_updates)
 
 // Wall-clock durations in fixed bins, so that memory stays flat however long the node runs:
 // quantiles to one bin, the largest exactly.

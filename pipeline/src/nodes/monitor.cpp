@@ -277,6 +277,7 @@ BenchResult Monitor::result() {
         MVSKEL_FROM_JSON(chains_mirrored) MVSKEL_FROM_JSON(track_chains_flipped)
         MVSKEL_FROM_JSON(max_tracks_alive)
         MVSKEL_FROM_JSON(joints_reset_by_depth) MVSKEL_FROM_JSON(skeletons_explained)
+        MVSKEL_FROM_JSON(bone_length_updates)
 #undef MVSKEL_FROM_JSON
       }
     }

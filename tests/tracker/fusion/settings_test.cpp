@@ -43,6 +43,8 @@ tracker:
     max_output_sigma_m: 0.3
     left_right_gate_probability: 0.99
     left_right_track_flip_after: 3
+    bone_length_sigma_m: 0.05
+    bone_length_min_samples: 9
     measurement: position
     noise: {sigma_lateral_m: 0.01, sigma_depth_m: 0.02, lateral_per_m: 0.003, depth_per_m2: 0.004,
             joints: {r_wrist: {sigma_depth_m: 0.05}}, depth_gate_probability: 0.9, bearing_min_confidence: 0.6,
@@ -66,6 +68,8 @@ tracker:
   EXPECT_EQ(s.joint_filter.max_output_sigma_m, 0.3);
   EXPECT_EQ(s.joint_filter.left_right_gate_probability, 0.99);
   EXPECT_EQ(s.joint_filter.left_right_track_flip_after, 3);
+  EXPECT_EQ(s.joint_filter.bone_length_sigma_m, 0.05);
+  EXPECT_EQ(s.joint_filter.bone_length_min_samples, 9);
   EXPECT_EQ(s.joint_filter.noise.kind, MeasurementKind::Position);
   for (const JointNoise& n : s.joint_filter.noise.joint) {
     EXPECT_EQ(n.sigma_lateral_m, 0.01);
@@ -108,6 +112,7 @@ TEST(FusionSettings, DefaultsAreTheCompiledInFitAndThePaperPresetIsTheOriginal) 
   const FusionSettings p = parse("tracker:\n  late_window_s: 0.2\n  preset: paper\n");
   EXPECT_EQ(p.joint_filter.noise.kind, MeasurementKind::Position);
   EXPECT_EQ(p.joint_filter.outlier_gate_probability, 0.0);
+  EXPECT_EQ(p.joint_filter.bone_length_sigma_m, 0.0) << "the original has no bone-length prior";
   EXPECT_DOUBLE_EQ(p.joint_filter.accel_psd_m2ps3, 100.0 / 30.0) << "the original's process noise";
   EXPECT_EQ(p.late_window_s, 0.2);
   for (const JointNoise& n : p.joint_filter.noise.joint) {

@@ -89,7 +89,8 @@ void parse_noise(const core::yaml::Value& v, MeasurementNoise& o) {
 void parse_joint_filter(const core::yaml::Value& v, JointFilterSettings& o) {
   MapReader j = v.as_map({"accel_psd_m2ps3", "measurement", "noise", "initial_velocity_variance_m2ps2", "reset_after_s",
                           "max_output_sigma_m", "outlier_gate_probability", "outlier_reset_after",
-                          "left_right_gate_probability", "left_right_track_flip_after", "ukf"});
+                          "left_right_gate_probability", "left_right_track_flip_after", "bone_length_sigma_m",
+                          "bone_length_min_samples", "ukf"});
   o.accel_psd_m2ps3 = j.number_or("accel_psd_m2ps3", o.accel_psd_m2ps3, Range::left_open(0.0, kBig));
   o.initial_velocity_variance_m2ps2 =
       j.number_or("initial_velocity_variance_m2ps2", o.initial_velocity_variance_m2ps2, Range::left_open(0.0, kBig));
@@ -103,6 +104,8 @@ void parse_joint_filter(const core::yaml::Value& v, JointFilterSettings& o) {
   o.left_right_gate_probability =
       j.number_or("left_right_gate_probability", o.left_right_gate_probability, Range::half_open(0.0, 1.0));
   o.left_right_track_flip_after = j.int_or("left_right_track_flip_after", o.left_right_track_flip_after, 1, 1000000);
+  o.bone_length_sigma_m = j.number_or("bone_length_sigma_m", o.bone_length_sigma_m, Range::closed(0.0, 1.0));
+  o.bone_length_min_samples = j.int_or("bone_length_min_samples", o.bone_length_min_samples, 1, 1000000);
   if (auto m = j.find("measurement"))
     o.noise.kind = m->as_enum<MeasurementKind>(
         {{"bearing", MeasurementKind::Bearing}, {"position", MeasurementKind::Position}}, "measurement");
@@ -165,6 +168,7 @@ FusionSettings paper_fusion_settings() {
   s.joint_filter.noise.joint = MeasurementNoise::isotropic_paper_noise();
   s.joint_filter.accel_psd_m2ps3 = kPaperAccelPsd_m2ps3;
   s.joint_filter.outlier_gate_probability = 0.0;
+  s.joint_filter.bone_length_sigma_m = 0.0;
   s.joint_filter.max_output_sigma_m = 1e9;
   return s;
 }

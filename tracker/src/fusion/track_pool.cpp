@@ -53,6 +53,7 @@ TrackState* TrackPool::start(double t) {
   tr.gated_run.fill(0);
   tr.depth_refused_run.fill(0);
   tr.mirrored_run.fill(0);
+  tr.bone_lengths.fill(BoneLengthSamples{});
   for (auto& set : tr.maf)
     for (auto& m : set) m.clear();
   alive_.push_back(slot);

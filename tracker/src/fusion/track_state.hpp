@@ -17,6 +17,28 @@
 
 namespace mvskel::tracker::fusion {
 
+// The limb bones of the bone-length prior, parent joint first (JointFilterSettings::bone_length_sigma_m).
+struct Bone {
+  core::Joint parent, child;
+};
+inline constexpr std::array<Bone, 8> kBones{{{core::Joint::RShoulder, core::Joint::RElbow},
+                                             {core::Joint::RElbow, core::Joint::RWrist},
+                                             {core::Joint::LShoulder, core::Joint::LElbow},
+                                             {core::Joint::LElbow, core::Joint::LWrist},
+                                             {core::Joint::RHip, core::Joint::RKnee},
+                                             {core::Joint::RKnee, core::Joint::RAnkle},
+                                             {core::Joint::LHip, core::Joint::LKnee},
+                                             {core::Joint::LKnee, core::Joint::LAnkle}}};
+// The lengths a track's bone estimate is the median of: its last this many (a few seconds of a
+// person seen by one camera at 30 Hz), so that a relabelled or restarted limb is forgotten.
+inline constexpr std::size_t kBoneLengthWindow = 63;
+
+// One bone's last lengths (a ring) and how many were ever taken.
+struct BoneLengthSamples {
+  std::array<float, kBoneLengthWindow> m{};
+  std::uint64_t taken = 0;
+};
+
 struct TrackState {
   bool alive = false;
   std::uint64_t id = 0;
@@ -30,6 +52,7 @@ struct TrackState {
   core::JointArray<int> depth_refused_run{};  // consecutive lifted depths refused by the depth check, per joint
   std::array<int, kLimbChains.size()> mirrored_run{};  // consecutive detections with the chain mirrored
   std::vector<core::JointArray<MovingAverage>> maf;    // one set per MAF window, allocated with the slot
+  std::array<BoneLengthSamples, kBones.size()> bone_lengths{};
 };
 
 // A joint's filter is running at t: started, and last seen within reset_after_s. Otherwise its

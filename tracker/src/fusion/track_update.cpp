@@ -23,13 +23,56 @@ void TrackUpdater::update_joints(TrackState& tr, WorldSkeleton& w, double t, Fus
     if (jf.noise.kind == MeasurementKind::Bearing) update_bearing_joint(tr, w, i, t, stats);
     else update_position_joint(tr, w, i, t, stats);
   }
+  if (jf.bone_length_sigma_m > 0.0) constrain_bones(tr, t, stats);
   ++tr.detections;
   tr.last_seen_s = std::max(tr.last_seen_s, t);
   tr.validated = tr.validated || tr.detections >= s_.life_cycle.validate_after;
 }
 
+void TrackUpdater::constrain_bones(TrackState& tr, double t, FusionStats& stats) {
+  const JointFilterSettings& jf = s_.joint_filter;
+  std::array<float, kBoneLengthWindow> sorted;
+  for (std::size_t b = 0; b < kBones.size(); ++b) {
+    const int p = core::index(kBones[b].parent), c = core::index(kBones[b].child);
+    // Both ends observed now: both filters were updated at t (a bearing counts), so their means
+    // are this instant's fused estimate.
+    if (tr.joint_seen_s[p] != t || tr.joint_seen_s[c] != t) continue;
+    JointUkf& child = tr.ukf[c];
+    if (!tr.ukf[p].initialised() || !child.initialised() || child.stamp_s() != t || tr.ukf[p].stamp_s() != t) continue;
+    const Eigen::Vector3d parent_m = tr.ukf[p].x().head<3>();
+    BoneLengthSamples& samples = tr.bone_lengths[b];
+    samples.m[samples.taken % kBoneLengthWindow] = static_cast<float>((child.x().head<3>() - parent_m).norm());
+    ++samples.taken;
+    if (samples.taken < static_cast<std::uint64_t>(jf.bone_length_min_samples)) continue;
+    const std::size_t n = std::min<std::size_t>(samples.taken, kBoneLengthWindow);
+    std::copy_n(samples.m.begin(), n, sorted.begin());
+    float* mid = sorted.data() + n / 2;
+    std::nth_element(sorted.data(), mid, sorted.data() + n);
+    // The child's distance from the parent's position, as update_range's distance from a
+    // "camera" centred on the parent (the parent's own spread is left out: it is shared by the
+    // whole limb and moves the child with it).
+    Eigen::Isometry3d T_parent_world = Eigen::Isometry3d::Identity();
+    T_parent_world.translation() = -parent_m;
+    child.update_range(T_parent_world, static_cast<double>(*mid), jf.bone_length_sigma_m);
+    ++stats.bone_length_updates;
+  }
+}
+
+namespace {
+
+// Drops the learned lengths of the bones that end at `joint`.
+void forget_bones(TrackState& tr, int joint) {
+  for (std::size_t b = 0; b < kBones.size(); ++b)
+    if (core::index(kBones[b].parent) == joint || core::index(kBones[b].child) == joint) tr.bone_lengths[b] = {};
+}
+
+}  // namespace
+
 void TrackUpdater::restart(TrackState& tr, int i, double t, const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
   tr.ukf[i].initialise(t, p, R, s_.joint_filter.initial_velocity_variance_m2ps2);
+  // A restarted filter is a new estimate of the joint: lengths learned from the one it replaces
+  // would pull it back to where the filter had lost it.
+  forget_bones(tr, i);
   tr.depth_refused_run[i] = 0;
   for (auto& set : tr.maf) set[i].clear();
 }
@@ -168,6 +211,8 @@ void TrackUpdater::check_left_right(TrackState& tr, WorldSkeleton& w, double t, 
       std::swap(tr.joint_seen_s[r], tr.joint_seen_s[l]);
       std::swap(tr.gated_run[r], tr.gated_run[l]);
       std::swap(tr.depth_refused_run[r], tr.depth_refused_run[l]);
+      forget_bones(tr, r);
+      forget_bones(tr, l);
       for (auto& set : tr.maf) std::swap(set[r], set[l]);
     }
     tr.mirrored_run[c] = 0;

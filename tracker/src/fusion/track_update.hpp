@@ -33,6 +33,10 @@ class TrackUpdater {
   // One joint under each measurement model (fusion_settings.hpp MeasurementKind).
   void update_position_joint(TrackState& track, WorldSkeleton& skeleton, int joint, double t, FusionStats& stats);
   void update_bearing_joint(TrackState& track, WorldSkeleton& skeleton, int joint, double t, FusionStats& stats);
+  // The bone-length prior: each bone both of whose ends were observed at t adds its fused length
+  // to its samples; with enough of them, the child's filter gets the median as a range from the
+  // parent's fused position.
+  void constrain_bones(TrackState& track, double t, FusionStats& stats);
   // Starts a joint's filter at p with covariance R (its baselines restart too).
   void restart(TrackState& track, int joint, double t, const Eigen::Vector3d& p_world_m, const Eigen::Matrix3d& R_m2);
   // The joint was seen at t: its gate run ends, and the baselines get the lifted point if given.

@@ -50,6 +50,9 @@ struct FusionStats {
   // Unassociated skeletons most of whose joints lie where a live track's joints are: a fragment of
   // a tracked person (or of two), not a new one (docs/fusion.md section 5).
   std::uint64_t skeletons_explained = 0;
+  // Pseudo-measurements of a limb end's distance from its parent joint (the bone-length prior,
+  // joint_filter.bone_length_sigma_m).
+  std::uint64_t bone_length_updates = 0;
   std::size_t max_tracks_alive = 0;
 };
 

@@ -113,6 +113,18 @@ struct JointFilterSettings {
   // loses a little on the simulated OpenPose-like detector (docs/fusion.md section 4); 0.999 on.
   double left_right_gate_probability = 0.0;
   int left_right_track_flip_after = 5;
+  // Bone-length prior (beyond the paper): a person's limb bones (upper arms, forearms, thighs,
+  // shanks: kBones) keep their length. Each track estimates each bone's length online, the median
+  // of its last kBoneLengthWindow fused lengths taken when both ends were observed; from
+  // bone_length_min_samples on, every update ends with a pseudo-measurement of the child joint's
+  // distance from its parent's fused position: that median, with noise bone_length_sigma_m
+  // (FusionStats::bone_length_updates). It pulls a limb end lifted onto the wall behind, or slid
+  // along a ray, back towards the sphere its bone allows. 0 switches it off (the paper's system).
+  // 3 cm: the best of a grid (0.01, 0.02, 0.03, 0.04, 0.06) on the training scene with the
+  // openpose_like detector, then confirmed there with MoveNet and with the perfect detector
+  // (docs/fusion.md section 4).
+  double bone_length_sigma_m = 0.03;
+  int bone_length_min_samples = 15;
   UkfParams ukf;
 };
 
