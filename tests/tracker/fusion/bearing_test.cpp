@@ -92,12 +92,9 @@ TEST(BearingModel, AJointWithoutDepthIsUpdatedByItsBearingAlone) {
 
 TEST(BearingModel, APersistentDepthFromTheOnlyCameraIsTakenOnceTheCheckOpens) {
   // With one camera nothing contradicts the depth: refused at first, it is taken as the filter's
-  // along-ray spread grows, so the track follows what its only camera reports. (The depth check
-  // alone: the bone-length prior, below, keeps the wrist by its elbow instead.)
+  // along-ray spread grows, so the track follows what its only camera reports.
   const core::CameraRig rig = test::synthetic::ring_rig(1);
-  FusionSettings s;
-  s.joint_filter.bone_length_sigma_m = 0.0;
-  Fusion fusion(rig, s);
+  Fusion fusion(rig, FusionSettings{});
   const Eigen::Vector3d wrist = wrist_at(fusion, with_far_wrist(rig, 1.0, 1000), 3.0);
   EXPECT_GT(fusion.stats().depths_rejected, 0u);
   EXPECT_EQ(fusion.stats().joints_reset_by_depth, 0u) << "with one camera a restart onto the wall would stay";
@@ -106,15 +103,17 @@ TEST(BearingModel, APersistentDepthFromTheOnlyCameraIsTakenOnceTheCheckOpens) {
   EXPECT_LT((wrist - T * (p_cam + p_cam.normalized())).norm(), 0.05);
 }
 
-TEST(BearingModel, WithTheBoneLengthPriorAPersistentDepthOneMetreBehindTheElbowIsNeverTaken) {
-  // The same camera and wrist with the defaults: the prior holds the wrist at its forearm's length
-  // from the elbow, so its along-ray spread never grows enough for the depth check to open.
+TEST(BearingModel, TheBoneLengthPriorWaitsForASecondCamera) {
+  // With one camera the prior would be a refused limb end's only along-ray information (a wrong
+  // elbow would carry the wrist along): it does not act, and the run is the one without it.
   const core::CameraRig rig = test::synthetic::ring_rig(1);
-  Fusion fusion(rig, FusionSettings{});
-  const Eigen::Vector3d wrist = wrist_at(fusion, with_far_wrist(rig, 1.0, 1000), 3.0);
-  EXPECT_GT(fusion.stats().bone_length_updates, 0u);
-  EXPECT_GT(fusion.stats().depths_rejected, 50u);
-  EXPECT_LT((wrist - standing().joint_world(core::Joint::RWrist, 3.0)).norm(), 0.15);
+  FusionSettings off;
+  off.joint_filter.bone_length_sigma_m = 0.0;
+  Fusion with_default(rig, FusionSettings{}), without(rig, off);
+  const auto detections = with_far_wrist(rig, 1.0, 1000);
+  EXPECT_EQ(wrist_at(with_default, detections, 3.0), wrist_at(without, detections, 3.0));
+  EXPECT_EQ(with_default.stats().bone_length_updates, 0u);
+  EXPECT_EQ(with_default.stats().depths_applied, without.stats().depths_applied);
 }
 
 TEST(BearingModel, AFilterThatEveryDepthContradictsRestartsAtTheLiftedPoint) {

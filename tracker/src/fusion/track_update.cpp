@@ -8,7 +8,10 @@
 namespace mvskel::tracker::fusion {
 
 TrackUpdater::TrackUpdater(const FusionSettings& settings, const FusionGates& gates, int cameras)
-    : s_(settings), gates_(gates), restart_on_refused_depths_(cameras >= 2) {}
+    : s_(settings),
+      gates_(gates),
+      restart_on_refused_depths_(cameras >= 2),
+      bone_length_prior_(cameras >= 2 && settings.joint_filter.bone_length_sigma_m > 0.0) {}
 
 void TrackUpdater::update(TrackState& tr, WorldSkeleton& w, double t, FusionStats& stats) {
   tr.centroid.predict(t, s_.association.centroid_accel_psd_m2ps3);
@@ -23,7 +26,7 @@ void TrackUpdater::update_joints(TrackState& tr, WorldSkeleton& w, double t, Fus
     if (jf.noise.kind == MeasurementKind::Bearing) update_bearing_joint(tr, w, i, t, stats);
     else update_position_joint(tr, w, i, t, stats);
   }
-  if (jf.bone_length_sigma_m > 0.0) constrain_bones(tr, t, stats);
+  if (bone_length_prior_) constrain_bones(tr, t, stats);
   ++tr.detections;
   tr.last_seen_s = std::max(tr.last_seen_s, t);
   tr.validated = tr.validated || tr.detections >= s_.life_cycle.validate_after;
@@ -49,11 +52,18 @@ void TrackUpdater::constrain_bones(TrackState& tr, double t, FusionStats& stats)
     float* mid = sorted.data() + n / 2;
     std::nth_element(sorted.data(), mid, sorted.data() + n);
     // The child's distance from the parent's position, as update_range's distance from a
-    // "camera" centred on the parent (the parent's own spread is left out: it is shared by the
-    // whole limb and moves the child with it).
+    // "camera" centred on the parent. The parent's own spread along the bone adds to the noise:
+    // a parent known only roughly (one camera, its depth refused) must not make the child look
+    // certain, or the output bound keeps a wrong limb and the depth check refuses the right depth.
+    const Eigen::Vector3d bone = child.x().head<3>() - parent_m;
+    const double length_m = bone.norm();
+    if (!(length_m > 1e-6)) continue;
+    const Eigen::Vector3d u = bone / length_m;
+    const double parent_var_m2 = u.dot(tr.ukf[p].P().topLeftCorner<3, 3>() * u);
     Eigen::Isometry3d T_parent_world = Eigen::Isometry3d::Identity();
     T_parent_world.translation() = -parent_m;
-    child.update_range(T_parent_world, static_cast<double>(*mid), jf.bone_length_sigma_m);
+    child.update_range(T_parent_world, static_cast<double>(*mid),
+                       std::sqrt(jf.bone_length_sigma_m * jf.bone_length_sigma_m + parent_var_m2));
     ++stats.bone_length_updates;
   }
 }

@@ -15,7 +15,8 @@ namespace mvskel::tracker::fusion {
 class TrackUpdater {
  public:
   // Both must outlive the updater. `cameras`: the network's size (with two or more, a filter whose
-  // depths are refused outlier_reset_after times in a row restarts; docs/fusion.md section 4).
+  // depths are refused outlier_reset_after times in a row restarts, and the bone-length prior
+  // acts; docs/fusion.md section 4).
   TrackUpdater(const FusionSettings& settings, const FusionGates& gates, int cameras);
 
   // The full update: centroid predicted to t and updated, then update_joints(). The check may
@@ -45,6 +46,9 @@ class TrackUpdater {
   const FusionSettings& s_;
   const FusionGates& gates_;
   const bool restart_on_refused_depths_;
+  // The bone-length prior needs a second camera too: with one, a limb end whose depth is refused
+  // has the prior as its only along-ray information, and a wrong parent carries it along.
+  const bool bone_length_prior_;
   core::JointArray<JointPrediction> predictions_{};  // scratch of the check
 };
 
