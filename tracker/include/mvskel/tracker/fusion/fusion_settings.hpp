@@ -119,7 +119,9 @@ struct JointFilterSettings {
   // bone_length_min_samples on, every update ends with a pseudo-measurement of the child joint's
   // distance from its parent's fused position: that median, with noise bone_length_sigma_m
   // (FusionStats::bone_length_updates). It pulls a limb end lifted onto the wall behind, or slid
-  // along a ray, back towards the sphere its bone allows. 0 switches it off (the paper's system).
+  // along a ray, back towards the sphere its bone allows; the parent's spread along the bone adds
+  // to the noise. It acts in networks of two or more cameras only (with one, a refused limb end
+  // would have it as its only along-ray information). 0 switches it off (the paper's system).
   // 3 cm: the best of a grid (0.01, 0.02, 0.03, 0.04, 0.06) on the training scene with the
   // openpose_like detector, then confirmed there with MoveNet and with the perfect detector
   // (docs/fusion.md section 4).
