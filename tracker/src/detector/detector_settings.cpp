@@ -12,12 +12,12 @@
 #include <vector>
 
 #include "detector/simulated_fields.hpp"
-#include "mvskel/tracker/detector/cnn/cnn_settings.hpp"
 #include "fitted_calibration.hpp"
 #include "joint_table.hpp"
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/joints.hpp"
 #include "mvskel/core/yaml/reader.hpp"
+#include "mvskel/tracker/detector/cnn/cnn_settings.hpp"
 
 namespace mvskel::tracker::detector {
 namespace {

@@ -4,8 +4,10 @@
 // observations the UKF gets, and the counters of its life cycle and of the per-joint checks.
 // Plain data; the parts of the fusion (track_pool, track_update, track_output) act on it.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <tuple>
 #include <vector>
 
 #include "fusion/centroid_filter.hpp"
@@ -17,18 +19,21 @@
 
 namespace mvskel::tracker::fusion {
 
-// The limb bones of the bone-length prior, parent joint first (JointFilterSettings::bone_length_sigma_m).
+// The limb bones of the bone-length prior, parent joint first (JointFilterSettings::bone_length_sigma_m):
+// the consecutive joints of each side of each limb chain (upper arm, forearm, thigh, shank).
 struct Bone {
-  core::Joint parent, child;
+  core::Joint parent = core::Joint::Head, child = core::Joint::Head;
 };
-inline constexpr std::array<Bone, 8> kBones{{{core::Joint::RShoulder, core::Joint::RElbow},
-                                             {core::Joint::RElbow, core::Joint::RWrist},
-                                             {core::Joint::LShoulder, core::Joint::LElbow},
-                                             {core::Joint::LElbow, core::Joint::LWrist},
-                                             {core::Joint::RHip, core::Joint::RKnee},
-                                             {core::Joint::RKnee, core::Joint::RAnkle},
-                                             {core::Joint::LHip, core::Joint::LKnee},
-                                             {core::Joint::LKnee, core::Joint::LAnkle}}};
+inline constexpr std::size_t kBonesPerSide = std::tuple_size_v<decltype(LimbChain::right)> - 1;
+inline constexpr std::array<Bone, 2 * kLimbChains.size() * kBonesPerSide> kBones = [] {
+  std::array<Bone, 2 * kLimbChains.size() * kBonesPerSide> bones{};
+  std::size_t n = 0;
+  for (const LimbChain& chain : kLimbChains)
+    for (const auto& side : {chain.right, chain.left})
+      for (std::size_t k = 0; k < kBonesPerSide; ++k) bones[n++] = {side[k], side[k + 1]};
+  return bones;
+}();
+static_assert(kBones.size() == 8, "upper arms, forearms, thighs, shanks");
 // The lengths a track's bone estimate is the median of: its last this many (a few seconds of a
 // person seen by one camera at 30 Hz), so that a relabelled or restarted limb is forgotten.
 inline constexpr std::size_t kBoneLengthWindow = 63;

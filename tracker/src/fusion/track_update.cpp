@@ -43,8 +43,10 @@ void TrackUpdater::constrain_bones(TrackState& tr, double t, FusionStats& stats)
     JointUkf& child = tr.ukf[c];
     if (!tr.ukf[p].initialised() || !child.initialised() || child.stamp_s() != t || tr.ukf[p].stamp_s() != t) continue;
     const Eigen::Vector3d parent_m = tr.ukf[p].x().head<3>();
+    const Eigen::Vector3d bone = child.x().head<3>() - parent_m;
+    const double length_m = bone.norm();
     BoneLengthSamples& samples = tr.bone_lengths[b];
-    samples.m[samples.taken % kBoneLengthWindow] = static_cast<float>((child.x().head<3>() - parent_m).norm());
+    samples.m[samples.taken % kBoneLengthWindow] = static_cast<float>(length_m);
     ++samples.taken;
     if (samples.taken < static_cast<std::uint64_t>(jf.bone_length_min_samples)) continue;
     const std::size_t n = std::min<std::size_t>(samples.taken, kBoneLengthWindow);
@@ -55,8 +57,6 @@ void TrackUpdater::constrain_bones(TrackState& tr, double t, FusionStats& stats)
     // "camera" centred on the parent. The parent's own spread along the bone adds to the noise:
     // a parent known only roughly (one camera, its depth refused) must not make the child look
     // certain, or the output bound keeps a wrong limb and the depth check refuses the right depth.
-    const Eigen::Vector3d bone = child.x().head<3>() - parent_m;
-    const double length_m = bone.norm();
     if (!(length_m > 1e-6)) continue;
     const Eigen::Vector3d u = bone / length_m;
     const double parent_var_m2 = u.dot(tr.ukf[p].P().topLeftCorner<3, 3>() * u);
