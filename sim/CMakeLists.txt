@@ -17,6 +17,15 @@ target_link_libraries(mvskel_sim
           opencv_imgproc opencv_imgcodecs OpenEXR::OpenEXR OpenEXR::OpenEXRCore PkgConfig::LIBDEFLATE
           Threads::Threads)
 # Shipped rig maps (scenes/rigs/) and the assimp-testmodels folder that `assimp:` paths name.
+# MVSKEL_BINARY_DIR: where the build tree's mvskel-render-worker is (render_worker_path()).
 target_compile_definitions(mvskel_sim PRIVATE MVSKEL_SOURCE_DIR="${MVSKEL_SOURCE_DIR}"
-                                              MVSKEL_ASSIMP_MODELS_DIR="${MVSKEL_ASSIMP_MODELS_DIR}")
+                                              MVSKEL_ASSIMP_MODELS_DIR="${MVSKEL_ASSIMP_MODELS_DIR}"
+                                              MVSKEL_BINARY_DIR="${CMAKE_BINARY_DIR}")
 mvskel_use_pch(mvskel_sim)
+
+# The renderer process's program (render/renderer_process.hpp), beside `mvskel` in bin/. Every
+# program that runs the simulator needs it: tools/CMakeLists.txt makes `mvskel` depend on it, and
+# the tests and benchmarks depend on `mvskel`.
+add_executable(mvskel-render-worker worker/render_worker_main.cpp)
+target_link_libraries(mvskel-render-worker PRIVATE mvskel_sim mvskel_warnings)
+set_target_properties(mvskel-render-worker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

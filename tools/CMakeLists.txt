@@ -10,3 +10,5 @@ target_compile_definitions(mvskel PRIVATE MVSKEL_SOURCE_DIR="${MVSKEL_SOURCE_DIR
                                           MVSKEL_VERSION="${PROJECT_VERSION}")
 set_target_properties(mvskel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 mvskel_use_pch(mvskel <CLI/CLI.hpp>)
+# The simulator draws in renderer processes of this program (sim/CMakeLists.txt).
+add_dependencies(mvskel mvskel-render-worker)

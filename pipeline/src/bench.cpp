@@ -25,6 +25,7 @@ BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& option
   sim_opts.duration_s = options.duration_s;
   sim_opts.threads = options.sim_threads;
   sim_opts.gl = options.gl;
+  sim_opts.renderer_processes = options.renderer_processes;
   sim::Simulator simulator(scene, sim_opts);
 
   // The tracker is handed the calibration the scene gives it (with any injected error); the
@@ -110,7 +111,7 @@ BenchResult run_bench(const sim::scene::Scene& scene, const BenchOptions& option
   r.info = {{"scene", scene.path.string()}, {"seed", scene.seed}, {"duration_s", simulator.duration_s()},
             {"cameras", r.cameras_used}, {"people", scene.people.size()}, {"backend", r.backend},
             {"captures", r.captures}, {"renderer", simulator.renderer_description()},
-            {"simulator_threads", simulator.threads()},
+            {"simulator_threads", simulator.threads()}, {"renderer_processes", simulator.renderer_processes()},
             {"gate_chi2", fusion.gate()}};
   return r;
 }

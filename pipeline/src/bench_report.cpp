@@ -19,6 +19,10 @@ nlohmann::json stats_json(const eval::metrics::RunningStats& s) { return eval::r
 
 std::string fixed(double v, int decimals = 1) { return eval::report::format_fixed(v, decimals); }
 
+std::string renderer_processes_text(int processes) {
+  return processes > 0 ? ", in " + std::to_string(processes) + " renderer process(es)" : "";
+}
+
 }  // namespace
 
 BenchReportFiles write_bench_report(const std::filesystem::path& dir, const BenchResult& r) {
@@ -70,7 +74,7 @@ std::string bench_summary(const BenchResult& r) {
       << r.backend << "\n";
   if (r.info.contains("renderer"))
     out << "renderer: " << r.info["renderer"].get<std::string>() << ", " << r.info.value("simulator_threads", 1)
-        << " simulator thread(s)\n";
+        << " simulator thread(s)" << renderer_processes_text(r.info.value("renderer_processes", 0)) << "\n";
   out << "method   MPJPE mm   PA-MPJPE mm   reproj C0 px   PCK@100   coverage   in 2+ views: PCK@100   coverage\n";
   for (const auto& [method, acc] : r.pose.methods()) {
     const eval::metrics::PoseSummary& s = acc.summary();

@@ -11,6 +11,7 @@
 #include "mvskel/core/error.hpp"
 #include "mvskel/sim/humans/human.hpp"
 #include "mvskel/sim/render/renderer.hpp"
+#include "mvskel/sim/render/renderer_process.hpp"
 #include "mvskel/sim/render/room_meshes.hpp"
 #include "mvskel/sim/sensor/camera_clock.hpp"
 #include "mvskel/sim/sensor/registration.hpp"
@@ -39,16 +40,28 @@ std::vector<core::PersonPose> poses_of(const std::vector<humans::Human>& humans,
   return poses;
 }
 
-// One renderer with its own GL context and posed meshes: computes any capture of the schedule.
-// Used by one thread at a time (its context is current there).
+// Whether renderers drawing with `api` would share one llvmpipe rasteriser per process.
+bool draws_with_llvmpipe(render::GlApi api) {
+  return api == render::GlApi::OsMesa || !render::egl_device_available();
+}
+
+// One renderer with its own GL context and posed meshes, in this process or in a renderer process
+// of its own: computes any capture of the schedule. Used by one thread at a time (its context is
+// current there).
 class CaptureWorker {
  public:
-  CaptureWorker(const SharedState& shared, render::GlApi gl)
-      : shared_(shared), renderer_(render::RendererOptions{}, render::create_gl_context(gl)), meshes_(shared.humans->size()) {
-    renderer_.set_scene_meshes(*shared_.room);
+  CaptureWorker(const SharedState& shared, render::GlApi gl, bool in_own_process)
+      : shared_(shared), meshes_(shared.humans->size()) {
+    if (in_own_process) {
+      remote_.emplace(render::RendererOptions{}, gl);
+      remote_->set_scene_meshes(*shared_.room);
+    } else {
+      local_.emplace(render::RendererOptions{}, render::create_gl_context(gl));
+      local_->set_scene_meshes(*shared_.room);
+    }
   }
 
-  std::string description() const { return renderer_.context_description(); }
+  std::string description() const { return remote_ ? remote_->context_description() : local_->context_description(); }
 
   void compute(const sensor::Capture& cap, SimulatedCapture& out) {
     const scene::Scene& scene = *shared_.scene;
@@ -57,9 +70,17 @@ class CaptureWorker {
 
     // Depth at the depth stamp, colour at the colour stamp: Kinect v2 does not trigger them together.
     pose_people(cap.stamp_s);
-    const render::DepthView depth_view = renderer_.render_depth(camera, refs_);
+    render::DepthView depth_view = remote_ ? remote_->render_depth(camera, refs_) : local_->render_depth(camera, refs_);
     pose_people(cap.colour_stamp_s);
-    const render::ColourView colour_view = renderer_.render_colour(camera, refs_);
+    render::ColourView colour_view = remote_ ? remote_->render_colour(camera, refs_) : local_->render_colour(camera, refs_);
+    if (remote_) {
+      // A renderer process's views live in memory it overwrites next time: the labels that the
+      // capture keeps (its truth's and its depth image's) become the capture's own.
+      depth_view.instance = depth_view.instance.clone();
+      depth_view.part = depth_view.part.clone();
+      colour_view.instance = colour_view.instance.clone();
+      colour_view.part = colour_view.part.clone();
+    }
 
     out = SimulatedCapture{};
     out.frame = sensor::measure_frame(*(*shared_.sensors)[ci], *(*shared_.registrations)[ci], depth_view, colour_view, cap,
@@ -90,7 +111,8 @@ class CaptureWorker {
   }
 
   SharedState shared_;
-  render::Renderer renderer_;
+  std::optional<render::Renderer> local_;            // exactly one of the two
+  std::optional<render::RendererProcess> remote_;
   std::vector<TriangleMesh> meshes_;  // one per person, reused every frame
   std::vector<render::PersonMeshRef> refs_;
   double posed_at_s_ = -1.0;
@@ -110,6 +132,7 @@ struct Simulator::Impl {
   std::vector<sensor::Capture> schedule;
   std::size_t cursor = 0;
   std::string description;
+  bool renderer_processes = false;  // each worker's renderer in a process of its own
 
   // threads == 1: the caller's worker. Otherwise one thread per worker; worker w computes
   // schedule entries w, w + n, w + 2n, ... into its queue, at most detail::kCapturesAheadPerWorker ahead.
@@ -165,8 +188,10 @@ struct Simulator::Impl {
     const SharedState shared{&scene, &rig, &humans, &room, &sensors, &registrations};
     const int n = std::clamp(detail::resolve_thread_count(options.threads), 1,
                              static_cast<int>(std::max<std::size_t>(schedule.size(), 1)));
+    renderer_processes = options.renderer_processes == RendererProcesses::Always ||
+                         (options.renderer_processes == RendererProcesses::Auto && n >= 2 && draws_with_llvmpipe(options.gl));
     if (n == 1) {
-      inline_worker = std::make_unique<CaptureWorker>(shared, options.gl);
+      inline_worker = std::make_unique<CaptureWorker>(shared, options.gl, renderer_processes);
       description = inline_worker->description();
     } else {
       start_workers(shared, n);
@@ -188,7 +213,7 @@ struct Simulator::Impl {
         {
           std::exception_ptr error;
           try {
-            worker = std::make_unique<CaptureWorker>(shared, options.gl);
+            worker = std::make_unique<CaptureWorker>(shared, options.gl, renderer_processes);
           } catch (...) {
             error = std::current_exception();
           }
@@ -278,6 +303,22 @@ const core::CameraRig& Simulator::true_rig() const { return impl_->rig; }
 double Simulator::duration_s() const { return impl_->duration_s; }
 std::string Simulator::renderer_description() const { return impl_->description; }
 int Simulator::threads() const { return impl_->inline_worker ? 1 : static_cast<int>(impl_->lanes.size()); }
+int Simulator::renderer_processes() const { return impl_->renderer_processes ? threads() : 0; }
+
+RendererProcesses parse_renderer_processes(const std::string& name, const std::string& what) {
+  for (RendererProcesses mode : {RendererProcesses::Auto, RendererProcesses::Never, RendererProcesses::Always})
+    if (name == renderer_processes_name(mode)) return mode;
+  throw core::InputError(what + " = '" + name + "': must be one of auto, never, always");
+}
+
+const char* renderer_processes_name(RendererProcesses mode) {
+  switch (mode) {
+    case RendererProcesses::Auto: return "auto";
+    case RendererProcesses::Never: return "never";
+    case RendererProcesses::Always: return "always";
+  }
+  return "?";
+}
 
 std::vector<core::PersonPose> Simulator::poses_at(double t_s) const { return poses_of(impl_->humans, t_s); }
 

@@ -25,6 +25,7 @@ struct BenchArgs {
   std::vector<std::string> cameras;
   std::string gl = "auto";
   int sim_threads = 0;
+  std::string renderer_processes = "auto";
   bool paper = false;
 };
 
@@ -36,6 +37,7 @@ int run(const BenchArgs& a) {
   opts.cameras = a.cameras;
   opts.gl = sim::render::parse_gl_api(a.gl, "--gl");
   opts.sim_threads = a.sim_threads;
+  opts.renderer_processes = sim::parse_renderer_processes(a.renderer_processes, "--renderer-processes");
   opts.paper = a.paper;
 
   std::unique_ptr<cli::ProgressBar> progress;
@@ -71,6 +73,10 @@ const cli::Registration reg{{"bench", "Simulate, detect, fuse and score a scene 
         ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
     app.add_option("--sim-threads", args->sim_threads, "Simulator worker threads (0: one per core)")
         ->check(CLI::NonNegativeNumber);
+    app.add_option("--renderer-processes", args->renderer_processes,
+                   "Each simulator worker's renderer in a process of its own: auto (with 2+ workers on llvmpipe, "
+                   "whose contexts in one process rasterise one at a time), never, always; the output is the same")
+        ->check(CLI::IsMember({"auto", "never", "always"}));
     return [args] { return run(*args); };
   }}};
 

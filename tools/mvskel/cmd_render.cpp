@@ -1,5 +1,5 @@
 // `mvskel render scene.yaml -o DIR [--frames N] [--cameras a,b] [--gl auto|osmesa|egl] [--threads N]
-// [--files compact|fast] [--overwrite]`: renders a scene into a folder of
+// [--renderer-processes auto|never|always] [--files compact|fast] [--overwrite]`: renders a scene into a folder of
 // colour, depth (EXR metres and 16-bit PNG millimetres), registered depth, label images,
 // per-camera calibration (iai_kinect2 layout), the rig file and ground truth (JSON lines), with a
 // manifest.
@@ -35,6 +35,7 @@ struct RenderArgs {
   std::string files = "compact";
   std::string gl = "auto";
   int threads = 0;
+  std::string renderer_processes = "auto";
   bool overwrite = false;
 };
 
@@ -52,6 +53,7 @@ int run_render(const RenderArgs& a) {
   if (a.duration_s > 0) opts.duration_s = a.duration_s;
   opts.gl = sim::render::parse_gl_api(a.gl, "--gl");
   opts.threads = a.threads;
+  opts.renderer_processes = sim::parse_renderer_processes(a.renderer_processes, "--renderer-processes");
   sim::Simulator simulator(scene, opts);
   // From here on, an error removes what this run wrote (render_folder.hpp).
   RenderFolder folder(a.out_dir, a.overwrite);
@@ -74,7 +76,8 @@ int run_render(const RenderArgs& a) {
   core::io::write_rig_file(std::filesystem::path(a.out_dir) / "rig.yaml", handed);
 
   nlohmann::json info = {{"file", scene.path.string()}, {"seed", scene.seed}, {"duration_s", simulator.duration_s()},
-                         {"people", scene.people.size()}, {"renderer", simulator.renderer_description()}};
+                         {"people", scene.people.size()}, {"renderer", simulator.renderer_description()},
+                         {"renderer_processes", simulator.renderer_processes()}};
   nlohmann::json poses = nlohmann::json::object();
   for (const auto& cam : handed.cameras) {
     const Eigen::Matrix4d m = cam.T_world_colour.matrix();
@@ -127,6 +130,10 @@ const cli::Registration reg{{"render", "Render a scene into a folder of Kinect f
     app.add_option("--threads", args->threads,
                    "Simulator workers and file writers each (0: one per core; the output is the same for any)")
         ->check(CLI::NonNegativeNumber);
+    app.add_option("--renderer-processes", args->renderer_processes,
+                   "Each simulator worker's renderer in a process of its own: auto (with 2+ workers on llvmpipe, "
+                   "whose contexts in one process rasterise one at a time), never, always; the output is the same")
+        ->check(CLI::IsMember({"auto", "never", "always"}));
     app.add_flag("--overwrite", args->overwrite,
                  "Render into a folder that holds an earlier render, removing that render's files first "
                  "(other files are kept)");

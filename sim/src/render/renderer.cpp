@@ -15,6 +15,7 @@
 #include "render/lens_resampler.hpp"
 #include "render/render_target.hpp"
 #include "render/shaders.hpp"
+#include "render/view_errors.hpp"
 
 namespace mvskel::sim::render {
 
@@ -49,12 +50,6 @@ struct ViewResources {
   cv::Mat bgra;                       // colour pass only
   cv::Mat scratch;
 };
-
-// The same error with the rig camera's name in front.
-core::InputError with_camera_name(const core::InputError& e, const std::string& name) {
-  const std::string message = "camera '" + name + "': " + e.message();
-  return e.where().file.empty() ? core::InputError(message) : core::InputError(e.where(), message);
-}
 
 }  // namespace
 
@@ -199,21 +194,13 @@ void Renderer::render_colour(const core::PinholeCamera& camera, const core::Isom
 
 DepthView Renderer::render_depth(const core::RigCamera& camera, std::span<const PersonMeshRef> people) {
   DepthView out;
-  try {
-    render_depth(camera.calib.depth, camera.T_world_depth(), people, out);
-  } catch (const core::InputError& e) {
-    throw with_camera_name(e, camera.name);
-  }
+  naming_camera(camera.name, [&] { render_depth(camera.calib.depth, camera.T_world_depth(), people, out); });
   return out;
 }
 
 ColourView Renderer::render_colour(const core::RigCamera& camera, std::span<const PersonMeshRef> people) {
   ColourView out;
-  try {
-    render_colour(camera.calib.colour, camera.T_world_colour, people, out);
-  } catch (const core::InputError& e) {
-    throw with_camera_name(e, camera.name);
-  }
+  naming_camera(camera.name, [&] { render_colour(camera.calib.colour, camera.T_world_colour, people, out); });
   return out;
 }
 

@@ -15,45 +15,17 @@
 #include "mvskel/core/rig.hpp"
 #include "mvskel/sim/render/renderer.hpp"
 #include "mvskel/sim/render/room_meshes.hpp"
-#include "test_meshes.hpp"
+#include "render_test_scene.hpp"
 
 namespace mvskel::sim::render {
 namespace {
 
 using ::testing::HasSubstr;
-
-bool identical(const cv::Mat& a, const cv::Mat& b) {
-  if (a.size() != b.size() || a.type() != b.type()) return false;
-  const std::size_t row_bytes = a.cols * a.elemSize();
-  for (int r = 0; r < a.rows; ++r)
-    if (std::memcmp(a.ptr(r), b.ptr(r), row_bytes) != 0) return false;
-  return true;
-}
-
-core::RigCamera corner_camera() {
-  core::RigCamera cam;
-  cam.name = "kinect_a";
-  cam.calib = core::kinect_v2_preset(core::ColourResolution::QHD540p);
-  cam.T_world_colour = core::look_at({2.6, 2.6, 2.2}, {-0.3, -0.3, 0.0});
-  return cam;
-}
-
-scene::Room furnished_room() {
-  scene::Room room;
-  room.furniture.push_back({{-1.5, 1.0}, {0.8, 0.5, 0.75}, 20.0, {120, 100, 80}});
-  return room;
-}
-
-TriangleMesh person_box(const Eigen::Vector3d& centre, Rgb8 colour, core::BodyPart part) {
-  TriangleMesh mesh;
-  test::TestBox box;
-  box.centre_m = centre;
-  box.half_m = {0.2, 0.15, 0.85};
-  box.colour = colour;
-  box.part = part;
-  test::add_box(mesh, box);
-  return mesh;
-}
+using test::corner_camera;
+using test::error_of;
+using test::furnished_room;
+using test::identical;
+using test::person_box;
 
 TEST(Renderer, RendersAreByteIdenticalAcrossCallsAndContexts) {
   const core::RigCamera cam = corner_camera();
@@ -214,15 +186,6 @@ TEST(Renderer, OutputBuffersAreReusedWhenTheSizeMatches) {
   const void* data = view.depth_m.data;
   r.render_depth(cam.calib.depth, cam.T_world_depth(), {}, view);
   EXPECT_EQ(view.depth_m.data, data);
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const core::InputError& e) {
-    return e.what();
-  }
-  return "no InputError";
 }
 
 TEST(Renderer, BadInputGivesAClearError) {

@@ -1,6 +1,7 @@
 // Same scene + seed => byte-identical captures; another seed changes the noise and nothing else.
 #include <gtest/gtest.h>
 
+#include "mvskel/core/error.hpp"
 #include "sim_test_util.hpp"
 
 namespace mvskel::sim::simulator {
@@ -70,8 +71,10 @@ TEST(SimulatorDeterminism, ThreadCountDoesNotChangeAByte) {
   for (int threads : {2, 3}) {
     SimulatorOptions o = three_frames();
     o.threads = threads;
+    o.renderer_processes = RendererProcesses::Never;
     const Simulator probe(scene, o);
     EXPECT_EQ(probe.threads(), threads);
+    EXPECT_EQ(probe.renderer_processes(), 0);
     const auto run = test::run_all(scene, o);
     ASSERT_EQ(run.size(), reference.size());
     for (std::size_t i = 0; i < run.size(); ++i) {
@@ -79,6 +82,38 @@ TEST(SimulatorDeterminism, ThreadCountDoesNotChangeAByte) {
       expect_same_capture(reference[i], run[i]);
     }
   }
+}
+
+// Renderers in processes of their own (one per worker) draw the same bytes as renderers here,
+// for one worker and for several; Auto gives 2+ workers on llvmpipe their processes.
+TEST(SimulatorDeterminism, RendererProcessesDoNotChangeAByte) {
+  const scene::Scene scene = test::TinyScene{}.parse();
+  SimulatorOptions one = three_frames();
+  one.threads = 1;
+  one.renderer_processes = RendererProcesses::Never;
+  const auto reference = test::run_all(scene, one);
+  ASSERT_EQ(reference.size(), 6u);
+  for (int threads : {1, 2}) {
+    SimulatorOptions o = three_frames();
+    o.threads = threads;
+    o.renderer_processes = RendererProcesses::Always;
+    const Simulator probe(scene, o);
+    EXPECT_EQ(probe.renderer_processes(), threads);
+    const auto run = test::run_all(scene, o);
+    ASSERT_EQ(run.size(), reference.size());
+    for (std::size_t i = 0; i < run.size(); ++i) {
+      SCOPED_TRACE("threads " + std::to_string(threads) + " in renderer processes, capture " + std::to_string(i));
+      expect_same_capture(reference[i], run[i]);
+    }
+  }
+  SimulatorOptions automatic = three_frames();
+  automatic.threads = 2;
+  automatic.gl = render::GlApi::OsMesa;
+  EXPECT_EQ(Simulator(scene, automatic).renderer_processes(), 2);
+  automatic.threads = 1;
+  EXPECT_EQ(Simulator(scene, automatic).renderer_processes(), 0);
+  EXPECT_EQ(parse_renderer_processes("always", "--renderer-processes"), RendererProcesses::Always);
+  EXPECT_THROW(parse_renderer_processes("sometimes", "--renderer-processes"), core::InputError);
 }
 
 // Two simulators alive at once (two GL contexts) and stepped in turn still agree: no state leaks

@@ -8,9 +8,11 @@
 //   scene_s_per_s    seconds of scene time advanced per second: the real-time factor (>= 1 is
 //                    real time)
 // Each iteration pulls 30 captures (about 0.25 s of scene); CPU time is the process's (llvmpipe's
-// workers included), so CPU / 30 is the cost of one capture on a free core. The argument is
-// SimulatorOptions::threads (1: the caller's thread; 2: two workers, each with its own GL
-// context): compare the two rows' captures_per_s within one run (the machine's load moves both). The simulator is built
+// workers included, but not the renderer processes'), so CPU / 30 is the cost of one capture on a
+// free core only for rows without renderer processes. The arguments are SimulatorOptions::threads
+// (1: the caller's thread; 2: two workers, each with its own GL context) and whether the workers'
+// renderers run in processes of their own (0: never, 1: always; renderer_process.hpp): compare the
+// rows' captures_per_s within one run (the machine's load moves them all). The simulator is built
 // once and warmed up by one capture, outside the timing (loading clips, creating the GL context
 // and compiling shaders are start-up, not per-capture cost).
 #include <memory>
@@ -29,6 +31,7 @@ void BM_SimulatorDefaultScene(benchmark::State& state) {
   const scene::Scene scene = scene::load_scene(std::filesystem::path(MVSKEL_SOURCE_DIR) / "scenes" / "default.yaml");
   SimulatorOptions options;
   options.threads = static_cast<int>(state.range(0));
+  options.renderer_processes = state.range(1) != 0 ? RendererProcesses::Always : RendererProcesses::Never;
   auto simulator = std::make_unique<Simulator>(scene, options);
   SimulatedCapture capture;
   simulator->next(capture);  // untimed warm-up: the first draw compiles llvmpipe's shaders
@@ -56,9 +59,10 @@ void BM_SimulatorDefaultScene(benchmark::State& state) {
   state.counters["scene_s_per_s"] = benchmark::Counter(scene_s, benchmark::Counter::kIsRate);
   state.counters["cameras"] = static_cast<double>(scene.cameras.size());
   state.counters["people"] = static_cast<double>(scene.people.size());
+  state.counters["renderer_processes"] = static_cast<double>(simulator->renderer_processes());
   state.SetLabel(simulator->renderer_description());
 }
-BENCHMARK(BM_SimulatorDefaultScene)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()
+BENCHMARK(BM_SimulatorDefaultScene)->Args({1, 0})->Args({2, 0})->Args({1, 1})->Args({2, 1})->Args({3, 1})->Args({4, 1})->ArgNames({"threads", "processes"})->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()
     ->Iterations(3);
 
 }  // namespace

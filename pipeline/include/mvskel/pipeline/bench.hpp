@@ -19,6 +19,7 @@
 #include "mvskel/eval/report/playback.hpp"
 #include "mvskel/sim/render/gl_context.hpp"
 #include "mvskel/sim/scene/scene.hpp"
+#include "mvskel/sim/simulator.hpp"
 #include "mvskel/tracker/fusion/fusion.hpp"
 
 namespace mvskel::pipeline {
@@ -31,6 +32,7 @@ struct BenchOptions {
   bool keep_samples = true;           // per-joint samples for the plots
   int sim_threads = 0;                // sim::SimulatorOptions::threads (0: one worker per core)
   sim::render::GlApi gl = sim::render::GlApi::Auto;// the simulator's GL contexts
+  sim::RendererProcesses renderer_processes = sim::RendererProcesses::Auto;  // where they live (simulator.hpp)
   // The paper's system instead of the scene's settings: tracker::fusion::paper_fusion_settings()
   // and the lifter without inward offsets (the scene's other detector settings kept).
   bool paper = false;
