@@ -404,6 +404,7 @@ struct RendererProcess::Impl {
   int socket = -1;
   SharedMemory request, depth, colour;
   std::string description;
+  std::string end_reason = "the renderer process has ended";
   std::vector<char> reply_buffer = std::vector<char>(sizeof(ReplyHeader) + kMaxReplyMessage);
 
   Impl(const RendererOptions& options, GlApi api) {
@@ -471,29 +472,35 @@ struct RendererProcess::Impl {
     pid = -1;
   }
 
-  // Why the worker stopped answering: its exit, once it has one.
-  std::string ended() {
+  // The worker stopped answering: closes the socket (the worker ends at end-of-file if it is
+  // still there), reaps it, and keeps why for this and every later call.
+  [[noreturn]] void fail_ended() {
+    const std::string who = "the renderer process (pid " + std::to_string(pid) + ")";
+    ::close(socket);
+    socket = -1;
+    end_reason = who + " stopped answering";
     int status = 0;
-    for (int i = 0; i < 500; ++i) {
+    for (int i = 0; i < 500 && pid > 0; ++i) {
       const pid_t r = waitpid(pid, &status, WNOHANG);
       if (r == pid) {
-        const pid_t was = pid;
+        end_reason = who + " " + describe_exit(status);
         pid = -1;
-        return "the renderer process (pid " + std::to_string(was) + ") " + describe_exit(status);
+      } else if (r < 0) {
+        break;
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
       }
-      if (r < 0) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
-    return "the renderer process (pid " + std::to_string(pid) + ") stopped answering";
+    throw std::runtime_error(end_reason);
   }
 
   // Sends a request whose payload is in `request`; returns the view's bytes and the message.
   std::pair<std::size_t, std::string> call(Op op, std::size_t payload_bytes) {
-    if (socket < 0) throw std::runtime_error("the renderer process has ended");
+    if (socket < 0) throw std::runtime_error(end_reason);
     const RequestHeader header{op, 0, payload_bytes};
-    if (!send_all(socket, &header, sizeof header)) throw std::runtime_error(ended());
+    if (!send_all(socket, &header, sizeof header)) fail_ended();
     const ssize_t got = receive(socket, reply_buffer.data(), reply_buffer.size());
-    if (got < static_cast<ssize_t>(sizeof(ReplyHeader))) throw std::runtime_error(ended());
+    if (got < static_cast<ssize_t>(sizeof(ReplyHeader))) fail_ended();
     ReplyHeader reply;
     std::memcpy(&reply, reply_buffer.data(), sizeof reply);
     std::string message(reply_buffer.data() + sizeof reply, static_cast<std::size_t>(got) - sizeof reply);

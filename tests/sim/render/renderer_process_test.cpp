@@ -137,7 +137,14 @@ TEST(RendererProcess, AWorkerThatDiedIsAnErrorNamingIt) {
     EXPECT_THAT(e.what(), HasSubstr("pid " + std::to_string(pid)));
     EXPECT_THAT(e.what(), HasSubstr("killed by signal"));
   }
-  EXPECT_THROW(r.render_depth(corner_camera(), {}), std::runtime_error);
+  // Every later call says the same, without waiting on any other process.
+  try {
+    r.render_colour(corner_camera(), {});
+    FAIL() << "rendering with a dead worker did not throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("pid " + std::to_string(pid)));
+    EXPECT_THAT(e.what(), HasSubstr("killed by signal"));
+  }
 }
 
 TEST(RendererProcess, AMissingWorkerProgramNamesWhereItWasLookedFor) {
