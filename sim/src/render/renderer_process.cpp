@@ -383,7 +383,7 @@ std::filesystem::path render_worker_path() {
   constexpr const char* kName = "mvskel-render-worker";
   if (const char* env = std::getenv("MVSKEL_RENDER_WORKER"); env != nullptr && *env != '\0') {
     if (!fs::exists(env))
-      throw std::runtime_error(std::string("MVSKEL_RENDER_WORKER = ") + env + ": no such file (the renderer process's program)");
+      throw core::InputError(std::string("MVSKEL_RENDER_WORKER = ") + env + ": no such file (the renderer process's program)");
     return env;
   }
   std::vector<fs::path> tried;

@@ -154,7 +154,7 @@ TEST(RendererProcess, AMissingWorkerProgramNamesWhereItWasLookedFor) {
   try {
     RendererProcess r;
     ADD_FAILURE() << "started a worker that does not exist";
-  } catch (const std::runtime_error& e) {
+  } catch (const core::InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("MVSKEL_RENDER_WORKER = /nonexistent/mvskel-render-worker"));
   }
   if (old) setenv("MVSKEL_RENDER_WORKER", saved.c_str(), 1);

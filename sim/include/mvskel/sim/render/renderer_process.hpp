@@ -28,7 +28,8 @@ namespace mvskel::sim::render {
 
 // Where the worker program is: $MVSKEL_RENDER_WORKER when set, else `mvskel-render-worker` in the
 // directory of the running program, else the build tree's `bin/mvskel-render-worker`. Throws
-// std::runtime_error naming every place it looked when none of them exists.
+// InputError when $MVSKEL_RENDER_WORKER names no file, std::runtime_error naming every place it
+// looked when none of the others exists.
 std::filesystem::path render_worker_path();
 
 class RendererProcess {
