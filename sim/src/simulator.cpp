@@ -190,12 +190,24 @@ struct Simulator::Impl {
                              static_cast<int>(std::max<std::size_t>(schedule.size(), 1)));
     renderer_processes = options.renderer_processes == RendererProcesses::Always ||
                          (options.renderer_processes == RendererProcesses::Auto && n >= 2 && draws_with_llvmpipe(options.gl));
+    // Auto is best effort: without the worker program (a copied `mvskel` far from its build
+    // tree) the renderers stay here, and the description says why.
+    std::string unavailable;
+    if (renderer_processes && options.renderer_processes == RendererProcesses::Auto) {
+      try {
+        render::render_worker_path();
+      } catch (const std::exception& e) {
+        renderer_processes = false;
+        unavailable = std::string(" (no renderer processes: ") + e.what() + ")";
+      }
+    }
     if (n == 1) {
       inline_worker = std::make_unique<CaptureWorker>(shared, options.gl, renderer_processes);
       description = inline_worker->description();
     } else {
       start_workers(shared, n);
     }
+    description += unavailable;
   }
 
   ~Impl() { stop_workers(); }

@@ -85,7 +85,7 @@ TEST(SimulatorDeterminism, ThreadCountDoesNotChangeAByte) {
 }
 
 // Renderers in processes of their own (one per worker) draw the same bytes as renderers here,
-// for one worker and for several; Auto gives 2+ workers on llvmpipe their processes.
+// for one worker and for several; Auto gives 2+ workers on llvmpipe their processes when it can.
 TEST(SimulatorDeterminism, RendererProcessesDoNotChangeAByte) {
   const scene::Scene scene = test::TinyScene{}.parse();
   SimulatorOptions one = three_frames();
@@ -112,6 +112,17 @@ TEST(SimulatorDeterminism, RendererProcessesDoNotChangeAByte) {
   EXPECT_EQ(Simulator(scene, automatic).renderer_processes(), 2);
   automatic.threads = 1;
   EXPECT_EQ(Simulator(scene, automatic).renderer_processes(), 0);
+  // Without the worker program, auto keeps the renderers here and says why; always fails.
+  setenv("MVSKEL_RENDER_WORKER", "/nonexistent/mvskel-render-worker", 1);
+  automatic.threads = 2;
+  const Simulator without(scene, automatic);
+  EXPECT_EQ(without.renderer_processes(), 0);
+  EXPECT_NE(without.renderer_description().find("no renderer processes: MVSKEL_RENDER_WORKER"), std::string::npos)
+      << without.renderer_description();
+  SimulatorOptions always = automatic;
+  always.renderer_processes = RendererProcesses::Always;
+  EXPECT_THROW(Simulator(scene, always), core::InputError);
+  unsetenv("MVSKEL_RENDER_WORKER");
   EXPECT_EQ(parse_renderer_processes("always", "--renderer-processes"), RendererProcesses::Always);
   EXPECT_THROW(parse_renderer_processes("sometimes", "--renderer-processes"), core::InputError);
 }

@@ -27,7 +27,8 @@ namespace mvskel::sim {
 // Mesa's llvmpipe rasterises the GL contexts of one process one at a time, so 2+ workers drawing
 // with it gain little in one process (docs/renderer.md "Threads").
 //   Auto    a renderer process per worker when there are 2+ workers and the GL context is
-//           llvmpipe's (OSMesa, or EGL without a GPU); in this process otherwise
+//           llvmpipe's (OSMesa, or EGL without a GPU); in this process otherwise, and when the
+//           worker program cannot be found (renderer_description() then says so)
 //   Never   every renderer in this process
 //   Always  a renderer process per worker, also for one worker
 enum class RendererProcesses { Auto, Never, Always };
