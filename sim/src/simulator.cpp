@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "mvskel/core/error.hpp"
+#include "mvskel/sim/capture_schedule.hpp"
 #include "mvskel/sim/humans/human.hpp"
 #include "mvskel/sim/render/renderer.hpp"
 #include "mvskel/sim/render/renderer_process.hpp"
@@ -32,13 +33,6 @@ struct SharedState {
   const std::vector<std::optional<sensor::SensorModel>>* sensors = nullptr;
   const std::vector<std::optional<sensor::Registration>>* registrations = nullptr;
 };
-
-std::vector<core::PersonPose> poses_of(const std::vector<humans::Human>& humans, double t_s) {
-  std::vector<core::PersonPose> poses;
-  poses.reserve(humans.size());
-  for (const humans::Human& h : humans) poses.push_back(humans::pose_at(h, t_s));
-  return poses;
-}
 
 // Whether renderers drawing with `api` would share one llvmpipe rasteriser per process.
 bool draws_with_llvmpipe(render::GlApi api) {
@@ -88,9 +82,9 @@ class CaptureWorker {
 
     // Truth of each image at its own stamp: joints, visibility and colour projections at the colour
     // stamp, depth-image projections at the depth stamp.
-    const std::vector<core::PersonPose> colour_poses = poses_of(*shared_.humans, cap.colour_stamp_s);
+    const std::vector<core::PersonPose> colour_poses = humans::poses_at(*shared_.humans, cap.colour_stamp_s);
     const std::vector<core::PersonPose> depth_poses =
-        cap.stamp_s == cap.colour_stamp_s ? colour_poses : poses_of(*shared_.humans, cap.stamp_s);
+        cap.stamp_s == cap.colour_stamp_s ? colour_poses : humans::poses_at(*shared_.humans, cap.stamp_s);
     out.truth = truth::make_frame_truth(camera, cap.camera_index, cap.frame_index,
                                  truth::CapturePoses{cap.colour_stamp_s, colour_poses, depth_poses}, colour_view);
     out.depth_instance = depth_view.instance;
@@ -156,21 +150,11 @@ struct Simulator::Impl {
     if (!(duration_s > 0)) throw core::InputError("simulator: duration must be > 0 s");
     if (options.threads < 0) throw core::InputError("simulator: threads = " + std::to_string(options.threads) + ": must be >= 0");
 
-    std::vector<bool> wanted(scene.cameras.size(), options.cameras.empty());
-    for (const std::string& name : options.cameras) {
-      const auto i = rig.find(name);
-      if (!i) {
-        std::string names;
-        for (const auto& c : scene.cameras) names += (names.empty() ? "" : ", ") + c.name;
-        throw core::InputError("unknown camera '" + name + "' (the scene has: " + names + ")");
-      }
-      wanted[static_cast<std::size_t>(*i)] = true;
-    }
+    const std::vector<bool> wanted = cameras_used(scene, options.cameras);
 
     for (const humans::PersonSpec& p : scene.people) humans.push_back(humans::make_human(p));
     room = render::build_room_meshes(scene.room);
 
-    std::vector<std::vector<sensor::Capture>> per_camera;
     sensors.resize(scene.cameras.size());
     registrations.resize(scene.cameras.size());
     for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
@@ -178,12 +162,8 @@ struct Simulator::Impl {
       const scene::SceneCamera& cam = scene.cameras[i];
       sensors[i].emplace(cam.sensor, cam.calib.depth);
       registrations[i].emplace(cam.calib);
-      std::vector<sensor::Capture> captures = sensor::CameraClock(cam.clock, scene.seed, static_cast<int>(i)).schedule(duration_s);
-      if (options.max_frames_per_camera >= 0 && captures.size() > static_cast<std::size_t>(options.max_frames_per_camera))
-        captures.resize(static_cast<std::size_t>(options.max_frames_per_camera));
-      per_camera.push_back(std::move(captures));
     }
-    schedule = sensor::merge_schedules(per_camera);
+    schedule = capture_schedule(scene, wanted, duration_s, options.max_frames_per_camera);
 
     const SharedState shared{&scene, &rig, &humans, &room, &sensors, &registrations};
     const int n = std::clamp(detail::resolve_thread_count(options.threads), 1,
@@ -332,7 +312,7 @@ const char* renderer_processes_name(RendererProcesses mode) {
   return "?";
 }
 
-std::vector<core::PersonPose> Simulator::poses_at(double t_s) const { return poses_of(impl_->humans, t_s); }
+std::vector<core::PersonPose> Simulator::poses_at(double t_s) const { return humans::poses_at(impl_->humans, t_s); }
 
 bool Simulator::next(SimulatedCapture& out) {
   Impl& s = *impl_;

@@ -20,6 +20,7 @@
 #include "mvskel/pipeline/nodes/status_board.hpp"
 #include "mvskel/pipeline/nodes/truth_detections.hpp"
 #include "mvskel/pipeline/scene_settings.hpp"
+#include "mvskel/sim/capture_schedule.hpp"
 #include "mvskel/sim/humans/human.hpp"
 #include "mvskel/sim/sensor/camera_clock.hpp"
 #include "mvskel/sim/simulator.hpp"
@@ -48,25 +49,16 @@ struct CameraOut {
   std::uint64_t published = 0;
 };
 
-// The captures of a detections-only run, without a renderer: every used camera's clock, merged,
-// and the people posed at each capture's colour stamp.
+// The captures of a detections-only run, without a renderer: the Simulator's schedule (the same
+// captures at the same stamps), and the people posed at each capture's colour stamp.
 class TruthOnlySource {
  public:
-  TruthOnlySource(const sim::scene::Scene& scene, const std::vector<std::string>& cameras, double duration_s) {
-    std::vector<std::vector<sim::sensor::Capture>> per_camera;
-    for (std::size_t i = 0; i < scene.cameras.size(); ++i)
-      if (cameras.empty() || std::find(cameras.begin(), cameras.end(), scene.cameras[i].name) != cameras.end())
-        per_camera.push_back(
-            sim::sensor::CameraClock(scene.cameras[i].clock, scene.seed, static_cast<int>(i)).schedule(duration_s));
-    schedule_ = sim::sensor::merge_schedules(per_camera);
+  TruthOnlySource(const sim::scene::Scene& scene, const std::vector<std::string>& cameras, double duration_s)
+      : schedule_(sim::capture_schedule(scene, sim::cameras_used(scene, cameras), duration_s)) {
     for (const sim::humans::PersonSpec& p : scene.people) humans_.push_back(sim::humans::make_human(p));
   }
   const sim::sensor::Capture* next() { return cursor_ < schedule_.size() ? &schedule_[cursor_++] : nullptr; }
-  std::vector<core::PersonPose> poses_at(double t_s) const {
-    std::vector<core::PersonPose> poses;
-    for (const sim::humans::Human& h : humans_) poses.push_back(sim::humans::pose_at(h, t_s));
-    return poses;
-  }
+  std::vector<core::PersonPose> poses_at(double t_s) const { return sim::humans::poses_at(humans_, t_s); }
 
  private:
   std::vector<sim::sensor::Capture> schedule_;

@@ -261,6 +261,13 @@ core::PersonPose pose_at(const Human& human, double t_s) {
   return out;
 }
 
+std::vector<core::PersonPose> poses_at(const std::vector<Human>& humans, double t_s) {
+  std::vector<core::PersonPose> poses;
+  poses.reserve(humans.size());
+  for (const Human& h : humans) poses.push_back(pose_at(h, t_s));
+  return poses;
+}
+
 std::array<Eigen::Vector3d, 17> coco17_at(const Human& human, double t_s) {
   const HumanModel& m = *human.model;
   const core::PersonPose p = pose_at(human, t_s);

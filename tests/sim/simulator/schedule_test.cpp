@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "mvskel/core/error.hpp"
+#include "mvskel/sim/capture_schedule.hpp"
 #include "mvskel/sim/sensor/camera_clock.hpp"
 #include "sim_test_util.hpp"
 
@@ -134,6 +135,30 @@ TEST(SimulatorSchedule, FrameLimitAndDurationOverrideBoundTheRun) {
   EXPECT_EQ(brief.capture_count(), expected);
 }
 
+// A run without a renderer (detections from the truth) steps through capture_schedule: the
+// Simulator delivers exactly those captures, in that order, for a subset and a frame limit too.
+TEST(SimulatorSchedule, DeliversExactlyTheCaptureScheduleOfTheCamerasUsed) {
+  const scene::Scene scene = jittery_scene().parse();
+  SimulatorOptions options;
+  options.cameras = {"C2", "C1"};
+  options.max_frames_per_camera = 3;
+  Simulator simulator(scene, options);
+  const std::vector<bool> used = cameras_used(scene, options.cameras);
+  EXPECT_EQ(used, (std::vector<bool>{false, true, true}));
+  EXPECT_EQ(cameras_used(scene, {}), (std::vector<bool>{true, true, true}));
+  const std::vector<sensor::Capture> schedule = capture_schedule(scene, used, simulator.duration_s(), 3);
+  ASSERT_EQ(schedule.size(), simulator.capture_count());
+  SimulatedCapture c;
+  for (const sensor::Capture& expected : schedule) {
+    ASSERT_TRUE(simulator.next(c));
+    EXPECT_EQ(c.frame.camera_index, expected.camera_index);
+    EXPECT_EQ(c.frame.frame_index, expected.frame_index);
+    EXPECT_EQ(c.frame.stamp_s, expected.stamp_s);
+    EXPECT_EQ(c.frame.colour_stamp_s, expected.colour_stamp_s);
+  }
+  EXPECT_FALSE(simulator.next(c));
+}
+
 TEST(SimulatorSchedule, UnknownCameraNameIsAnInputErrorNamingIt) {
   const scene::Scene scene = jittery_scene().parse();
   SimulatorOptions options;
@@ -144,6 +169,7 @@ TEST(SimulatorSchedule, UnknownCameraNameIsAnInputErrorNamingIt) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("Kitchen7"), std::string::npos) << e.what();
   }
+  EXPECT_THROW(cameras_used(scene, {"Kitchen7"}), core::InputError);
 }
 
 TEST(SimulatorSchedule, NonPositiveDurationIsAnInputError) {

@@ -32,6 +32,8 @@ Human make_human(const PersonSpec& spec);
 
 // Exact world positions of the 15 joints at scene time t.
 core::PersonPose pose_at(const Human& human, double t_s);
+// The same for every human, in their order.
+std::vector<core::PersonPose> poses_at(const std::vector<Human>& humans, double t_s);
 
 // COCO-17 keypoints in world coordinates (cocodataset.org order): the face points (nose, eyes,
 // ears) from the head bone and the rig map's face offsets, the others at the paper joints.
