@@ -47,8 +47,12 @@ function(mvskel_test_target target dir)
   target_compile_definitions(${target} PRIVATE MVSKEL_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
                              MVSKEL_BINARY_DIR="${CMAKE_BINARY_DIR}" MVSKEL_SOURCE_DIR="${MVSKEL_SOURCE_DIR}"
                              MVSKEL_ASSIMP_MODELS_DIR="${MVSKEL_ASSIMP_MODELS_DIR}")
-  # Some tests run the mvskel program itself.
-  add_dependencies(${target} mvskel)
+  # The simulator draws in renderer processes (sim/CMakeLists.txt); the tests of the program and
+  # of the pipeline (sweeps, the network's nodes) run the mvskel program itself.
+  add_dependencies(${target} mvskel-render-worker)
+  if(library_folder STREQUAL "tools" OR library_folder STREQUAL "pipeline")
+    add_dependencies(${target} mvskel)
+  endif()
 endfunction()
 
 file(GLOB_RECURSE MVSKEL_TEST_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
