@@ -1,7 +1,6 @@
 #pragma once
 // A small scene that the renderer tests draw from several renderers: a Kinect v2 in a corner of
-// a furnished room, people as boxes, a byte-for-byte image comparison and the text of an error.
-#include <cstring>
+// a furnished room, people as boxes, the text of an error (and sim/image_bytes.hpp's byte-for-byte comparison).
 #include <functional>
 #include <string>
 
@@ -10,17 +9,12 @@
 #include "mvskel/core/error.hpp"
 #include "mvskel/core/rig.hpp"
 #include "mvskel/sim/scene/scene.hpp"
+#include "sim/image_bytes.hpp"
 #include "test_meshes.hpp"
 
 namespace mvskel::sim::render::test {
 
-inline bool identical(const cv::Mat& a, const cv::Mat& b) {
-  if (a.size() != b.size() || a.type() != b.type()) return false;
-  const std::size_t row_bytes = a.cols * a.elemSize();
-  for (int r = 0; r < a.rows; ++r)
-    if (std::memcmp(a.ptr(r), b.ptr(r), row_bytes) != 0) return false;
-  return true;
-}
+using sim::test::same_bytes;
 
 inline core::RigCamera corner_camera() {
   core::RigCamera cam;

@@ -24,7 +24,7 @@ using ::testing::HasSubstr;
 using test::corner_camera;
 using test::error_of;
 using test::furnished_room;
-using test::identical;
+using test::same_bytes;
 using test::person_box;
 
 TEST(Renderer, RendersAreByteIdenticalAcrossCallsAndContexts) {
@@ -39,23 +39,23 @@ TEST(Renderer, RendersAreByteIdenticalAcrossCallsAndContexts) {
   const DepthView d1 = first.render_depth(cam, people);
   const ColourView c2 = first.render_colour(cam, people);
   const DepthView d2 = first.render_depth(cam, people);
-  EXPECT_TRUE(identical(c1.bgr, c2.bgr));
-  EXPECT_TRUE(identical(c1.depth_m, c2.depth_m));
-  EXPECT_TRUE(identical(d1.depth_m, d2.depth_m));
-  EXPECT_TRUE(identical(d1.instance, d2.instance));
+  EXPECT_TRUE(same_bytes(c1.bgr, c2.bgr));
+  EXPECT_TRUE(same_bytes(c1.depth_m, c2.depth_m));
+  EXPECT_TRUE(same_bytes(d1.depth_m, d2.depth_m));
+  EXPECT_TRUE(same_bytes(d1.instance, d2.instance));
   // A second context, alive at the same time, draws the same bytes.
   Renderer second;
   second.set_scene_meshes(room);
   const ColourView c3 = second.render_colour(cam, people);
   const DepthView d3 = second.render_depth(cam, people);
-  EXPECT_TRUE(identical(c1.bgr, c3.bgr));
-  EXPECT_TRUE(identical(c1.instance, c3.instance));
-  EXPECT_TRUE(identical(d1.depth_m, d3.depth_m));
-  EXPECT_TRUE(identical(d1.cos_incidence, d3.cos_incidence));
-  EXPECT_TRUE(identical(d1.albedo, d3.albedo));
-  EXPECT_TRUE(identical(d1.part, d3.part));
+  EXPECT_TRUE(same_bytes(c1.bgr, c3.bgr));
+  EXPECT_TRUE(same_bytes(c1.instance, c3.instance));
+  EXPECT_TRUE(same_bytes(d1.depth_m, d3.depth_m));
+  EXPECT_TRUE(same_bytes(d1.cos_incidence, d3.cos_incidence));
+  EXPECT_TRUE(same_bytes(d1.albedo, d3.albedo));
+  EXPECT_TRUE(same_bytes(d1.part, d3.part));
   // Interleaving the two contexts changes nothing either.
-  EXPECT_TRUE(identical(first.render_colour(cam, people).bgr, c1.bgr));
+  EXPECT_TRUE(same_bytes(first.render_colour(cam, people).bgr, c1.bgr));
   // The image is not trivially constant: people, furniture, floor tiles and walls differ.
   cv::Scalar mean, stddev;
   cv::meanStdDev(c1.bgr, mean, stddev);
@@ -80,15 +80,15 @@ TEST(Renderer, EglSurfacelessDrawsTheSameBytesAsOsMesa) {
   osmesa.set_scene_meshes(room);
   egl.set_scene_meshes(room);
   const DepthView d1 = osmesa.render_depth(cam, people), d2 = egl.render_depth(cam, people);
-  EXPECT_TRUE(identical(d1.depth_m, d2.depth_m));
-  EXPECT_TRUE(identical(d1.cos_incidence, d2.cos_incidence));
-  EXPECT_TRUE(identical(d1.albedo, d2.albedo));
-  EXPECT_TRUE(identical(d1.instance, d2.instance));
-  EXPECT_TRUE(identical(d1.part, d2.part));
+  EXPECT_TRUE(same_bytes(d1.depth_m, d2.depth_m));
+  EXPECT_TRUE(same_bytes(d1.cos_incidence, d2.cos_incidence));
+  EXPECT_TRUE(same_bytes(d1.albedo, d2.albedo));
+  EXPECT_TRUE(same_bytes(d1.instance, d2.instance));
+  EXPECT_TRUE(same_bytes(d1.part, d2.part));
   const ColourView c1 = osmesa.render_colour(cam, people), c2 = egl.render_colour(cam, people);
-  EXPECT_TRUE(identical(c1.bgr, c2.bgr));
-  EXPECT_TRUE(identical(c1.depth_m, c2.depth_m));
-  EXPECT_TRUE(identical(c1.instance, c2.instance));
+  EXPECT_TRUE(same_bytes(c1.bgr, c2.bgr));
+  EXPECT_TRUE(same_bytes(c1.depth_m, c2.depth_m));
+  EXPECT_TRUE(same_bytes(c1.instance, c2.instance));
   EXPECT_GT(cv::countNonZero(d1.instance == 1), 1000);
   if (egl_device_available()) {
     Renderer device(RendererOptions{}, create_egl_context(EglPlatform::Device));
@@ -114,7 +114,7 @@ TEST(Renderer, AContextCanBeCreatedAgainAfterOneIsDestroyed) {
   }
   Renderer again;
   again.set_scene_meshes(room);
-  EXPECT_TRUE(identical(again.render_depth(cam, {}).depth_m, depth));
+  EXPECT_TRUE(same_bytes(again.render_depth(cam, {}).depth_m, depth));
   EXPECT_THAT(again.context_description(), HasSubstr("OpenGL"));
 }
 
@@ -155,7 +155,7 @@ TEST(Renderer, ChangedColoursAndPartsOfAPersonAreReuploaded) {
   DepthView after = r.render_depth(cam, people);
   const cv::Mat mask_after = after.instance == 8;
   ASSERT_GT(cv::countNonZero(mask_after), 1000);
-  EXPECT_FALSE(identical(mask, mask_after));
+  EXPECT_FALSE(same_bytes(mask, mask_after));
   EXPECT_NEAR(cv::mean(after.albedo, mask_after)[0], 0.0, 1e-4);
   EXPECT_EQ(cv::mean(after.part, mask_after)[0], static_cast<double>(core::BodyPart::Head));
 }

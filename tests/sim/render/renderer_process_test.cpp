@@ -25,22 +25,22 @@ using ::testing::HasSubstr;
 using test::corner_camera;
 using test::error_of;
 using test::furnished_room;
-using test::identical;
+using test::same_bytes;
 using test::person_box;
 
 void expect_same(const DepthView& a, const DepthView& b) {
-  EXPECT_TRUE(identical(a.depth_m, b.depth_m));
-  EXPECT_TRUE(identical(a.cos_incidence, b.cos_incidence));
-  EXPECT_TRUE(identical(a.albedo, b.albedo));
-  EXPECT_TRUE(identical(a.instance, b.instance));
-  EXPECT_TRUE(identical(a.part, b.part));
+  EXPECT_TRUE(same_bytes(a.depth_m, b.depth_m));
+  EXPECT_TRUE(same_bytes(a.cos_incidence, b.cos_incidence));
+  EXPECT_TRUE(same_bytes(a.albedo, b.albedo));
+  EXPECT_TRUE(same_bytes(a.instance, b.instance));
+  EXPECT_TRUE(same_bytes(a.part, b.part));
 }
 
 void expect_same(const ColourView& a, const ColourView& b) {
-  EXPECT_TRUE(identical(a.bgr, b.bgr));
-  EXPECT_TRUE(identical(a.depth_m, b.depth_m));
-  EXPECT_TRUE(identical(a.instance, b.instance));
-  EXPECT_TRUE(identical(a.part, b.part));
+  EXPECT_TRUE(same_bytes(a.bgr, b.bgr));
+  EXPECT_TRUE(same_bytes(a.depth_m, b.depth_m));
+  EXPECT_TRUE(same_bytes(a.instance, b.instance));
+  EXPECT_TRUE(same_bytes(a.part, b.part));
 }
 
 TEST(RendererProcess, DrawsTheSameBytesAsARendererInThisProcess) {
@@ -83,11 +83,11 @@ TEST(RendererProcess, ADepthViewSurvivesAColourRenderButNotTheNextDepthRender) {
   const DepthView depth = there.render_depth(cam, people);
   const cv::Mat kept = depth.depth_m.clone();
   there.render_colour(cam, people);
-  EXPECT_TRUE(identical(depth.depth_m, kept));  // each pass has its own shared memory
+  EXPECT_TRUE(same_bytes(depth.depth_m, kept));  // each pass has its own shared memory
   for (Eigen::Vector3f& p : a.positions_m) p.x() -= 0.4f;
   const DepthView next = there.render_depth(cam, people);
   EXPECT_EQ(next.depth_m.data, depth.depth_m.data);  // the same memory, overwritten
-  EXPECT_FALSE(identical(next.depth_m, kept));
+  EXPECT_FALSE(same_bytes(next.depth_m, kept));
 }
 
 TEST(RendererProcess, PassesTheRenderersInputErrorsBackAndGoesOn) {

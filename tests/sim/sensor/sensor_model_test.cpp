@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <numbers>
 #include <vector>
@@ -13,6 +12,7 @@
 #include "mvskel/core/rig.hpp"
 #include "mvskel/sim/sensor/sensor_model.hpp"
 #include "mvskel/sim/sensor/sensor_presets.hpp"
+#include "sim/image_bytes.hpp"
 
 namespace mvskel::sim::sensor {
 namespace {
@@ -27,12 +27,7 @@ SensorModelParams only() {
   return p;
 }
 
-bool bytes_equal(const cv::Mat& a, const cv::Mat& b) {
-  if (a.size() != b.size() || a.type() != b.type()) return false;
-  for (int r = 0; r < a.rows; ++r)
-    if (std::memcmp(a.ptr(r), b.ptr(r), a.cols * a.elemSize()) != 0) return false;
-  return true;
-}
+using sim::test::same_bytes;
 
 double return_rate(const cv::Mat& depth) {
   return static_cast<double>(cv::countNonZero(depth)) / static_cast<double>(depth.total());
@@ -91,7 +86,7 @@ TEST(SensorModelIdeal, ReturnsExactlyTheInput) {
   const SensorModel model(*sensor_preset("ideal"), k.depth);
   const render::DepthView view = testing::room_view(k.depth);
   const cv::Mat m = model.measure_depth(view, {1, 0, 0});
-  EXPECT_TRUE(bytes_equal(m, view.depth_m));
+  EXPECT_TRUE(same_bytes(m, view.depth_m));
 }
 
 TEST(SensorModelInput, NanInfZeroOrNegativeDepthNeverReturns) {
@@ -269,7 +264,7 @@ TEST(SensorModelFlying, NoMixingAcrossSmallSteps) {
   const core::PinholeCamera cam = small_camera();
   const render::DepthView view = step_view(cam, 16, 2.0f, 2.05f);  // 5 cm < flying_edge_jump_m
   const cv::Mat m = SensorModel(p, cam).measure_depth(view, {});
-  EXPECT_TRUE(bytes_equal(m, view.depth_m));
+  EXPECT_TRUE(same_bytes(m, view.depth_m));
 }
 
 TEST(SensorModelLateral, EdgeJittersWithSigmaL) {
@@ -344,10 +339,10 @@ TEST(SensorModelSeed, SameSeedByteIdenticalOtherFrameDiffers) {
     const cv::Mat m1 = a.measure_depth(view, {42, 1, 17});
     // Frame 17 regenerated alone, by another model object, after other frames: identical.
     b.measure_depth(view, {42, 1, 3});
-    EXPECT_TRUE(bytes_equal(m1, b.measure_depth(view, {42, 1, 17}))) << preset;
-    EXPECT_FALSE(bytes_equal(m1, a.measure_depth(view, {42, 1, 18}))) << preset;
-    EXPECT_FALSE(bytes_equal(m1, a.measure_depth(view, {42, 2, 17}))) << preset;
-    EXPECT_FALSE(bytes_equal(m1, a.measure_depth(view, {43, 1, 17}))) << preset;
+    EXPECT_TRUE(same_bytes(m1, b.measure_depth(view, {42, 1, 17}))) << preset;
+    EXPECT_FALSE(same_bytes(m1, a.measure_depth(view, {42, 1, 18}))) << preset;
+    EXPECT_FALSE(same_bytes(m1, a.measure_depth(view, {42, 2, 17}))) << preset;
+    EXPECT_FALSE(same_bytes(m1, a.measure_depth(view, {43, 1, 17}))) << preset;
   }
 }
 
@@ -388,10 +383,10 @@ TEST(SensorModelColour, DeterministicInPlaceAndOffWhenDisabled) {
   const cv::Mat a = model.add_colour_noise(img, {3, 1, 5});
   cv::Mat in_place = img.clone();
   model.add_colour_noise(in_place, {3, 1, 5}, in_place);
-  EXPECT_TRUE(bytes_equal(a, in_place));
-  EXPECT_FALSE(bytes_equal(a, model.add_colour_noise(img, {3, 1, 6})));
+  EXPECT_TRUE(same_bytes(a, in_place));
+  EXPECT_FALSE(same_bytes(a, model.add_colour_noise(img, {3, 1, 6})));
   const SensorModel ideal(*sensor_preset("ideal"), small_camera());
-  EXPECT_TRUE(bytes_equal(img, ideal.add_colour_noise(img, {3, 1, 5})));
+  EXPECT_TRUE(same_bytes(img, ideal.add_colour_noise(img, {3, 1, 5})));
 }
 
 // --- presets and validation ---------------------------------------------------------------------

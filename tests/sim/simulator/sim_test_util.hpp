@@ -10,6 +10,7 @@
 
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "mvskel/sim/simulator.hpp"
+#include "sim/image_bytes.hpp"
 
 namespace mvskel::sim::simulator::test {
 
@@ -51,14 +52,7 @@ inline std::vector<SimulatedCapture> run_all(const scene::Scene& scene, const Si
   return captures;
 }
 
-// Same size, type and bytes (NaNs compare by their bits).
-inline bool same_bytes(const cv::Mat& a, const cv::Mat& b) {
-  if (a.size() != b.size() || a.type() != b.type()) return false;
-  const std::size_t row_bytes = a.cols * a.elemSize();
-  for (int r = 0; r < a.rows; ++r)
-    if (std::memcmp(a.ptr(r), b.ptr(r), row_bytes) != 0) return false;
-  return true;
-}
+using sim::test::same_bytes;
 
 inline int differing_pixels(const cv::Mat& a, const cv::Mat& b) {
   int n = 0;
