@@ -92,21 +92,7 @@ TEST(RendererProcess, ADepthViewSurvivesAColourRenderButNotTheNextDepthRender) {
 
 TEST(RendererProcess, PassesTheRenderersInputErrorsBackAndGoesOn) {
   RendererProcess r;
-  core::RigCamera cam = corner_camera();
-  cam.calib.depth.width_px = 0;
-  EXPECT_THAT(error_of([&] { r.render_depth(cam, {}); }), HasSubstr("camera 'kinect_a': depth camera: image size 0x424"));
-  cam = corner_camera();
-  TriangleMesh person = person_box({0, 0, 0.85}, {1, 2, 3}, core::BodyPart::Torso);
-  TriangleMesh broken = person;
-  broken.normals.pop_back();
-  EXPECT_THAT(error_of([&] { const PersonMeshRef p[] = {{2, &broken}}; r.render_depth(cam, p); }),
-              HasSubstr("person 2 mesh: normals has 23 entries but positions_m has 24"));
-  EXPECT_THAT(error_of([&] { const PersonMeshRef p[] = {{70000, &person}}; r.render_colour(cam, p); }),
-              HasSubstr("person id 70000"));
-  EXPECT_THAT(error_of([&] { const PersonMeshRef p[] = {{4, nullptr}}; r.render_depth(cam, p); }), HasSubstr("no mesh"));
-  EXPECT_THAT(error_of([] { RendererProcess bad(RendererOptions{.near_m = 0.0}); }), HasSubstr("near_m"));
-  const PersonMeshRef ok[] = {{2, &person}};
-  EXPECT_GT(cv::countNonZero(r.render_depth(cam, ok).instance == 3), 1000);
+  test::expect_clear_errors_for_bad_input(r);
 }
 
 bool process_exists(pid_t pid) { return kill(pid, 0) == 0 || errno != ESRCH; }
