@@ -48,16 +48,22 @@ void expect_same_capture(const SimulatedCapture& a, const SimulatedCapture& b) {
   expect_same_truth(a.truth, b.truth);
 }
 
+// Runs the scene with `options` and expects `reference`'s captures, in order, byte for byte.
+void expect_run_gives(const scene::Scene& scene, const SimulatorOptions& options,
+                      const std::vector<SimulatedCapture>& reference, const std::string& what) {
+  const auto run = test::run_all(scene, options);
+  ASSERT_EQ(run.size(), reference.size()) << what;
+  for (std::size_t i = 0; i < run.size(); ++i) {
+    SCOPED_TRACE(what + ", capture " + std::to_string(i));
+    expect_same_capture(reference[i], run[i]);
+  }
+}
+
 TEST(SimulatorDeterminism, SameSceneAndSeedGiveByteIdenticalCaptures) {
   const scene::Scene scene = test::TinyScene{}.parse();
   const auto first = test::run_all(scene, three_frames());
-  const auto second = test::run_all(scene, three_frames());
   ASSERT_EQ(first.size(), 6u);
-  ASSERT_EQ(first.size(), second.size());
-  for (std::size_t i = 0; i < first.size(); ++i) {
-    SCOPED_TRACE("capture " + std::to_string(i));
-    expect_same_capture(first[i], second[i]);
-  }
+  expect_run_gives(scene, three_frames(), first, "second run");
 }
 
 // Worker threads compute captures ahead, each with its own GL context: the captures, and their
@@ -75,12 +81,7 @@ TEST(SimulatorDeterminism, ThreadCountDoesNotChangeAByte) {
     const Simulator probe(scene, o);
     EXPECT_EQ(probe.threads(), threads);
     EXPECT_EQ(probe.renderer_processes(), 0);
-    const auto run = test::run_all(scene, o);
-    ASSERT_EQ(run.size(), reference.size());
-    for (std::size_t i = 0; i < run.size(); ++i) {
-      SCOPED_TRACE("threads " + std::to_string(threads) + ", capture " + std::to_string(i));
-      expect_same_capture(reference[i], run[i]);
-    }
+    expect_run_gives(scene, o, reference, "threads " + std::to_string(threads));
   }
 }
 
@@ -99,12 +100,7 @@ TEST(SimulatorDeterminism, RendererProcessesDoNotChangeAByte) {
     o.renderer_processes = RendererProcesses::Always;
     const Simulator probe(scene, o);
     EXPECT_EQ(probe.renderer_processes(), threads);
-    const auto run = test::run_all(scene, o);
-    ASSERT_EQ(run.size(), reference.size());
-    for (std::size_t i = 0; i < run.size(); ++i) {
-      SCOPED_TRACE("threads " + std::to_string(threads) + " in renderer processes, capture " + std::to_string(i));
-      expect_same_capture(reference[i], run[i]);
-    }
+    expect_run_gives(scene, o, reference, "threads " + std::to_string(threads) + " in renderer processes");
   }
   SimulatorOptions automatic = three_frames();
   automatic.threads = 2;
