@@ -15,7 +15,7 @@
 #include "render/lens_resampler.hpp"
 #include "render/render_target.hpp"
 #include "render/shaders.hpp"
-#include "render/view_errors.hpp"
+#include "render/rig_camera_views.hpp"
 
 namespace mvskel::sim::render {
 
@@ -193,15 +193,11 @@ void Renderer::render_colour(const core::PinholeCamera& camera, const core::Isom
 }
 
 DepthView Renderer::render_depth(const core::RigCamera& camera, std::span<const PersonMeshRef> people) {
-  DepthView out;
-  naming_camera(camera.name, [&] { render_depth(camera.calib.depth, camera.T_world_depth(), people, out); });
-  return out;
+  return rig_depth_view(*this, camera, people);
 }
 
 ColourView Renderer::render_colour(const core::RigCamera& camera, std::span<const PersonMeshRef> people) {
-  ColourView out;
-  naming_camera(camera.name, [&] { render_colour(camera.calib.colour, camera.T_world_colour, people, out); });
-  return out;
+  return rig_colour_view(*this, camera, people);
 }
 
 std::string Renderer::context_description() const { return impl_->context->description(); }

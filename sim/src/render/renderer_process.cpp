@@ -30,7 +30,7 @@
 #include <vector>
 
 #include "mvskel/core/error.hpp"
-#include "render/view_errors.hpp"
+#include "render/rig_camera_views.hpp"
 
 extern char** environ;
 
@@ -304,17 +304,17 @@ struct Worker {
     const std::size_t bytes = has_pixels ? view_bytes(types, camera.width_px, camera.height_px) : 0;
     memory.grow_to(bytes);
     if (has_pixels) wrap_view(types, memory.data(), camera.width_px, camera.height_px, view);
-    std::array<const std::uint8_t*, N> placed{};
+    std::array<std::uint8_t*, N> placed{};
     const auto images = images_of(view);
     for (std::size_t i = 0; i < N; ++i) placed[i] = images[i]->data;
     render(camera, T_world_camera, view);
     // The Renderer writes into Mats of the right size and type without reallocating them; should
     // it ever reallocate, the image is copied to where the other side reads it.
-    View shared;
-    wrap_view(types, memory.data(), camera.width_px, camera.height_px, shared);
-    const auto targets = images_of(shared);
     for (std::size_t i = 0; i < N; ++i)
-      if (images[i]->data != placed[i]) images[i]->copyTo(*targets[i]);
+      if (images[i]->data != placed[i]) {
+        cv::Mat target(camera.height_px, camera.width_px, types[i], placed[i]);
+        images[i]->copyTo(target);
+      }
     return bytes;
   }
 
@@ -544,15 +544,11 @@ void RendererProcess::render_colour(const core::PinholeCamera& camera, const cor
 }
 
 DepthView RendererProcess::render_depth(const core::RigCamera& camera, std::span<const PersonMeshRef> people) {
-  DepthView out;
-  naming_camera(camera.name, [&] { render_depth(camera.calib.depth, camera.T_world_depth(), people, out); });
-  return out;
+  return rig_depth_view(*this, camera, people);
 }
 
 ColourView RendererProcess::render_colour(const core::RigCamera& camera, std::span<const PersonMeshRef> people) {
-  ColourView out;
-  naming_camera(camera.name, [&] { render_colour(camera.calib.colour, camera.T_world_colour, people, out); });
-  return out;
+  return rig_colour_view(*this, camera, people);
 }
 
 std::string RendererProcess::context_description() const { return impl_->description; }
