@@ -12,6 +12,7 @@
 #include "mvskel/sim/scene/scene_loader.hpp"
 #include "number_checks.hpp"
 #include "progress.hpp"
+#include "renderer_options.hpp"
 #include "subcommand.hpp"
 
 namespace mvskel::cli {
@@ -23,9 +24,8 @@ struct BenchArgs {
   double duration_s = 0;
   std::string backend;
   std::vector<std::string> cameras;
-  std::string gl = "auto";
+  RendererArgs renderer;
   int sim_threads = 0;
-  std::string renderer_processes = "auto";
   bool paper = false;
 };
 
@@ -35,9 +35,9 @@ int run(const BenchArgs& a) {
   if (a.duration_s > 0) opts.duration_s = a.duration_s;
   opts.backend = a.backend;
   opts.cameras = a.cameras;
-  opts.gl = sim::render::parse_gl_api(a.gl, "--gl");
+  opts.gl = a.renderer.gl_api();
   opts.sim_threads = a.sim_threads;
-  opts.renderer_processes = sim::parse_renderer_processes(a.renderer_processes, "--renderer-processes");
+  opts.renderer_processes = a.renderer.processes();
   opts.paper = a.paper;
 
   std::unique_ptr<cli::ProgressBar> progress;
@@ -69,14 +69,9 @@ const cli::Registration reg{{"bench", "Simulate, detect, fuse and score a scene 
                  "The paper's system: tracker preset paper (isotropic 3D positions, no outlier gate, every joint "
                  "output) and no inward offsets, instead of the scene's settings");
     app.add_option("--cameras", args->cameras, "Only these cameras, comma-separated names")->delimiter(',');
-    app.add_option("--gl", args->gl, "OpenGL context of the simulator: auto (a GPU through EGL if there is one, else OSMesa), osmesa, egl")
-        ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
+    add_renderer_options(app, args->renderer);
     app.add_option("--sim-threads", args->sim_threads, "Simulator worker threads (0: one per core)")
         ->check(CLI::NonNegativeNumber);
-    app.add_option("--renderer-processes", args->renderer_processes,
-                   "Each simulator worker's renderer in a process of its own: auto (with 2+ workers on llvmpipe, "
-                   "whose contexts in one process rasterise one at a time), never, always; the output is the same")
-        ->check(CLI::IsMember({"auto", "never", "always"}));
     return [args] { return run(*args); };
   }}};
 

@@ -17,6 +17,7 @@
 #include "number_checks.hpp"
 #include "progress.hpp"
 #include "render_folder.hpp"
+#include "renderer_options.hpp"
 #include "subcommand.hpp"
 
 namespace mvskel::cli {
@@ -33,9 +34,8 @@ struct RenderArgs {
   double duration_s = 0;
   bool jpeg = false;
   std::string files = "compact";
-  std::string gl = "auto";
+  RendererArgs renderer;
   int threads = 0;
-  std::string renderer_processes = "auto";
   bool overwrite = false;
 };
 
@@ -51,9 +51,9 @@ int run_render(const RenderArgs& a) {
   opts.cameras = a.cameras;
   opts.max_frames_per_camera = a.frames;
   if (a.duration_s > 0) opts.duration_s = a.duration_s;
-  opts.gl = sim::render::parse_gl_api(a.gl, "--gl");
+  opts.gl = a.renderer.gl_api();
   opts.threads = a.threads;
-  opts.renderer_processes = sim::parse_renderer_processes(a.renderer_processes, "--renderer-processes");
+  opts.renderer_processes = a.renderer.processes();
   sim::Simulator simulator(scene, opts);
   // From here on, an error removes what this run wrote (render_folder.hpp).
   RenderFolder folder(a.out_dir, a.overwrite);
@@ -126,14 +126,10 @@ const cli::Registration reg{{"render", "Render a scene into a folder of Kinect f
                    "compact: every file zlib-compressed; fast: colour PNG uncompressed and depth EXR run-length "
                    "coded (less CPU, larger folders); both lossless")
         ->check(CLI::IsMember({"compact", "fast"}));
-    app.add_option("--gl", args->gl, "OpenGL context: auto (a GPU through EGL if there is one, else OSMesa), osmesa, egl")->check(CLI::IsMember({"auto", "osmesa", "egl"}));
+    add_renderer_options(app, args->renderer);
     app.add_option("--threads", args->threads,
                    "Simulator workers and file writers each (0: one per core; the output is the same for any)")
         ->check(CLI::NonNegativeNumber);
-    app.add_option("--renderer-processes", args->renderer_processes,
-                   "Each simulator worker's renderer in a process of its own: auto (with 2+ workers on llvmpipe, "
-                   "whose contexts in one process rasterise one at a time), never, always; the output is the same")
-        ->check(CLI::IsMember({"auto", "never", "always"}));
     app.add_flag("--overwrite", args->overwrite,
                  "Render into a folder that holds an earlier render, removing that render's files first "
                  "(other files are kept)");
